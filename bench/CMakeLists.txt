@@ -1,0 +1,29 @@
+# The test bench: owns MuJoCo, the scenario runner, metrics and all I/O.
+add_library(bench
+  io/csv.cc
+  io/files.cc
+  io/json_reader.cc
+  metrics/metrics.cc
+  metrics/metrics_json.cc
+  metrics/trace_metrics.cc
+  plant/mujoco_model.cc
+  plant/plant.cc
+  runner/controller_setup.cc
+  runner/simulation.cc
+  scenario/reference.cc
+  scenario/scenario.cc
+  sensors/sensor_model.cc
+)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tuning/nelder_mead.cc)
+  target_sources(bench PRIVATE tuning/nelder_mead.cc)
+endif()
+target_include_directories(bench PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/generated)
+target_link_libraries(bench PUBLIC controllers mujoco::mujoco nlohmann_json::nlohmann_json
+                                   Threads::Threads)
+
+add_executable(eodbench
+  cli/main.cc
+  cli/run_command.cc
+  cli/metrics_command.cc
+)
+target_link_libraries(eodbench PRIVATE bench CLI11::CLI11)

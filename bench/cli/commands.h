@@ -1,0 +1,24 @@
+#ifndef EODBENCH_BENCH_CLI_COMMANDS_H_
+#define EODBENCH_BENCH_CLI_COMMANDS_H_
+
+#include <stdexcept>
+
+#include <CLI/CLI.hpp>
+
+namespace eodbench {
+
+// Thrown by a verb whose check failed (exit code 1); what() is printed as it is.
+class CheckFailed : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Each verb of the `eodbench` binary registers itself on the app; main.cc lists them.
+// A verb's callback throws InputError for bad input (exit 2) and CheckFailed for a failed
+// check (exit 1); main.cc turns those into exit codes.
+void AddRunCommand(CLI::App& app);
+void AddMetricsCommand(CLI::App& app);
+
+}  // namespace eodbench
+
+#endif  // EODBENCH_BENCH_CLI_COMMANDS_H_

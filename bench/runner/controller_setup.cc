@@ -1,0 +1,109 @@
+#include "bench/runner/controller_setup.h"
+
+#include <stdexcept>
+
+#include "bench/io/input_error.h"
+#include "bench/io/json_reader.h"
+#include "controllers/replay/replay.h"
+
+namespace eodbench {
+
+nlohmann::json ParametersToJson(const ParameterList& parameters) {
+  nlohmann::json out = nlohmann::json::object();
+  for (const Parameter& p : parameters) {
+    out[p.name] = p.value.size() == 1 ? nlohmann::json(p.value[0]) : nlohmann::json(p.value);
+  }
+  return out;
+}
+
+void ApplyOverrides(ParameterList& parameters, const nlohmann::json& overrides,
+                    const std::string& file, const std::string& path) {
+  const std::string prefix = path.empty() ? "" : path + ".";
+  if (!overrides.is_object()) {
+    throw InputError(file, path.empty() ? "top level" : path,
+                     "expected an object of parameter overrides, got " + Describe(overrides));
+  }
+  for (const auto& [key, value] : overrides.items()) {
+    if (!key.empty() && key[0] == '$') continue;
+    Parameter* target = nullptr;
+    std::string known;
+    for (Parameter& p : parameters) {
+      if (p.name == key) target = &p;
+      known += (known.empty() ? "" : ", ") + p.name;
+    }
+    const std::string field = prefix + key;
+    if (target == nullptr) {
+      throw InputError(file, field, "unknown parameter; known parameters are: " + known);
+    }
+    const std::string unit = target->unit;
+    if (value.is_number()) {
+      target->value = {CheckedNumber(value, file, field, target->min, target->max, unit)};
+    } else if (value.is_array() && (value.size() == 1 || value.size() == static_cast<size_t>(kJoints))) {
+      std::vector<double> v;
+      for (size_t i = 0; i < value.size(); ++i) {
+        v.push_back(CheckedNumber(value[i], file, field + "[" + std::to_string(i) + "]",
+                                  target->min, target->max, unit));
+      }
+      target->value = std::move(v);
+    } else {
+      throw InputError(file, field, "expected a number or an array of 3 numbers (" + unit +
+                                        "), got " + Describe(value));
+    }
+  }
+}
+
+std::vector<std::string> ControllerNames() {
+  std::vector<std::string> names;
+  for (const ControlLawEntry& entry : ControlLaws()) names.push_back(entry.name);
+  names.push_back("replay");
+  return names;
+}
+
+BuiltController BuildController(const std::string& name, const Scenario& scenario,
+                                const NominalModel& model,
+                                const std::optional<std::filesystem::path>& params_file,
+                                const std::optional<std::filesystem::path>& voltages_file) {
+  BuiltController built;
+  built.name = name;
+  if (name == "replay") {
+    std::vector<VoltageRow> rows =
+        voltages_file ? ReadVoltageCsv(*voltages_file) : scenario.voltages;
+    if (rows.empty()) {
+      throw InputError(scenario.file, "voltages",
+                       "the replay controller needs a schedule: --voltages FILE.csv or a "
+                       "\"voltages\" array in the scenario");
+    }
+    try {
+      built.controller = std::make_unique<ReplayController>(std::move(rows));
+    } catch (const std::invalid_argument& e) {
+      throw InputError(voltages_file ? voltages_file->string() : scenario.file, "voltages", e.what());
+    }
+    return built;
+  }
+  const ControlLawEntry* entry = FindControlLaw(name);
+  if (entry == nullptr) {
+    std::string valid;
+    for (const std::string& n : ControllerNames()) valid += (valid.empty() ? "" : ", ") + n;
+    throw InputError("--controller", "", "unknown controller '" + name + "'; expected one of " + valid);
+  }
+  built.parameters = entry->defaults();
+  if (scenario.controllers.contains(name)) {
+    ApplyOverrides(built.parameters, scenario.controllers[name], scenario.file,
+                   "controllers." + name);
+  }
+  if (params_file) {
+    ApplyOverrides(built.parameters, ReadJsonFile(*params_file), params_file->string(), "");
+  }
+  ControllerContext context;
+  context.model = &model;
+  context.control_period = scenario.control_period;
+  try {
+    built.controller = entry->make(built.parameters, context);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(params_file ? params_file->string() : scenario.file,
+                     "controllers." + name, e.what());
+  }
+  return built;
+}
+
+}  // namespace eodbench

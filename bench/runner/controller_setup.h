@@ -1,0 +1,48 @@
+#ifndef EODBENCH_BENCH_RUNNER_CONTROLLER_SETUP_H_
+#define EODBENCH_BENCH_RUNNER_CONTROLLER_SETUP_H_
+
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "bench/scenario/scenario.h"
+#include "controllers/common/nominal_model.h"
+#include "controllers/registry.h"
+
+namespace eodbench {
+
+// The one JSON mapping of controller parameters, used to read scenario overrides and
+// --params files and to write reports: {"name": scalar or [q1, q2, q3], ...}.
+nlohmann::json ParametersToJson(const ParameterList& parameters);
+
+// Applies `overrides` onto `parameters`. Unknown names (listing the known ones), wrong
+// shapes and values outside a parameter's range are InputErrors naming `file` and
+// `path.name`.
+void ApplyOverrides(ParameterList& parameters, const nlohmann::json& overrides,
+                    const std::string& file, const std::string& path);
+
+// Names accepted by --controller: every registered control law, then "replay".
+std::vector<std::string> ControllerNames();
+
+struct BuiltController {
+  std::string name;
+  std::unique_ptr<Controller> controller;
+  ParameterList parameters;  // as used (empty for replay)
+};
+
+// Builds `name` for `scenario`: defaults, then the scenario's "controllers"."<name>"
+// overrides, then `params_file` (a flat mapping). "replay" takes its schedule from
+// `voltages_file` if given, else from the scenario's "voltages". InputError for an unknown
+// name (listing the valid ones) or any bad parameter.
+BuiltController BuildController(const std::string& name, const Scenario& scenario,
+                                const NominalModel& model,
+                                const std::optional<std::filesystem::path>& params_file,
+                                const std::optional<std::filesystem::path>& voltages_file);
+
+}  // namespace eodbench
+
+#endif  // EODBENCH_BENCH_RUNNER_CONTROLLER_SETUP_H_

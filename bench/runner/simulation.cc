@@ -1,0 +1,156 @@
+#include "bench/runner/simulation.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numbers>
+
+#include "bench/io/files.h"
+#include "bench/plant/plant.h"
+#include "bench/sensors/sensor_model.h"
+
+namespace eodbench {
+namespace {
+
+constexpr double kDegPerRad = 180.0 / std::numbers::pi;
+
+bool AllFinite(const Vec3& v) { return v.allFinite(); }
+
+}  // namespace
+
+RunResult Simulate(const Scenario& scenario, const mjModel& model, Controller& controller) {
+  using Clock = std::chrono::steady_clock;
+  const auto wall_start = Clock::now();
+
+  RunResult result;
+  Trace& trace = result.trace;
+  Plant plant(model, scenario.payload_mass, scenario.timestep);
+  SensorModel sensors(scenario.sensors, scenario.control_period);
+
+  const Vec3 q0 = scenario.initial_pose_deg / kDegPerRad;
+  plant.Reset(q0);
+  sensors.Reset(plant.q(), plant.qdot());
+
+  const long long steps = scenario.PhysicsSteps();
+  const int per_sample = scenario.StepsPerSample();
+  const double dt = scenario.timestep;
+  const size_t rows = static_cast<size_t>(steps) + 1;
+  const std::span<const std::string> names = controller.SignalNames();
+  trace.signal_names.assign(names.begin(), names.end());
+  const size_t n_signals = names.size();
+  for (auto* v : {&trace.qd, &trace.q, &trace.qdot, &trace.u, &trace.q_measured,
+                  &trace.qdot_measured}) {
+    v->reserve(rows);
+  }
+  trace.t.reserve(rows);
+  trace.sample.reserve(rows);
+  trace.signals.reserve(rows * n_signals);
+  result.sample_u.reserve(static_cast<size_t>(steps / per_sample) + 1);
+  std::vector<double> signal_values(n_signals, 0.0);
+
+  const Vec3 limit = plant.VoltageLimit();
+  Vec3 u_applied = Vec3::Zero();
+  Measurement measurement;
+  double update_ns_total = 0.0;
+  long long updates = 0;
+
+  for (long long step = 0; step <= steps; ++step) {
+    // Time from the step count, not an accumulated sum, so sample instants are exact.
+    const double t = static_cast<double>(step) * dt;
+    const Reference reference = scenario.reference.Evaluate(t);
+    const bool is_sample = step % per_sample == 0 && step < steps;
+    if (is_sample) {
+      measurement.t = t;
+      measurement.q = sensors.Sample(plant.q(), plant.qdot(), &measurement.qdot);
+      measurement.u_applied = u_applied;
+      if (step == 0) controller.Reset(measurement, reference);
+      const auto before = Clock::now();
+      const Vec3 command = controller.Update(measurement, reference);
+      const double ns = std::chrono::duration<double, std::nano>(Clock::now() - before).count();
+      update_ns_total += ns;
+      result.update_ns_max = std::max(result.update_ns_max, ns);
+      ++updates;
+      if (!AllFinite(command)) {
+        result.status = "diverged";
+        result.failure_time = t;
+        result.failure_reason = "the controller returned a non-finite voltage";
+        break;
+      }
+      u_applied = command.cwiseMax(-limit).cwiseMin(limit);
+      result.sample_u.push_back(u_applied);
+      controller.ReadSignals(signal_values);
+    }
+
+    trace.t.push_back(t);
+    trace.qd.push_back(reference.q);
+    trace.q.push_back(plant.q());
+    trace.qdot.push_back(plant.qdot());
+    trace.u.push_back(u_applied);
+    trace.q_measured.push_back(measurement.q);
+    trace.qdot_measured.push_back(measurement.qdot);
+    trace.sample.push_back(is_sample ? 1 : 0);
+    trace.signals.insert(trace.signals.end(), signal_values.begin(), signal_values.end());
+
+    if (step == steps) break;
+    plant.Step(u_applied);
+    const std::string failure = plant.FailureReason();
+    if (!failure.empty()) {
+      result.status = "diverged";
+      result.failure_time = static_cast<double>(step + 1) * dt;
+      result.failure_reason = failure;
+      break;
+    }
+  }
+  // The signals of a row with no finite value would poison every output: a controller whose
+  // internals overflowed is reported as diverged even if its voltage stayed finite.
+  if (result.status == "ok") {
+    for (size_t k = 0; k < trace.signals.size(); ++k) {
+      if (!std::isfinite(trace.signals[k])) {
+        result.status = "diverged";
+        result.failure_time = trace.t[k / std::max<size_t>(n_signals, 1)];
+        result.failure_reason = "controller signal " + trace.signal_names[k % n_signals] +
+                                " became non-finite";
+        break;
+      }
+    }
+  }
+  if (result.status != "ok") {
+    // Keep only finite numbers in anything written out.
+    for (double& s : trace.signals) {
+      if (!std::isfinite(s)) s = 0.0;
+    }
+  }
+  result.update_ns_mean = updates > 0 ? update_ns_total / static_cast<double>(updates) : 0.0;
+  result.wall_seconds = std::chrono::duration<double>(Clock::now() - wall_start).count();
+  return result;
+}
+
+std::string TraceCsv(const Trace& trace) {
+  std::string out = "t,qd1,qd2,qd3,q1,q2,q3,u1,u2,u3,dq1,dq2,dq3,qm1,qm2,qm3,dqm1,dqm2,dqm3,sample";
+  for (const std::string& name : trace.signal_names) out += "," + name;
+  out += "\n";
+  out.reserve(trace.rows() * (20 + trace.signal_names.size()) * 12);
+  const size_t n_signals = trace.signal_names.size();
+  auto put = [&out](double x) {
+    out += ',';
+    out += FormatExact(x);
+  };
+  auto put3 = [&put](const Vec3& v, double scale) {
+    for (int i = 0; i < kJoints; ++i) put(v[i] * scale);
+  };
+  for (size_t r = 0; r < trace.rows(); ++r) {
+    out += FormatExact(trace.t[r]);
+    put3(trace.qd[r], kDegPerRad);
+    put3(trace.q[r], kDegPerRad);
+    put3(trace.u[r], 1.0);
+    put3(trace.qdot[r], kDegPerRad);
+    put3(trace.q_measured[r], kDegPerRad);
+    put3(trace.qdot_measured[r], kDegPerRad);
+    out += trace.sample[r] ? ",1" : ",0";
+    for (size_t s = 0; s < n_signals; ++s) put(trace.signals[r * n_signals + s]);
+    out += '\n';
+  }
+  return out;
+}
+
+}  // namespace eodbench

@@ -1,0 +1,59 @@
+#ifndef EODBENCH_BENCH_RUNNER_SIMULATION_H_
+#define EODBENCH_BENCH_RUNNER_SIMULATION_H_
+
+#include <string>
+#include <vector>
+
+#include "bench/plant/mujoco_model.h"
+#include "bench/scenario/scenario.h"
+#include "controllers/common/controller.h"
+
+namespace eodbench {
+
+// Everything a run records, one row per physics step from t = 0 to t = duration inclusive.
+// SI units here (rad, rad/s, V); the CSV writer converts angles to degrees.
+struct Trace {
+  std::vector<double> t;        // s
+  std::vector<Vec3> qd;         // reference, rad
+  std::vector<Vec3> q;          // true joint angles, rad
+  std::vector<Vec3> qdot;       // true joint rates, rad/s
+  std::vector<Vec3> u;          // voltage applied over [t, t + dt), V (clamped)
+  std::vector<Vec3> q_measured;     // the controller's last reading, rad
+  std::vector<Vec3> qdot_measured;  // the controller's last rate estimate, rad/s
+  std::vector<unsigned char> sample;  // 1 where a control sample was taken at this row
+  std::vector<std::string> signal_names;
+  std::vector<double> signals;  // row-major, rows x signal_names.size(), after the last update
+
+  size_t rows() const { return t.size(); }
+};
+
+struct RunResult {
+  std::string status = "ok";    // "ok" or "diverged"
+  double failure_time = 0.0;    // s, when status == "diverged"
+  std::string failure_reason;
+  Trace trace;
+  std::vector<Vec3> sample_u;   // V, the clamped voltage chosen at each control sample
+  double update_ns_mean = 0.0;  // wall time of Controller::Update, measured by the runner
+  double update_ns_max = 0.0;
+  double wall_seconds = 0.0;    // the whole simulation loop
+};
+
+// Runs one scenario with one controller (already built; Reset is called here) on a fresh
+// copy of `model` with the scenario's payload. Deterministic: the same inputs give the same
+// trace bit for bit, whatever else runs in other threads (timing fields aside).
+//
+// The loop, with Ts = control_period and dt = timestep (Ts = k dt):
+//   at t = j Ts: read the sensors, u_j = clamp(controller(t, q_meas, qdot_est, ref, u_(j-1)))
+//   hold u_j for k physics steps (zero-order hold), metrics see the true state every dt.
+// A non-finite command, a non-finite state or a MuJoCo warning that invalidates the step ends
+// the run with status "diverged"; the trace then stops at the last good row.
+RunResult Simulate(const Scenario& scenario, const mjModel& model, Controller& controller);
+
+// The trace as CSV: t,qd1,qd2,qd3,q1,q2,q3,u1,u2,u3,dq1,dq2,dq3,qm1,qm2,qm3,dqm1,dqm2,dqm3,
+// sample, then the controller's signals. Degrees and deg/s for angles and rates, volts.
+// Numbers are written in shortest round-trip form, so equal runs give equal bytes.
+std::string TraceCsv(const Trace& trace);
+
+}  // namespace eodbench
+
+#endif  // EODBENCH_BENCH_RUNNER_SIMULATION_H_

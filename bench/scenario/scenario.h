@@ -1,0 +1,57 @@
+#ifndef EODBENCH_BENCH_SCENARIO_SCENARIO_H_
+#define EODBENCH_BENCH_SCENARIO_SCENARIO_H_
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "bench/scenario/reference.h"
+#include "bench/sensors/sensor_model.h"
+#include "controllers/replay/replay.h"
+
+namespace eodbench {
+
+// Documented bounds of a scenario (scenarios/README.md repeats them).
+inline constexpr double kMaxDuration = 600.0;       // s: 6e5 steps at 1 ms, about a minute
+inline constexpr double kMinTimestep = 1e-5;        // s
+inline constexpr double kMaxTimestep = 0.01;        // s
+inline constexpr double kMaxControlPeriod = 1.0;    // s
+inline constexpr double kMaxAbsAngle = 720.0;       // deg, initial pose and references
+inline constexpr double kMaxPayload = 50.0;         // kg
+inline constexpr double kMaxAbsVoltage = 1000.0;    // V, entries of a replayed schedule
+
+// One experiment, as read from scenarios/*.json. Angles in degrees, times in seconds.
+struct Scenario {
+  std::string name;         // the file's stem, e.g. "exp2"
+  std::string file;         // as given, for messages
+  std::string description;
+  std::filesystem::path model;  // MJCF, resolved against the scenario's folder
+  double duration = 0.0;        // s
+  double timestep = 0.001;      // s, physics
+  double control_period = 0.01; // s, a whole multiple of timestep
+  Vec3 initial_pose_deg = Vec3::Zero();
+  double payload_mass = 0.0;    // kg, unknown to the controllers
+  SensorConfig sensors;
+  ReferenceTrajectory reference;
+  std::vector<VoltageRow> voltages;  // optional schedule for the replay controller (V)
+  nlohmann::json controllers = nlohmann::json::object();  // name -> parameter overrides
+  nlohmann::json source;        // the file as read, echoed into results
+
+  long long PhysicsSteps() const;     // duration / timestep, rounded
+  int StepsPerSample() const;         // control_period / timestep, rounded
+};
+
+// Reads and validates a scenario file; InputError naming the file, the field and what was
+// expected for anything wrong. Nothing is run before the whole file has been checked.
+Scenario ReadScenario(const std::filesystem::path& path);
+Scenario ParseScenario(const nlohmann::json& json, const std::string& file,
+                       const std::filesystem::path& folder);
+
+// Rows t,u1,u2,u3 (s, V) from a voltage CSV, validated (t >= 0, strictly increasing).
+std::vector<VoltageRow> ReadVoltageCsv(const std::filesystem::path& path);
+
+}  // namespace eodbench
+
+#endif  // EODBENCH_BENCH_SCENARIO_SCENARIO_H_

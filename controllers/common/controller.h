@@ -1,0 +1,37 @@
+#ifndef EODBENCH_CONTROLLERS_COMMON_CONTROLLER_H_
+#define EODBENCH_CONTROLLERS_COMMON_CONTROLLER_H_
+
+#include <span>
+#include <string>
+
+#include "controllers/common/types.h"
+
+namespace eodbench {
+
+// A sampled joint-space trajectory-tracking controller that outputs armature voltages.
+//
+// Lifecycle: construct from validated parameters (throws std::invalid_argument naming the
+// bad value and its range) -> Reset() once at t0 -> Update() every control period.
+// Parameters are immutable after construction; everything that changes per sample lives in
+// the controller's plain State struct, which Reset() sets.
+class Controller {
+ public:
+  virtual ~Controller() = default;
+
+  // seeds the state from the first measurement so that nothing jumps at t0.
+  virtual void Reset(const Measurement& measurement, const Reference& reference) = 0;
+
+  // returns the volts to hold until the next sample. real-time safe: no allocation, no
+  // throw. `measurement.u_applied` is the (clamped) voltage applied since the last sample.
+  virtual Vec3 Update(const Measurement& measurement, const Reference& reference) noexcept = 0;
+
+  // names of the internal signals worth plotting, e.g. "s1", "alpha_hat2"; fixed for life.
+  virtual std::span<const std::string> SignalNames() const = 0;
+
+  // values of those signals after the last Update(), same order; out.size() == names.size().
+  virtual void ReadSignals(std::span<double> out) const noexcept = 0;
+};
+
+}  // namespace eodbench
+
+#endif  // EODBENCH_CONTROLLERS_COMMON_CONTROLLER_H_
