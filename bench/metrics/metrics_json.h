@@ -1,0 +1,33 @@
+#ifndef EODBENCH_BENCH_METRICS_METRICS_JSON_H_
+#define EODBENCH_BENCH_METRICS_METRICS_JSON_H_
+
+// The JSON form of the metrics, used by `eodbench metrics` and in reports. Keys are the
+// struct members' names; units are those of metrics.h (deg, s, V). An empty optional is
+// null (shown as "—" in tables). NaN and infinity are never written: a non-finite value
+// throws std::invalid_argument naming the key (the metric functions never produce one).
+//
+//   segment: {"start", "end", "e0", "skipped", "settling_time", "max_error_after_band"}
+//   joint:   {"joint", "rmse", "iae", "settling_time", "max_error_after_settling",
+//             "measured_segments", "unsettled_segments", "segments": [segment...],
+//             "effort", "saturation_fraction", "chattering"}
+//            (the last three null when no voltages were recorded)
+//   trace:   {"rows", "t_start", "t_end", "voltage_limit", "control_samples",
+//             "control_sample_source": "sample" | "rows" | null, "joints": [joint...]}
+
+#include <nlohmann/json.hpp>
+
+#include "bench/metrics/metrics.h"
+#include "bench/metrics/trace_metrics.h"
+
+namespace eodbench {
+
+void to_json(nlohmann::json& j, const SegmentMetrics& m);
+void to_json(nlohmann::json& j, const JointTrackingMetrics& m);
+void to_json(nlohmann::json& j, const JointControlMetrics& m);
+// The tracking and control keys of one joint in one flat object.
+void to_json(nlohmann::json& j, const JointMetrics& m);
+void to_json(nlohmann::json& j, const TraceMetrics& m);
+
+}  // namespace eodbench
+
+#endif  // EODBENCH_BENCH_METRICS_METRICS_JSON_H_
