@@ -6,6 +6,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "controllers/common/controller.h"
 #include "controllers/common/nominal_model.h"
@@ -19,6 +20,15 @@ struct ControllerContext {
   double control_period = 0.01;         // s, the sample time Ts
 };
 
+// One parameter that `eodbench tune` searches (one value shared by the three joints), in
+// [lower, upper], on a log scale if `log`.
+struct TunedParameter {
+  std::string name;
+  double lower = 0.0;
+  double upper = 0.0;
+  bool log = true;
+};
+
 // One control law the suite knows. Adding a controller = a folder + one line in
 // ControlLaws() (controllers/registry.cc).
 struct ControlLawEntry {
@@ -28,6 +38,9 @@ struct ControlLawEntry {
   // builds from (possibly user-overridden) parameters; throws std::invalid_argument.
   std::function<std::unique_ptr<Controller>(const ParameterList&, const ControllerContext&)>
       make;
+  // what the common tuning procedure may change (controllers/README.md, "Tuning"); the rest
+  // stays at its documented default.
+  std::vector<TunedParameter> tuned = {};
 };
 
 // every registered control law, in the order the reports list them.

@@ -1,0 +1,174 @@
+#include "controllers/abftsmc/abftsmc.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <stdexcept>
+
+namespace eodbench {
+namespace {
+
+constexpr const char* kName = "abftsmc";
+
+bool AllFinite(const Measurement& m, const Reference& r) {
+  return m.q.allFinite() && m.qdot.allFinite() && m.u_applied.allFinite() &&
+         r.q.allFinite() && r.qdot.allFinite() && r.qddot.allFinite();
+}
+
+double Sign(double x) { return x > 0.0 ? 1.0 : (x < 0.0 ? -1.0 : 0.0); }
+
+}  // namespace
+
+double SechSquared(double x) noexcept {
+  const double e = std::exp(-2.0 * std::abs(x));  // in (0, 1]
+  const double d = 1.0 + e;
+  return 4.0 * e / (d * d);
+}
+
+ParameterList AbftsmcDefaults() {
+  return {
+      {"lambda", "1/s", "virtual-control gain lambda of (16), Table 3", 0.0, 1e3, {40.0}},
+      {"delta", "-", "exponent of the terminal term of (20), Table 3", 1.0, 2.0, {1.2}},
+      {"k0", "rad/s^2", "initial reaching gain K0, Table 3", 0.0, 1e4, {12.0}},
+      {"eta0", "1/s", "initial proportional reaching gain eta0, Table 3", 0.0, 1e3, {0.5}},
+      {"alpha0", "1/s", "initial surface gain alpha0, Table 3", 0.0, 1e3, {5.0}},
+      {"beta0", "rad^(1-delta)/s", "initial terminal surface gain beta0, Table 3", 0.0, 1e3,
+       {1.5}},
+      // Provisional: the paper gives no value; `eodbench tune` on exp1 replaces it.
+      {"learning_rate", "-", "learning rate w of the adaptive laws (32)", 0.0, 1e6, {20.0}},
+      {"tanh_width", "rad/s", "boundary width phi of tanh(s/phi) replacing sign(s)", 1e-4,
+       1e3, {1.0}},
+      {"gain_min_factor", "-", "projection: each gain >= this x its initial value", 0.0, 1.0,
+       {0.1}},
+      {"gain_max_factor", "-", "projection: each gain <= this x its initial value", 1.0, 1e3,
+       {10.0}},
+  };
+}
+
+AbftsmcController::AbftsmcController(const ParameterList& parameters,
+                                     const ControllerContext& context)
+    : model_(context.model) {
+  Validate(kName, parameters);
+  if (context.model == nullptr) {
+    throw std::invalid_argument(std::string(kName) + ": the context has no nominal model");
+  }
+  if (!(std::isfinite(context.control_period) && context.control_period > 0.0)) {
+    throw std::invalid_argument(std::string(kName) + ": control_period = " +
+                                std::to_string(context.control_period) + " s must be > 0");
+  }
+  parameters_ = AbftsmcParameters{PerJoint(parameters, "lambda"),
+                                  PerJoint(parameters, "delta"),
+                                  PerJoint(parameters, "k0"),
+                                  PerJoint(parameters, "eta0"),
+                                  PerJoint(parameters, "alpha0"),
+                                  PerJoint(parameters, "beta0"),
+                                  Scalar(parameters, "learning_rate"),
+                                  Scalar(parameters, "tanh_width"),
+                                  Scalar(parameters, "gain_min_factor"),
+                                  Scalar(parameters, "gain_max_factor")};
+  period_ = context.control_period;
+  for (int i = 0; i < kJoints; ++i) {
+    voltage_limit_[i] = model_->parameters().motors[i].voltage_limit;
+  }
+}
+
+void AbftsmcController::Reset(const Measurement& measurement, const Reference& reference) {
+  const AbftsmcParameters& p = parameters_;
+  state_ = AbftsmcState{};
+  state_.alpha_hat = p.alpha0;
+  state_.beta_hat = p.beta0;
+  state_.eta_hat = p.eta0;
+  state_.k_hat = p.k0;
+  state_.theta = Vec3::Ones();
+  state_.q_previous = measurement.q;
+  state_.u_previous = measurement.u_applied;
+  state_.error = reference.q - measurement.q;
+  for (int i = 0; i < kJoints; ++i) {
+    const double e1 = state_.error[i];
+    state_.s[i] = reference.qdot[i] + p.lambda[i] * e1 - measurement.qdot[i] +
+                  p.alpha0[i] * e1 + p.beta0[i] * std::pow(std::abs(e1), p.delta[i]) * Sign(e1);
+  }
+}
+
+Vec3 AbftsmcController::Update(const Measurement& measurement,
+                               const Reference& reference) noexcept {
+  if (!AllFinite(measurement, reference)) return Vec3::Zero();
+  const AbftsmcParameters& p = parameters_;
+  AbftsmcState& x = state_;
+  const Vec3& q = measurement.q;
+  const Mat3 mass = model_->VoltageMassMatrix(q);
+
+  // Surface and the bracket r of (28) with the gains integrated up to the last sample.
+  Vec3 r;
+  Vec3 power;  // |e1|^delta sign(e1) = ds/db
+  Vec3 e1;
+  for (int i = 0; i < kJoints; ++i) {
+    e1[i] = reference.q[i] - q[i];
+    const double e1_rate = reference.qdot[i] - measurement.qdot[i];
+    const double abs_e1 = std::abs(e1[i]);
+    power[i] = std::pow(abs_e1, p.delta[i]) * Sign(e1[i]);
+    const double e2 = reference.qdot[i] + p.lambda[i] * e1[i] - measurement.qdot[i];
+    x.s[i] = e2 + x.alpha_hat[i] * e1[i] + x.beta_hat[i] * power[i];
+    r[i] = reference.qddot[i] + (p.lambda[i] + x.alpha_hat[i]) * e1_rate +
+           x.beta_hat[i] * p.delta[i] * std::pow(abs_e1, p.delta[i] - 1.0) * e1_rate +
+           x.eta_hat[i] * x.s[i] + x.k_hat[i] * std::tanh(x.s[i] / p.tanh_width);
+  }
+  x.error = e1;
+  const Vec3 w = mass * r + model_->VoltageCoriolisTimesRate(q, measurement.qdot) +
+                 model_->VoltageGravity(q);
+
+  // Theta = sign(dq/du), kept when either difference carries no sign.
+  for (int i = 0; i < kJoints; ++i) {
+    const double dq = q[i] - x.q_previous[i];
+    const double du = measurement.u_applied[i] - x.u_previous[i];
+    if (dq != 0.0 && du != 0.0) x.theta[i] = Sign(dq) * Sign(du);
+  }
+  x.q_previous = q;
+  x.u_previous = measurement.u_applied;
+
+  // Adaptive laws (32), forward Euler, then projection onto the bounds.
+  const double phi = p.tanh_width;
+  for (int i = 0; i < kJoints; ++i) {
+    const double common = period_ * p.learning_rate * e1[i] * x.theta[i] * mass(i, i);
+    const double du_ds = x.eta_hat[i] + (x.k_hat[i] / phi) * SechSquared(x.s[i] / phi);
+    const double k_next = x.k_hat[i] + common * std::tanh(x.s[i] / phi);
+    const double eta_next = x.eta_hat[i] + common * x.s[i];
+    const double alpha_next = x.alpha_hat[i] + common * e1[i] * du_ds;
+    const double beta_next = x.beta_hat[i] + common * du_ds * power[i];
+    x.k_hat[i] = std::clamp(k_next, p.gain_min_factor * p.k0[i], p.gain_max_factor * p.k0[i]);
+    x.eta_hat[i] =
+        std::clamp(eta_next, p.gain_min_factor * p.eta0[i], p.gain_max_factor * p.eta0[i]);
+    x.alpha_hat[i] = std::clamp(alpha_next, p.gain_min_factor * p.alpha0[i],
+                                p.gain_max_factor * p.alpha0[i]);
+    x.beta_hat[i] =
+        std::clamp(beta_next, p.gain_min_factor * p.beta0[i], p.gain_max_factor * p.beta0[i]);
+  }
+
+  Vec3 u;
+  for (int i = 0; i < kJoints; ++i) {
+    u[i] = std::isnan(w[i]) ? 0.0 : std::clamp(w[i], -voltage_limit_[i], voltage_limit_[i]);
+  }
+  return u;
+}
+
+std::span<const std::string> AbftsmcController::SignalNames() const {
+  static const std::array<std::string, 21> kNames = {
+      "error1",     "error2",     "error3",     "s1",         "s2",         "s3",
+      "alpha_hat1", "alpha_hat2", "alpha_hat3", "beta_hat1",  "beta_hat2",  "beta_hat3",
+      "eta_hat1",   "eta_hat2",   "eta_hat3",   "k_hat1",     "k_hat2",     "k_hat3",
+      "theta1",     "theta2",     "theta3"};
+  return kNames;
+}
+
+void AbftsmcController::ReadSignals(std::span<double> out) const noexcept {
+  const std::array<const Vec3*, 7> groups = {&state_.error,    &state_.s,
+                                             &state_.alpha_hat, &state_.beta_hat,
+                                             &state_.eta_hat,  &state_.k_hat,
+                                             &state_.theta};
+  size_t k = 0;
+  for (const Vec3* g : groups) {
+    for (int i = 0; i < kJoints && k < out.size(); ++i) out[k++] = (*g)[i];
+  }
+}
+
+}  // namespace eodbench

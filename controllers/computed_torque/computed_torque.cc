@@ -1,0 +1,80 @@
+#include "controllers/computed_torque/computed_torque.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <stdexcept>
+
+namespace eodbench {
+namespace {
+
+constexpr const char* kName = "ctpd";
+
+bool AllFinite(const Measurement& m, const Reference& r) {
+  return m.q.allFinite() && m.qdot.allFinite() && m.u_applied.allFinite() &&
+         r.q.allFinite() && r.qdot.allFinite() && r.qddot.allFinite();
+}
+
+}  // namespace
+
+ParameterList ComputedTorqueDefaults() {
+  // Critically damped error dynamics at 20 rad/s: Kp = 20^2, Kd = 2 * 20. Without an
+  // integral the worm gear's drag (~0.6 V) leaves 0.6 / (M_T Kp) ~ 0.13 deg of error.
+  return {
+      {"kp", "1/s^2", "position gain", 0.0, 1e5, {400.0}},
+      {"kd", "1/s", "rate gain", 0.0, 1e3, {40.0}},
+  };
+}
+
+ComputedTorqueController::ComputedTorqueController(const ParameterList& parameters,
+                                                   const ControllerContext& context)
+    : model_(context.model) {
+  Validate(kName, parameters);
+  if (context.model == nullptr) {
+    throw std::invalid_argument(std::string(kName) + ": the context has no nominal model");
+  }
+  parameters_ = ComputedTorqueParameters{PerJoint(parameters, "kp"), PerJoint(parameters, "kd")};
+  for (int i = 0; i < kJoints; ++i) {
+    voltage_limit_[i] = model_->parameters().motors[i].voltage_limit;
+  }
+}
+
+void ComputedTorqueController::Reset(const Measurement& measurement,
+                                     const Reference& reference) {
+  state_.error = reference.q - measurement.q;
+  state_.rate_error = reference.qdot - measurement.qdot;
+}
+
+Vec3 ComputedTorqueController::Update(const Measurement& measurement,
+                                      const Reference& reference) noexcept {
+  if (!AllFinite(measurement, reference)) return Vec3::Zero();
+  const Vec3& q = measurement.q;
+  state_.error = reference.q - q;
+  state_.rate_error = reference.qdot - measurement.qdot;
+  const Vec3 accel = reference.qddot + parameters_.kd.cwiseProduct(state_.rate_error) +
+                     parameters_.kp.cwiseProduct(state_.error);
+  const Vec3 w = model_->VoltageMassMatrix(q) * accel +
+                 model_->VoltageCoriolisTimesRate(q, measurement.qdot) +
+                 model_->VoltageGravity(q);
+  Vec3 u;
+  for (int i = 0; i < kJoints; ++i) {
+    u[i] = std::isnan(w[i]) ? 0.0 : std::clamp(w[i], -voltage_limit_[i], voltage_limit_[i]);
+  }
+  return u;
+}
+
+std::span<const std::string> ComputedTorqueController::SignalNames() const {
+  static const std::array<std::string, 6> kNames = {"error1",      "error2",      "error3",
+                                                    "rate_error1", "rate_error2", "rate_error3"};
+  return kNames;
+}
+
+void ComputedTorqueController::ReadSignals(std::span<double> out) const noexcept {
+  const std::array<const Vec3*, 2> groups = {&state_.error, &state_.rate_error};
+  size_t k = 0;
+  for (const Vec3* g : groups) {
+    for (int i = 0; i < kJoints && k < out.size(); ++i) out[k++] = (*g)[i];
+  }
+}
+
+}  // namespace eodbench

@@ -1,0 +1,105 @@
+#include "controllers/pid/pid.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <stdexcept>
+
+namespace eodbench {
+namespace {
+
+constexpr const char* kName = "pid";
+
+bool AllFinite(const Measurement& m, const Reference& r) {
+  return m.q.allFinite() && m.qdot.allFinite() && m.u_applied.allFinite() &&
+         r.q.allFinite() && r.qdot.allFinite() && r.qddot.allFinite();
+}
+
+}  // namespace
+
+ParameterList PidDefaults() {
+  // Provisional: picked on the nominal model (tests/controllers/closed_loop_test.cc);
+  // `eodbench tune` on exp1 replaces them.
+  return {
+      {"kp", "V/rad", "proportional gain", 0.0, 1e4, {300.0}},
+      {"ki", "V/(rad s)", "integral gain", 0.0, 1e5, {600.0}},
+      {"kd", "V s/rad", "derivative gain", 0.0, 1e3, {5.0}},
+      {"derivative_time", "s", "time constant of the low-pass on the measured rate, 0 = none",
+       0.0, 1.0, {0.01}},
+      {"tracking_time", "s", "anti-windup back-calculation time constant T_t (>= Ts)", 1e-3,
+       100.0, {0.05}},
+  };
+}
+
+PidController::PidController(const ParameterList& parameters, const ControllerContext& context) {
+  Validate(kName, parameters);
+  if (context.model == nullptr) {
+    throw std::invalid_argument(std::string(kName) + ": the context has no nominal model");
+  }
+  if (!(std::isfinite(context.control_period) && context.control_period > 0.0)) {
+    throw std::invalid_argument(std::string(kName) + ": control_period = " +
+                                std::to_string(context.control_period) + " s must be > 0");
+  }
+  parameters_ = PidParameters{PerJoint(parameters, "kp"), PerJoint(parameters, "ki"),
+                              PerJoint(parameters, "kd"),
+                              PerJoint(parameters, "derivative_time"),
+                              PerJoint(parameters, "tracking_time")};
+  period_ = context.control_period;
+  for (int i = 0; i < kJoints; ++i) {
+    if (parameters_.tracking_time[i] < period_) {
+      throw std::invalid_argument(
+          std::string(kName) + ": tracking_time[" + std::to_string(i) + "] = " +
+          std::to_string(parameters_.tracking_time[i]) + " s is below the control period " +
+          std::to_string(period_) + " s");
+    }
+    voltage_limit_[i] = context.model->parameters().motors[i].voltage_limit;
+    const double tau = parameters_.derivative_time[i];
+    filter_pole_[i] = tau > 0.0 ? std::exp(-period_ / tau) : 0.0;
+  }
+}
+
+void PidController::Reset(const Measurement& measurement, const Reference& reference) {
+  state_ = PidState{};
+  state_.error = reference.q - measurement.q;
+  state_.rate_filtered = measurement.qdot;
+  state_.u_unclamped = measurement.u_applied;
+}
+
+Vec3 PidController::Update(const Measurement& measurement, const Reference& reference) noexcept {
+  if (!AllFinite(measurement, reference)) return Vec3::Zero();
+  const PidParameters& p = parameters_;
+  PidState& x = state_;
+  Vec3 u;
+  for (int i = 0; i < kJoints; ++i) {
+    const double a = filter_pole_[i];
+    x.error[i] = reference.q[i] - measurement.q[i];
+    x.rate_filtered[i] = a * x.rate_filtered[i] + (1.0 - a) * measurement.qdot[i];
+    const double excess = measurement.u_applied[i] - x.u_unclamped[i];
+    x.integral[i] += period_ * p.ki[i] * x.error[i] + (period_ / p.tracking_time[i]) * excess;
+    x.u_unclamped[i] = p.kp[i] * x.error[i] + x.integral[i] +
+                       p.kd[i] * (reference.qdot[i] - x.rate_filtered[i]);
+    // std::clamp passes NaN through; map it to the safe 0 V.
+    const double w = x.u_unclamped[i];
+    u[i] = std::isnan(w) ? 0.0 : std::clamp(w, -voltage_limit_[i], voltage_limit_[i]);
+  }
+  return u;
+}
+
+std::span<const std::string> PidController::SignalNames() const {
+  static const std::array<std::string, 12> kNames = {
+      "error1",         "error2",         "error3",         "pid_integral1",
+      "pid_integral2",  "pid_integral3",  "rate_filtered1", "rate_filtered2",
+      "rate_filtered3", "u_unclamped1",   "u_unclamped2",   "u_unclamped3"};
+  return kNames;
+}
+
+void PidController::ReadSignals(std::span<double> out) const noexcept {
+  const std::array<const Vec3*, 4> groups = {&state_.error, &state_.integral,
+                                             &state_.rate_filtered, &state_.u_unclamped};
+  size_t k = 0;
+  for (const Vec3* g : groups) {
+    for (int i = 0; i < kJoints && k < out.size(); ++i) out[k++] = (*g)[i];
+  }
+}
+
+}  // namespace eodbench

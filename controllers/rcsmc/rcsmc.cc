@@ -1,0 +1,130 @@
+#include "controllers/rcsmc/rcsmc.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <stdexcept>
+
+namespace eodbench {
+namespace {
+
+constexpr const char* kName = "rcsmc";
+
+bool AllFinite(const Measurement& m, const Reference& r) {
+  return m.q.allFinite() && m.qdot.allFinite() && m.u_applied.allFinite() &&
+         r.q.allFinite() && r.qdot.allFinite() && r.qddot.allFinite();
+}
+
+// sign(x) |x|^p, 0 at 0.
+double SignedPower(double x, double p) {
+  if (x == 0.0) return 0.0;
+  return std::copysign(std::pow(std::abs(x), p), x);
+}
+
+}  // namespace
+
+Eigen::Vector3d DiscreteEsoGains(double bandwidth, double period) {
+  const double b = std::exp(-bandwidth * period);
+  const double d = 1.0 - b;
+  return Eigen::Vector3d(1.0 - b * b * b, 1.5 * d * d * (1.0 + b) / period,
+                         d * d * d / (period * period));
+}
+
+ParameterList RcsmcDefaults() {
+  // Provisional: picked on the nominal model (tests/controllers/closed_loop_test.cc);
+  // `eodbench tune` on exp1 replaces them.
+  return {
+      {"c", "1/s", "sliding-surface slope, s = e' + c e", 0.0, 1e3, {10.0}},
+      {"k1", "1/s", "linear reaching gain", 0.0, 1e3, {10.0}},
+      {"k2", "rad^(1-rho) s^(rho-2)", "terminal (fractional-power) reaching gain", 0.0, 1e3,
+       {2.0}},
+      {"rho", "-", "exponent of the terminal term, 0 < rho < 1", 0.05, 0.95, {0.5}},
+      {"observer_bandwidth", "rad/s", "ESO bandwidth w_o (triple pole)", 0.1, 1e3, {40.0}},
+  };
+}
+
+RcsmcController::RcsmcController(const ParameterList& parameters,
+                                 const ControllerContext& context)
+    : model_(context.model) {
+  Validate(kName, parameters);
+  if (context.model == nullptr) {
+    throw std::invalid_argument(std::string(kName) + ": the context has no nominal model");
+  }
+  if (!(std::isfinite(context.control_period) && context.control_period > 0.0)) {
+    throw std::invalid_argument(std::string(kName) + ": control_period = " +
+                                std::to_string(context.control_period) + " s must be > 0");
+  }
+  parameters_ = RcsmcParameters{PerJoint(parameters, "c"), PerJoint(parameters, "k1"),
+                                PerJoint(parameters, "k2"), PerJoint(parameters, "rho"),
+                                PerJoint(parameters, "observer_bandwidth")};
+  period_ = context.control_period;
+  for (int i = 0; i < kJoints; ++i) {
+    voltage_limit_[i] = model_->parameters().motors[i].voltage_limit;
+    eso_gain_.col(i) = DiscreteEsoGains(parameters_.observer_bandwidth[i], period_);
+  }
+}
+
+Vec3 RcsmcController::InputGain(const Vec3& q) const noexcept {
+  return model_->VoltageMassMatrix(q).diagonal().cwiseInverse();
+}
+
+void RcsmcController::Reset(const Measurement& measurement, const Reference& reference) {
+  state_ = RcsmcState{};
+  state_.error = reference.q - measurement.q;
+  state_.s = reference.qdot - measurement.qdot + parameters_.c.cwiseProduct(state_.error);
+  state_.b0 = InputGain(measurement.q);
+  state_.z1 = measurement.q;
+  state_.z2 = measurement.qdot;
+  state_.z3 = -state_.b0.cwiseProduct(measurement.u_applied);
+}
+
+Vec3 RcsmcController::Update(const Measurement& measurement,
+                             const Reference& reference) noexcept {
+  if (!AllFinite(measurement, reference)) return Vec3::Zero();
+  const RcsmcParameters& p = parameters_;
+  RcsmcState& x = state_;
+  const double t = period_;
+  const Vec3 b0 = InputGain(measurement.q);
+  Vec3 u;
+  for (int i = 0; i < kJoints; ++i) {
+    // ESO: predict with the voltage held since the last sample, then correct with q_k.
+    const double bu = x.b0[i] * measurement.u_applied[i];
+    const double z1 = x.z1[i] + t * x.z2[i] + 0.5 * t * t * (x.z3[i] + bu);
+    const double z2 = x.z2[i] + t * (x.z3[i] + bu);
+    const double z3 = x.z3[i];
+    const double innovation = measurement.q[i] - z1;
+    x.z1[i] = z1 + eso_gain_(0, i) * innovation;
+    x.z2[i] = z2 + eso_gain_(1, i) * innovation;
+    x.z3[i] = z3 + eso_gain_(2, i) * innovation;
+
+    x.error[i] = reference.q[i] - measurement.q[i];
+    const double rate_error = reference.qdot[i] - measurement.qdot[i];
+    x.s[i] = rate_error + p.c[i] * x.error[i];
+    const double accel = reference.qddot[i] + p.c[i] * rate_error - x.z3[i] +
+                         p.k1[i] * x.s[i] + p.k2[i] * SignedPower(x.s[i], p.rho[i]);
+    const double w = accel / b0[i];
+    u[i] = std::isnan(w) ? 0.0 : std::clamp(w, -voltage_limit_[i], voltage_limit_[i]);
+  }
+  x.b0 = b0;
+  return u;
+}
+
+std::span<const std::string> RcsmcController::SignalNames() const {
+  static const std::array<std::string, 15> kNames = {
+      "error1",           "error2",           "error3",          "s1",
+      "s2",               "s3",               "eso_position1",   "eso_position2",
+      "eso_position3",    "eso_rate1",        "eso_rate2",       "eso_rate3",
+      "eso_disturbance1", "eso_disturbance2", "eso_disturbance3"};
+  return kNames;
+}
+
+void RcsmcController::ReadSignals(std::span<double> out) const noexcept {
+  const std::array<const Vec3*, 5> groups = {&state_.error, &state_.s, &state_.z1, &state_.z2,
+                                             &state_.z3};
+  size_t k = 0;
+  for (const Vec3* g : groups) {
+    for (int i = 0; i < kJoints && k < out.size(); ++i) out[k++] = (*g)[i];
+  }
+}
+
+}  // namespace eodbench
