@@ -7,16 +7,19 @@ add_library(bench
   metrics/metrics_json.cc
   metrics/trace_metrics.cc
   plant/mujoco_model.cc
+  report/tables.cc
+  report/thresholds.cc
   plant/plant.cc
   runner/controller_setup.cc
+  runner/experiment.cc
+  runner/run_report.cc
   runner/simulation.cc
   scenario/reference.cc
   scenario/scenario.cc
   sensors/sensor_model.cc
+  tuning/nelder_mead.cc
+  tuning/tuner.cc
 )
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tuning/nelder_mead.cc)
-  target_sources(bench PRIVATE tuning/nelder_mead.cc)
-endif()
 target_include_directories(bench PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/generated)
 target_link_libraries(bench PUBLIC controllers mujoco::mujoco nlohmann_json::nlohmann_json
                                    Threads::Threads)
@@ -25,5 +28,7 @@ add_executable(eodbench
   cli/main.cc
   cli/run_command.cc
   cli/metrics_command.cc
+  cli/tables_command.cc
+  cli/tune_command.cc
 )
 target_link_libraries(eodbench PRIVATE bench CLI11::CLI11)

@@ -18,6 +18,8 @@ class CheckFailed : public std::runtime_error {
 // check (exit 1); main.cc turns those into exit codes.
 void AddRunCommand(CLI::App& app);
 void AddMetricsCommand(CLI::App& app);
+void AddTablesCommand(CLI::App& app);  // tables, thresholds, check
+void AddTuneCommand(CLI::App& app);
 
 }  // namespace eodbench
 

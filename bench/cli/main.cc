@@ -15,6 +15,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   eodbench::AddRunCommand(app);
   eodbench::AddMetricsCommand(app);
+  eodbench::AddTablesCommand(app);
+  eodbench::AddTuneCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

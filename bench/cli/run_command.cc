@@ -5,10 +5,7 @@
 
 #include "bench/cli/commands.h"
 #include "bench/io/files.h"
-#include "bench/plant/mujoco_model.h"
-#include "bench/runner/controller_setup.h"
-#include "bench/runner/simulation.h"
-#include "bench/scenario/scenario.h"
+#include "bench/runner/experiment.h"
 
 namespace eodbench {
 namespace {
@@ -24,21 +21,20 @@ struct RunOptions {
 
 void Run(const RunOptions& options) {
   // Everything is read and checked before anything runs or is written.
-  const Scenario scenario = ReadScenario(options.scenario);
-  const ModelPtr model = LoadModel(scenario.model);
-  PlantParameters nominal = ReadPlantParameters(*model);
-  nominal.payload.mass = 0.0;  // the payload is unknown to every controller
-  const NominalModel nominal_model(nominal);
-  BuiltController built =
-      BuildController(options.controller, scenario, nominal_model, options.params, options.voltages);
-
-  const RunResult result = Simulate(scenario, *model, *built.controller);
-  if (options.trace) WriteFileAtomically(*options.trace, TraceCsv(result.trace));
-  std::cout << scenario.name << " / " << built.name << ": " << result.status;
-  if (result.status != "ok") {
-    std::cout << " at t = " << result.failure_time << " s (" << result.failure_reason << ")";
+  const PreparedScenario prepared = PrepareScenario(options.scenario);
+  const ExperimentRun run =
+      RunExperiment(prepared, options.controller, options.params, options.voltages);
+  const std::string stem = prepared.scenario.name + "-" + run.controller.name;
+  if (options.trace) WriteFileAtomically(*options.trace, TraceCsv(run.result.trace));
+  if (options.out) WriteFileAtomically(*options.out / (stem + ".json"), run.report.dump(2) + "\n");
+  std::cout << stem << ": " << run.result.status;
+  if (run.result.status != "ok") {
+    std::cout << " at t = " << run.result.failure_time << " s (" << run.result.failure_reason << ")";
   }
-  std::cout << ", " << result.trace.rows() << " rows, " << result.wall_seconds << " s\n";
+  for (const JointMetrics& m : run.metrics) {
+    std::cout << "  q" << m.tracking.joint << " rmse " << m.tracking.rmse << " iae " << m.tracking.iae;
+  }
+  std::cout << "  (" << run.result.wall_seconds << " s)\n";
 }
 
 }  // namespace

@@ -1,0 +1,57 @@
+// eodbench tune: the documented tuning procedure (controllers/README.md, "Tuning").
+#include <cstdio>
+#include <iostream>
+
+#include "bench/cli/commands.h"
+#include "bench/io/files.h"
+#include "bench/io/input_error.h"
+#include "bench/runner/controller_setup.h"
+#include "bench/tuning/tuner.h"
+
+namespace eodbench {
+
+void AddTuneCommand(CLI::App& app) {
+  struct Args {
+    std::string controller;
+    std::filesystem::path scenario = "scenarios/exp1.json";
+    TuningOptions options;
+    std::optional<std::filesystem::path> out;
+  };
+  auto args = std::make_shared<Args>();
+  CLI::App* tune = app.add_subcommand(
+      "tune", "Tune a controller's gains by the common procedure (seeded Nelder-Mead on exp1)");
+  tune->add_option("--controller", args->controller, "A registered control law")->required();
+  tune->add_option("--scenario", args->scenario, "Scenario to tune on")->capture_default_str();
+  tune->add_option("--budget", args->options.budget, "Simulations")->capture_default_str()->check(CLI::Range(1, 100000));
+  tune->add_option("--seed", args->options.seed, "Search seed")->capture_default_str();
+  tune->add_option("--out", args->out, "Write the tuned parameters (a --params file) here");
+  tune->callback([args] {
+    const PreparedScenario prepared = PrepareScenario(args->scenario);
+    const ControlLawEntry* entry = FindControlLaw(args->controller);
+    if (entry == nullptr) {
+      std::string valid;
+      for (const ControlLawEntry& e : ControlLaws()) valid += (valid.empty() ? "" : ", ") + e.name;
+      throw InputError("--controller", "", "unknown control law '" + args->controller +
+                                               "'; expected one of " + valid);
+    }
+    const TuningResult r = Tune(prepared, *entry, args->options);
+    nlohmann::json tuned = nlohmann::json::object();
+    for (const TunedParameter& t : entry->tuned) tuned[t.name] = Find(r.parameters, t.name).value[0];
+    nlohmann::json report = {{"controller", entry->name},
+                             {"scenario", prepared.scenario.name},
+                             {"budget", args->options.budget},
+                             {"seed", args->options.seed},
+                             {"chattering_weight", args->options.chattering_weight},
+                             {"evaluations", r.evaluations},
+                             {"restarts", r.restarts},
+                             {"objective_at_defaults", r.default_objective},
+                             {"objective_best", r.best_objective},
+                             {"iae", r.best_iae},
+                             {"chattering", r.best_chattering},
+                             {"tuned", tuned}};
+    std::cout << report.dump(2) << "\n";
+    if (args->out) WriteFileAtomically(*args->out, tuned.dump(2) + "\n");
+  });
+}
+
+}  // namespace eodbench

@@ -1,0 +1,31 @@
+#ifndef EODBENCH_BENCH_REPORT_THRESHOLDS_H_
+#define EODBENCH_BENCH_REPORT_THRESHOLDS_H_
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace eodbench {
+
+// The regression rule (reports/README.md): for every experiment, controller, joint and
+// gated metric, bound = measured x (1 + relative) + floor, with floors of 0.01 deg (RMSE),
+// 0.05 deg s (IAE) and 0.05 s (settling time). A settling time that was null (never
+// settled) gets no bound.
+struct ThresholdRule {
+  double relative = 0.05;
+  double floor_rmse = 0.01;      // deg
+  double floor_iae = 0.05;       // deg s
+  double floor_settling = 0.05;  // s
+};
+
+nlohmann::json MakeThresholds(const nlohmann::json& tables, const ThresholdRule& rule);
+
+// One line per violated bound ("exp1 pid q2 rmse 1.234 > 1.100"), or a missing or diverged
+// run; empty when everything is within bounds. `file` names the thresholds in messages.
+std::vector<std::string> CheckThresholds(const nlohmann::json& thresholds,
+                                         const nlohmann::json& tables, const std::string& file);
+
+}  // namespace eodbench
+
+#endif  // EODBENCH_BENCH_REPORT_THRESHOLDS_H_

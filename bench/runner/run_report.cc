@@ -1,0 +1,58 @@
+#include "bench/runner/run_report.h"
+
+#include <numbers>
+
+#include <mujoco/mujoco.h>
+
+#include "bench/metrics/metrics_json.h"
+#include "bench/version.h"
+
+namespace eodbench {
+
+std::vector<JointMetrics> ComputeRunMetrics(const Scenario& scenario, const RunResult& result,
+                                            double voltage_limit) {
+  std::vector<JointMetrics> joints;
+  if (result.status != "ok") return joints;
+  const Trace& trace = result.trace;
+  constexpr double kDegPerRad = 180.0 / std::numbers::pi;
+  std::vector<double> qd(trace.rows()), q(trace.rows());
+  std::vector<double> sample_t(result.sample_u.size()), sample_u(result.sample_u.size());
+  for (size_t k = 0; k < sample_t.size(); ++k) sample_t[k] = k * scenario.control_period;
+  ControlSettings control;
+  control.voltage_limit = voltage_limit;
+  for (int i = 0; i < kJoints; ++i) {
+    for (size_t r = 0; r < trace.rows(); ++r) {
+      qd[r] = trace.qd[r][i] * kDegPerRad;
+      q[r] = trace.q[r][i] * kDegPerRad;
+    }
+    for (size_t k = 0; k < sample_u.size(); ++k) sample_u[k] = result.sample_u[k][i];
+    JointMetrics m;
+    m.tracking = ComputeTrackingMetrics(i + 1, trace.t, qd, q);
+    m.control = ComputeControlMetrics(sample_t, sample_u, trace.t.back(), control);
+    joints.push_back(std::move(m));
+  }
+  return joints;
+}
+
+nlohmann::json RunReport(const Scenario& scenario, const BuiltController& controller,
+                         const RunResult& result, const std::vector<JointMetrics>& metrics) {
+  nlohmann::json j;
+  j["scenario"] = scenario.name;
+  j["controller"] = controller.name;
+  j["status"] = result.status;
+  if (result.status != "ok") {
+    j["failure"] = {{"time", result.failure_time}, {"reason", result.failure_reason}};
+  } else {
+    j["failure"] = nullptr;
+  }
+  j["metrics"] = metrics.empty() ? nlohmann::json(nullptr) : nlohmann::json{{"joints", metrics}};
+  j["parameters"] = ParametersToJson(controller.parameters);
+  j["scenario_definition"] = scenario.source;
+  j["versions"] = {{"eodbench", kVersion}, {"mujoco", mj_versionString()}};
+  j["timing"] = {{"wall_time_s", result.wall_seconds},
+                 {"update_ns_mean", result.update_ns_mean},
+                 {"update_ns_max", result.update_ns_max}};
+  return j;
+}
+
+}  // namespace eodbench

@@ -1,0 +1,28 @@
+#ifndef EODBENCH_BENCH_RUNNER_RUN_REPORT_H_
+#define EODBENCH_BENCH_RUNNER_RUN_REPORT_H_
+
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "bench/metrics/metrics.h"
+#include "bench/runner/controller_setup.h"
+#include "bench/runner/simulation.h"
+
+namespace eodbench {
+
+// SPEC 3 metrics of a finished run, per joint: tracking on the true angles at every physics
+// step (degrees), control on the voltage chosen at each control sample (saturated when
+// |u| reaches `voltage_limit`, V). Empty if diverged.
+std::vector<JointMetrics> ComputeRunMetrics(const Scenario& scenario, const RunResult& result,
+                                            double voltage_limit);
+
+// The run's JSON record (DIR/<scenario>-<controller>.json): status, metrics, the scenario and
+// the parameters used, versions, and timing. "deterministic" holds what is bit-for-bit
+// repeatable; "timing" what is not (wall clock).
+nlohmann::json RunReport(const Scenario& scenario, const BuiltController& controller,
+                         const RunResult& result, const std::vector<JointMetrics>& metrics);
+
+}  // namespace eodbench
+
+#endif  // EODBENCH_BENCH_RUNNER_RUN_REPORT_H_

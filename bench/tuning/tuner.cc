@@ -1,0 +1,87 @@
+#include "bench/tuning/tuner.h"
+
+#include <cmath>
+
+#include "bench/io/input_error.h"
+#include "bench/runner/run_report.h"
+#include "bench/tuning/nelder_mead.h"
+
+namespace eodbench {
+
+double TuningObjective(const RunResult& result, const std::vector<JointMetrics>& metrics,
+                       double chattering_weight) {
+  if (result.status != "ok" || metrics.empty()) return kDivergedObjective;
+  double j = 0.0;
+  for (const JointMetrics& m : metrics) {
+    j += m.tracking.iae + chattering_weight * (m.control ? m.control->chattering : 0.0);
+  }
+  return std::isfinite(j) ? j : kDivergedObjective;
+}
+
+TuningResult Tune(const PreparedScenario& prepared, const ControlLawEntry& entry,
+                  const TuningOptions& options) {
+  if (entry.tuned.empty()) {
+    throw InputError("--controller", entry.name, "has no tuned parameters in its registry entry");
+  }
+  const ParameterList defaults = entry.defaults();
+  ControllerContext context;
+  context.model = &*prepared.nominal;
+  context.control_period = prepared.scenario.control_period;
+  const double limit = prepared.nominal->parameters().motors[0].voltage_limit;
+
+  auto with = [&](std::span<const double> x) {
+    ParameterList p = defaults;
+    for (size_t k = 0; k < entry.tuned.size(); ++k) {
+      Find(p, entry.tuned[k].name).value = {x[k]};
+    }
+    return p;
+  };
+  struct Scored {
+    double objective;
+    std::vector<JointMetrics> metrics;
+  };
+  auto score = [&](const ParameterList& p) -> Scored {
+    std::unique_ptr<Controller> controller;
+    try {
+      controller = entry.make(p, context);
+    } catch (const std::invalid_argument&) {
+      return {kDivergedObjective, {}};
+    }
+    RunResult result = Simulate(prepared.scenario, *prepared.model, *controller);
+    std::vector<JointMetrics> metrics = ComputeRunMetrics(prepared.scenario, result, limit);
+    return {TuningObjective(result, metrics, options.chattering_weight), std::move(metrics)};
+  };
+
+  std::vector<double> start;
+  std::vector<SearchDimension> box;
+  for (const TunedParameter& t : entry.tuned) {
+    const Parameter& p = Find(defaults, t.name);
+    start.push_back(std::clamp(p.value[0], t.lower, t.upper));
+    box.push_back({t.lower, t.upper, t.log ? SearchScale::kLog : SearchScale::kLinear});
+  }
+  TuningResult result;
+  result.default_objective = score(defaults).objective;
+  NelderMeadOptions nm;
+  nm.budget = options.budget;
+  nm.seed = options.seed;
+  const NelderMeadResult best = MinimizeNelderMead(
+      [&](std::span<const double> x) { return score(with(x)).objective; }, start, box, nm);
+  result.evaluations = best.evaluations;
+  result.restarts = best.restarts;
+  // Never report something worse than where the search started.
+  if (best.value < result.default_objective) {
+    result.parameters = with(best.x);
+    result.best_objective = best.value;
+  } else {
+    result.parameters = defaults;
+    result.best_objective = result.default_objective;
+  }
+  const Scored final_score = score(result.parameters);
+  for (const JointMetrics& m : final_score.metrics) {
+    result.best_iae.push_back(m.tracking.iae);
+    result.best_chattering.push_back(m.control ? m.control->chattering : 0.0);
+  }
+  return result;
+}
+
+}  // namespace eodbench

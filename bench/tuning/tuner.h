@@ -1,0 +1,49 @@
+#ifndef EODBENCH_BENCH_TUNING_TUNER_H_
+#define EODBENCH_BENCH_TUNING_TUNER_H_
+
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "bench/runner/experiment.h"
+#include "controllers/registry.h"
+
+namespace eodbench {
+
+// The one tuning procedure every controller goes through (controllers/README.md, "Tuning"):
+// a seeded Nelder-Mead search over a box, with the same evaluation budget for each
+// controller, minimizing on one scenario (exp1)
+//   J = sum_j IAE_j [deg s] + w_chat * sum_j chattering_j [V/s]        (w_chat = 0.02 deg s^2/V)
+// A run that diverges scores kDivergedObjective. Each tuned parameter is one number shared
+// by the three joints (every controller gets the same kind of freedom).
+struct TuningOptions {
+  int budget = 150;                 // simulations per controller
+  std::uint64_t seed = 1;
+  double chattering_weight = 0.02;  // deg s per (V/s)
+};
+
+inline constexpr double kDivergedObjective = 1e9;
+
+struct TuningResult {
+  ParameterList parameters;       // defaults with the tuned values in place
+  double default_objective = 0;   // J at the starting (default) parameters
+  double best_objective = 0;
+  int evaluations = 0;
+  int restarts = 0;
+  std::vector<double> best_iae;         // per joint, deg s, at the best point
+  std::vector<double> best_chattering;  // per joint, V/s
+};
+
+// J for a finished run.
+double TuningObjective(const RunResult& result, const std::vector<JointMetrics>& metrics,
+                       double chattering_weight);
+
+// Searches the entry's TunedParameters starting from its defaults. InputError if the
+// controller has nothing to tune.
+TuningResult Tune(const PreparedScenario& scenario, const ControlLawEntry& entry,
+                  const TuningOptions& options);
+
+}  // namespace eodbench
+
+#endif  // EODBENCH_BENCH_TUNING_TUNER_H_

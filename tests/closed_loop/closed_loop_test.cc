@@ -1,0 +1,117 @@
+// Every registered control law on the MuJoCo plant (tests mirror bench/runner).
+#include <cmath>
+#include <numbers>
+#include <set>
+
+#include <gtest/gtest.h>
+
+#include "bench/runner/experiment.h"
+#include "bench/runner/run_report.h"
+#include "tests/bench/test_paths.h"
+
+namespace eodbench {
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+std::vector<std::string> LawNames() {
+  std::vector<std::string> names;
+  for (const ControlLawEntry& e : ControlLaws()) names.push_back(e.name);
+  return names;
+}
+
+// A 10 degree step on every joint from rest, ideal sensors, no payload.
+PreparedScenario StepScenario() {
+  const nlohmann::json json = {
+      {"model", (testing::SourceDir() / "models/eod3.xml").string()},
+      {"duration", 8.0},
+      {"initial_pose", {90, 120, 90}},
+      {"sensors", "ideal"},
+      {"reference", {{"type", "steps"}, {"table", {{{"t", 0}, {"q", {100, 130, 100}}}}}}}};
+  PreparedScenario prepared;
+  prepared.scenario = ParseScenario(json, "step10.json", testing::SourceDir());
+  prepared.model = LoadModel(prepared.scenario.model);
+  PlantParameters nominal = ReadPlantParameters(*prepared.model);
+  prepared.nominal.emplace(nominal);
+  return prepared;
+}
+
+class ClosedLoop : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(ClosedLoop, TenDegreeStepOnEveryJointSettlesWithinQuarterDegreeAndHolds) {
+  const PreparedScenario prepared = StepScenario();
+  const ExperimentRun run = RunExperiment(prepared, GetParam());
+  ASSERT_EQ(run.result.status, "ok") << run.result.failure_reason;
+  const Trace& trace = run.result.trace;
+  // Held: the last 2 s entirely inside +-0.25 deg.
+  for (size_t r = 0; r < trace.rows(); ++r) {
+    if (trace.t[r] < 6.0) continue;
+    for (int i = 0; i < kJoints; ++i) {
+      ASSERT_LE(std::abs(trace.qd[r][i] - trace.q[r][i]), 0.25 * kDeg)
+          << GetParam() << " q" << i + 1 << " at t = " << trace.t[r];
+    }
+  }
+}
+
+TEST_P(ClosedLoop, PaperExperimentsCompleteWithinTheVoltageRange) {
+  for (const char* name : {"exp1", "exp2", "exp3"}) {
+    const PreparedScenario prepared = PrepareScenario(testing::ScenarioPath(name));
+    const ExperimentRun run = RunExperiment(prepared, GetParam());
+    EXPECT_EQ(run.result.status, "ok") << name << ": " << run.result.failure_reason;
+    EXPECT_EQ(run.result.trace.rows(), static_cast<size_t>(prepared.scenario.PhysicsSteps() + 1));
+    for (const Vec3& u : run.result.sample_u) {
+      ASSERT_LE(u.cwiseAbs().maxCoeff(), 12.0) << name;
+    }
+    ASSERT_EQ(run.metrics.size(), 3u);
+  }
+}
+
+TEST_P(ClosedLoop, SameScenarioTwiceGivesTheSameTraceBitForBit) {
+  const PreparedScenario prepared = PrepareScenario(testing::ScenarioPath("exp3"));
+  const ExperimentRun a = RunExperiment(prepared, GetParam());
+  const ExperimentRun b = RunExperiment(prepared, GetParam());
+  EXPECT_EQ(TraceCsv(a.result.trace), TraceCsv(b.result.trace));
+  EXPECT_EQ(a.report["metrics"].dump(), b.report["metrics"].dump());
+}
+
+INSTANTIATE_TEST_SUITE_P(Registry, ClosedLoop, ::testing::ValuesIn(LawNames()),
+                         [](const auto& info) { return info.param; });
+
+TEST(Abftsmc, AdaptiveGainsStayInsideTheirProjectionBoundsOnEveryExperiment) {
+  const ControlLawEntry* entry = FindControlLaw("abftsmc");
+  ASSERT_NE(entry, nullptr);
+  const ParameterList p = entry->defaults();
+  const double lo = Scalar(p, "gain_min_factor"), hi = Scalar(p, "gain_max_factor");
+  const std::vector<std::pair<std::string, std::string>> gains = {
+      {"alpha_hat", "alpha0"}, {"beta_hat", "beta0"}, {"eta_hat", "eta0"}, {"k_hat", "k0"}};
+  for (const char* name : {"exp1", "exp2", "exp3"}) {
+    const PreparedScenario prepared = PrepareScenario(testing::ScenarioPath(name));
+    const ExperimentRun run = RunExperiment(prepared, "abftsmc");
+    ASSERT_EQ(run.result.status, "ok");
+    const Trace& trace = run.result.trace;
+    const size_t n = trace.signal_names.size();
+    int checked = 0;
+    std::set<std::string> moved;
+    for (const auto& [signal, initial] : gains) {
+      const Vec3 g0 = PerJoint(p, initial);
+      for (int i = 0; i < kJoints; ++i) {
+        const std::string column = signal + std::to_string(i + 1);
+        const auto it = std::find(trace.signal_names.begin(), trace.signal_names.end(), column);
+        ASSERT_NE(it, trace.signal_names.end()) << column;
+        const size_t c = it - trace.signal_names.begin();
+        for (size_t r = 0; r < trace.rows(); ++r) {
+          const double g = trace.signals[r * n + c];
+          ASSERT_GE(g, lo * g0[i] - 1e-12) << name << " " << column;
+          ASSERT_LE(g, hi * g0[i] + 1e-12) << name << " " << column;
+          if (g != g0[i]) moved.insert(column);
+        }
+        ++checked;
+      }
+    }
+    EXPECT_EQ(checked, 12);
+    EXPECT_FALSE(moved.empty()) << name << ": the adaptive laws never moved a gain";
+  }
+}
+
+}  // namespace
+}  // namespace eodbench
