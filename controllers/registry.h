@@ -27,6 +27,8 @@ struct TunedParameter {
   double lower = 0.0;
   double upper = 0.0;
   bool log = true;
+  double start = 0.0;  // where the search starts (the provisional value before tuning), so
+                       // that re-running the procedure reproduces the frozen default
 };
 
 // One control law the suite knows. Adding a controller = a folder + one line in

@@ -55,12 +55,13 @@ TuningResult Tune(const PreparedScenario& prepared, const ControlLawEntry& entry
   std::vector<double> start;
   std::vector<SearchDimension> box;
   for (const TunedParameter& t : entry.tuned) {
-    const Parameter& p = Find(defaults, t.name);
-    start.push_back(std::clamp(p.value[0], t.lower, t.upper));
+    Find(defaults, t.name);  // the tuned parameter must exist
+    start.push_back(std::clamp(t.start, t.lower, t.upper));
     box.push_back({t.lower, t.upper, t.log ? SearchScale::kLog : SearchScale::kLinear});
   }
   TuningResult result;
   result.default_objective = score(defaults).objective;
+  const double start_objective = score(with(start)).objective;
   NelderMeadOptions nm;
   nm.budget = options.budget;
   nm.seed = options.seed;
@@ -69,12 +70,12 @@ TuningResult Tune(const PreparedScenario& prepared, const ControlLawEntry& entry
   result.evaluations = best.evaluations;
   result.restarts = best.restarts;
   // Never report something worse than where the search started.
-  if (best.value < result.default_objective) {
+  if (best.value <= start_objective) {
     result.parameters = with(best.x);
     result.best_objective = best.value;
   } else {
-    result.parameters = defaults;
-    result.best_objective = result.default_objective;
+    result.parameters = with(start);
+    result.best_objective = start_objective;
   }
   const Scored final_score = score(result.parameters);
   for (const JointMetrics& m : final_score.metrics) {

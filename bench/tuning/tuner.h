@@ -27,7 +27,7 @@ inline constexpr double kDivergedObjective = 1e9;
 
 struct TuningResult {
   ParameterList parameters;       // defaults with the tuned values in place
-  double default_objective = 0;   // J at the starting (default) parameters
+  double default_objective = 0;   // J at the current (frozen) defaults
   double best_objective = 0;
   int evaluations = 0;
   int restarts = 0;
@@ -39,7 +39,8 @@ struct TuningResult {
 double TuningObjective(const RunResult& result, const std::vector<JointMetrics>& metrics,
                        double chattering_weight);
 
-// Searches the entry's TunedParameters starting from its defaults. InputError if the
+// Searches the entry's TunedParameters from their documented start values (the other
+// parameters at their defaults). InputError if the
 // controller has nothing to tune.
 TuningResult Tune(const PreparedScenario& scenario, const ControlLawEntry& entry,
                   const TuningOptions& options);

@@ -34,8 +34,9 @@ ParameterList AbftsmcDefaults() {
       {"alpha0", "1/s", "initial surface gain alpha0, Table 3", 0.0, 1e3, {5.0}},
       {"beta0", "rad^(1-delta)/s", "initial terminal surface gain beta0, Table 3", 0.0, 1e3,
        {1.5}},
-      // Provisional: the paper gives no value; `eodbench tune` on exp1 replaces it.
-      {"learning_rate", "-", "learning rate w of the adaptive laws (32)", 0.0, 1e6, {20.0}},
+      // The paper gives no value: frozen output of `eodbench tune --budget 150 --seed 1` on
+      // exp1 (controllers/README.md, "Tuning"); the Table 3 gains above stay as published.
+      {"learning_rate", "-", "learning rate w of the adaptive laws (32)", 0.0, 1e6, {20.73}},
       {"tanh_width", "rad/s", "boundary width phi of tanh(s/phi) replacing sign(s)", 1e-4,
        1e3, {1.0}},
       {"gain_min_factor", "-", "projection: each gain >= this x its initial value", 0.0, 1.0,

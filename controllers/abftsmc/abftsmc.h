@@ -49,8 +49,8 @@ namespace eodbench {
 // - Projection bounds f_lo = 0.1, f_hi = 10 (parameters) keep every gain positive and finite.
 // - Table 3's values (lambda = 40, delta = 1.2, K0 = 12, eta0 = 0.5, alpha0 = 5, beta0 = 1.5)
 //   are used as published in SI/radian units; the paper states no units for them.
-// - The learning rate w is not given in the paper; its default is provisional until
-//   `eodbench tune` fixes it on exp1 (Table 3's gains stay as published).
+// - The learning rate w is not given in the paper; its default (20.73) is what
+//   `eodbench tune` found on exp1 (Table 3's gains stay as published).
 //
 // Numerics: with delta > 1 the surface is not finite-time near the origin: there
 // |e1|^delta is dominated by the linear term a e1, and e1 decays exponentially (rate about

@@ -18,12 +18,12 @@ bool AllFinite(const Measurement& m, const Reference& r) {
 }  // namespace
 
 ParameterList PidDefaults() {
-  // Provisional: picked on the nominal model (tests/controllers/closed_loop_test.cc);
-  // `eodbench tune` on exp1 replaces them.
+  // Frozen output of `eodbench tune --budget 150 --seed 1` on exp1 (4 significant digits);
+  // the procedure and its figures are in controllers/README.md, "Tuning".
   return {
-      {"kp", "V/rad", "proportional gain", 0.0, 1e4, {300.0}},
-      {"ki", "V/(rad s)", "integral gain", 0.0, 1e5, {600.0}},
-      {"kd", "V s/rad", "derivative gain", 0.0, 1e3, {5.0}},
+      {"kp", "V/rad", "proportional gain", 0.0, 1e4, {400.0}},
+      {"ki", "V/(rad s)", "integral gain", 0.0, 1e5, {3384.0}},
+      {"kd", "V s/rad", "derivative gain", 0.0, 1e3, {0.05}},
       {"derivative_time", "s", "time constant of the low-pass on the measured rate, 0 = none",
        0.0, 1.0, {0.01}},
       {"tracking_time", "s", "anti-windup back-calculation time constant T_t (>= Ts)", 1e-3,

@@ -53,7 +53,7 @@ struct PidState {
   Vec3 u_unclamped = Vec3::Zero();    // V, w_k
 };
 
-// The documented defaults (provisional until `eodbench tune` freezes them).
+// The documented defaults, tuned by `eodbench tune` on exp1 and frozen (controllers/README.md).
 ParameterList PidDefaults();
 
 class PidController final : public Controller {

@@ -31,15 +31,15 @@ Eigen::Vector3d DiscreteEsoGains(double bandwidth, double period) {
 }
 
 ParameterList RcsmcDefaults() {
-  // Provisional: picked on the nominal model (tests/controllers/closed_loop_test.cc);
-  // `eodbench tune` on exp1 replaces them.
+  // Frozen output of `eodbench tune --budget 150 --seed 1` on exp1 (4 significant digits);
+  // the procedure and its figures are in controllers/README.md, "Tuning".
   return {
-      {"c", "1/s", "sliding-surface slope, s = e' + c e", 0.0, 1e3, {10.0}},
-      {"k1", "1/s", "linear reaching gain", 0.0, 1e3, {10.0}},
+      {"c", "1/s", "sliding-surface slope, s = e' + c e", 0.0, 1e3, {15.57}},
+      {"k1", "1/s", "linear reaching gain", 0.0, 1e3, {10.66}},
       {"k2", "rad^(1-rho) s^(rho-2)", "terminal (fractional-power) reaching gain", 0.0, 1e3,
-       {2.0}},
+       {0.7246}},
       {"rho", "-", "exponent of the terminal term, 0 < rho < 1", 0.05, 0.95, {0.5}},
-      {"observer_bandwidth", "rad/s", "ESO bandwidth w_o (triple pole)", 0.1, 1e3, {40.0}},
+      {"observer_bandwidth", "rad/s", "ESO bandwidth w_o (triple pole)", 0.1, 1e3, {44.63}},
   };
 }
 

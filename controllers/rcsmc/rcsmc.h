@@ -67,7 +67,7 @@ struct RcsmcState {
 // and period T [s].
 Eigen::Vector3d DiscreteEsoGains(double bandwidth, double period);
 
-// The documented defaults (provisional until `eodbench tune` freezes them).
+// The documented defaults, tuned by `eodbench tune` on exp1 and frozen (controllers/README.md).
 ParameterList RcsmcDefaults();
 
 class RcsmcController final : public Controller {
