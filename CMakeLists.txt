@@ -21,6 +21,10 @@ endif()
 # Every number a test or report depends on must be bit-for-bit repeatable: no -ffast-math,
 # no FMA contraction that could differ between translation units.
 add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  # GCC 12 reports false -Wrestrict overlaps inside std::string's operator+ (GCC bug 105329).
+  add_compile_options(-Wno-restrict)
+endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(mujoco 2.2 REQUIRED)

@@ -2,6 +2,7 @@
 # A new controller is one folder here, its .cc below, and one line in registry.cc.
 add_library(controllers
   common/nominal_model.cc
+  common/guards.cc
   common/parameters.cc
   replay/replay.cc
   pid/pid.cc

@@ -6,11 +6,13 @@
 #include <CLI/CLI.hpp>
 
 #include "bench/cli/commands.h"
+#include "bench/io/files.h"
 #include "bench/io/input_error.h"
 #include "bench/plant/mujoco_model.h"
 
 int main(int argc, char** argv) {
   eodbench::InstallMujocoHandlers();
+  eodbench::InstallInterruptCleanup();
   CLI::App app{"eodbench: benchmark robust trajectory-tracking controllers on the EOD-3 arm"};
   app.require_subcommand(1);
   eodbench::AddRunCommand(app);

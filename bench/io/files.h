@@ -15,6 +15,10 @@ std::string ReadTextFile(const std::filesystem::path& path);
 // needed. Throws std::runtime_error naming the path on failure (the temporary is removed).
 void WriteFileAtomically(const std::filesystem::path& path, std::string_view contents);
 
+// Makes SIGINT, SIGTERM and SIGHUP remove any temporary WriteFileAtomically is writing
+// before the process dies of the signal. Call once at start-up.
+void InstallInterruptCleanup();
+
 // A double formatted so that parsing it back gives the same bits (shortest round-trip).
 std::string FormatExact(double value);
 

@@ -38,6 +38,10 @@ nlohmann::json ReadJsonFile(const std::filesystem::path& path) {
     throw InputError(path.string(), "line " + std::to_string(line) + ", column " +
                                         std::to_string(column),
                      "expected valid JSON (" + std::string(e.what()) + ")");
+  } catch (const nlohmann::json::out_of_range& e) {
+    // A number literal too large for a double (1e400) is out_of_range.406, not a parse_error.
+    throw InputError(path.string(), "", "expected valid JSON with numbers a double can hold (" +
+                                            std::string(e.what()) + ")");
   }
 }
 

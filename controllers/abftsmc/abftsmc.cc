@@ -5,15 +5,13 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "controllers/common/guards.h"
+
 namespace eodbench {
 namespace {
 
 constexpr const char* kName = "abftsmc";
 
-bool AllFinite(const Measurement& m, const Reference& r) {
-  return m.q.allFinite() && m.qdot.allFinite() && m.u_applied.allFinite() &&
-         r.q.allFinite() && r.qdot.allFinite() && r.qddot.allFinite();
-}
 
 double Sign(double x) { return x > 0.0 ? 1.0 : (x < 0.0 ? -1.0 : 0.0); }
 
@@ -50,13 +48,7 @@ AbftsmcController::AbftsmcController(const ParameterList& parameters,
                                      const ControllerContext& context)
     : model_(context.model) {
   Validate(kName, parameters);
-  if (context.model == nullptr) {
-    throw std::invalid_argument(std::string(kName) + ": the context has no nominal model");
-  }
-  if (!(std::isfinite(context.control_period) && context.control_period > 0.0)) {
-    throw std::invalid_argument(std::string(kName) + ": control_period = " +
-                                std::to_string(context.control_period) + " s must be > 0");
-  }
+  ValidateContext(kName, context.model, context.control_period);
   parameters_ = AbftsmcParameters{PerJoint(parameters, "lambda"),
                                   PerJoint(parameters, "delta"),
                                   PerJoint(parameters, "k0"),
@@ -68,9 +60,7 @@ AbftsmcController::AbftsmcController(const ParameterList& parameters,
                                   Scalar(parameters, "gain_min_factor"),
                                   Scalar(parameters, "gain_max_factor")};
   period_ = context.control_period;
-  for (int i = 0; i < kJoints; ++i) {
-    voltage_limit_[i] = model_->parameters().motors[i].voltage_limit;
-  }
+  voltage_limit_ = VoltageLimits(*model_);
 }
 
 void AbftsmcController::Reset(const Measurement& measurement, const Reference& reference) {
@@ -145,11 +135,7 @@ Vec3 AbftsmcController::Update(const Measurement& measurement,
         std::clamp(beta_next, p.gain_min_factor * p.beta0[i], p.gain_max_factor * p.beta0[i]);
   }
 
-  Vec3 u;
-  for (int i = 0; i < kJoints; ++i) {
-    u[i] = std::isnan(w[i]) ? 0.0 : std::clamp(w[i], -voltage_limit_[i], voltage_limit_[i]);
-  }
-  return u;
+  return SafeVolts(w, voltage_limit_);
 }
 
 std::span<const std::string> AbftsmcController::SignalNames() const {

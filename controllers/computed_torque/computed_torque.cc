@@ -5,15 +5,13 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "controllers/common/guards.h"
+
 namespace eodbench {
 namespace {
 
 constexpr const char* kName = "ctpd";
 
-bool AllFinite(const Measurement& m, const Reference& r) {
-  return m.q.allFinite() && m.qdot.allFinite() && m.u_applied.allFinite() &&
-         r.q.allFinite() && r.qdot.allFinite() && r.qddot.allFinite();
-}
 
 }  // namespace
 
@@ -30,13 +28,9 @@ ComputedTorqueController::ComputedTorqueController(const ParameterList& paramete
                                                    const ControllerContext& context)
     : model_(context.model) {
   Validate(kName, parameters);
-  if (context.model == nullptr) {
-    throw std::invalid_argument(std::string(kName) + ": the context has no nominal model");
-  }
+  ValidateContext(kName, context.model, context.control_period);
   parameters_ = ComputedTorqueParameters{PerJoint(parameters, "kp"), PerJoint(parameters, "kd")};
-  for (int i = 0; i < kJoints; ++i) {
-    voltage_limit_[i] = model_->parameters().motors[i].voltage_limit;
-  }
+  voltage_limit_ = VoltageLimits(*model_);
 }
 
 void ComputedTorqueController::Reset(const Measurement& measurement,
@@ -56,11 +50,7 @@ Vec3 ComputedTorqueController::Update(const Measurement& measurement,
   const Vec3 w = model_->VoltageMassMatrix(q) * accel +
                  model_->VoltageCoriolisTimesRate(q, measurement.qdot) +
                  model_->VoltageGravity(q);
-  Vec3 u;
-  for (int i = 0; i < kJoints; ++i) {
-    u[i] = std::isnan(w[i]) ? 0.0 : std::clamp(w[i], -voltage_limit_[i], voltage_limit_[i]);
-  }
-  return u;
+  return SafeVolts(w, voltage_limit_);
 }
 
 std::span<const std::string> ComputedTorqueController::SignalNames() const {

@@ -5,15 +5,13 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "controllers/common/guards.h"
+
 namespace eodbench {
 namespace {
 
 constexpr const char* kName = "pid";
 
-bool AllFinite(const Measurement& m, const Reference& r) {
-  return m.q.allFinite() && m.qdot.allFinite() && m.u_applied.allFinite() &&
-         r.q.allFinite() && r.qdot.allFinite() && r.qddot.allFinite();
-}
 
 }  // namespace
 
@@ -33,18 +31,13 @@ ParameterList PidDefaults() {
 
 PidController::PidController(const ParameterList& parameters, const ControllerContext& context) {
   Validate(kName, parameters);
-  if (context.model == nullptr) {
-    throw std::invalid_argument(std::string(kName) + ": the context has no nominal model");
-  }
-  if (!(std::isfinite(context.control_period) && context.control_period > 0.0)) {
-    throw std::invalid_argument(std::string(kName) + ": control_period = " +
-                                std::to_string(context.control_period) + " s must be > 0");
-  }
+  ValidateContext(kName, context.model, context.control_period);
   parameters_ = PidParameters{PerJoint(parameters, "kp"), PerJoint(parameters, "ki"),
                               PerJoint(parameters, "kd"),
                               PerJoint(parameters, "derivative_time"),
                               PerJoint(parameters, "tracking_time")};
   period_ = context.control_period;
+  voltage_limit_ = VoltageLimits(*context.model);
   for (int i = 0; i < kJoints; ++i) {
     if (parameters_.tracking_time[i] < period_) {
       throw std::invalid_argument(
@@ -52,7 +45,6 @@ PidController::PidController(const ParameterList& parameters, const ControllerCo
           std::to_string(parameters_.tracking_time[i]) + " s is below the control period " +
           std::to_string(period_) + " s");
     }
-    voltage_limit_[i] = context.model->parameters().motors[i].voltage_limit;
     const double tau = parameters_.derivative_time[i];
     filter_pole_[i] = tau > 0.0 ? std::exp(-period_ / tau) : 0.0;
   }
@@ -69,7 +61,6 @@ Vec3 PidController::Update(const Measurement& measurement, const Reference& refe
   if (!AllFinite(measurement, reference)) return Vec3::Zero();
   const PidParameters& p = parameters_;
   PidState& x = state_;
-  Vec3 u;
   for (int i = 0; i < kJoints; ++i) {
     const double a = filter_pole_[i];
     x.error[i] = reference.q[i] - measurement.q[i];
@@ -78,11 +69,8 @@ Vec3 PidController::Update(const Measurement& measurement, const Reference& refe
     x.integral[i] += period_ * p.ki[i] * x.error[i] + (period_ / p.tracking_time[i]) * excess;
     x.u_unclamped[i] = p.kp[i] * x.error[i] + x.integral[i] +
                        p.kd[i] * (reference.qdot[i] - x.rate_filtered[i]);
-    // std::clamp passes NaN through; map it to the safe 0 V.
-    const double w = x.u_unclamped[i];
-    u[i] = std::isnan(w) ? 0.0 : std::clamp(w, -voltage_limit_[i], voltage_limit_[i]);
   }
-  return u;
+  return SafeVolts(x.u_unclamped, voltage_limit_);
 }
 
 std::span<const std::string> PidController::SignalNames() const {

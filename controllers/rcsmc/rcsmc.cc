@@ -5,15 +5,13 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "controllers/common/guards.h"
+
 namespace eodbench {
 namespace {
 
 constexpr const char* kName = "rcsmc";
 
-bool AllFinite(const Measurement& m, const Reference& r) {
-  return m.q.allFinite() && m.qdot.allFinite() && m.u_applied.allFinite() &&
-         r.q.allFinite() && r.qdot.allFinite() && r.qddot.allFinite();
-}
 
 // sign(x) |x|^p, 0 at 0.
 double SignedPower(double x, double p) {
@@ -47,19 +45,13 @@ RcsmcController::RcsmcController(const ParameterList& parameters,
                                  const ControllerContext& context)
     : model_(context.model) {
   Validate(kName, parameters);
-  if (context.model == nullptr) {
-    throw std::invalid_argument(std::string(kName) + ": the context has no nominal model");
-  }
-  if (!(std::isfinite(context.control_period) && context.control_period > 0.0)) {
-    throw std::invalid_argument(std::string(kName) + ": control_period = " +
-                                std::to_string(context.control_period) + " s must be > 0");
-  }
+  ValidateContext(kName, context.model, context.control_period);
   parameters_ = RcsmcParameters{PerJoint(parameters, "c"), PerJoint(parameters, "k1"),
                                 PerJoint(parameters, "k2"), PerJoint(parameters, "rho"),
                                 PerJoint(parameters, "observer_bandwidth")};
   period_ = context.control_period;
+  voltage_limit_ = VoltageLimits(*model_);
   for (int i = 0; i < kJoints; ++i) {
-    voltage_limit_[i] = model_->parameters().motors[i].voltage_limit;
     eso_gain_.col(i) = DiscreteEsoGains(parameters_.observer_bandwidth[i], period_);
   }
 }
@@ -85,7 +77,7 @@ Vec3 RcsmcController::Update(const Measurement& measurement,
   RcsmcState& x = state_;
   const double t = period_;
   const Vec3 b0 = InputGain(measurement.q);
-  Vec3 u;
+  Vec3 w;
   for (int i = 0; i < kJoints; ++i) {
     // ESO: predict with the voltage held since the last sample, then correct with q_k.
     const double bu = x.b0[i] * measurement.u_applied[i];
@@ -102,11 +94,10 @@ Vec3 RcsmcController::Update(const Measurement& measurement,
     x.s[i] = rate_error + p.c[i] * x.error[i];
     const double accel = reference.qddot[i] + p.c[i] * rate_error - x.z3[i] +
                          p.k1[i] * x.s[i] + p.k2[i] * SignedPower(x.s[i], p.rho[i]);
-    const double w = accel / b0[i];
-    u[i] = std::isnan(w) ? 0.0 : std::clamp(w, -voltage_limit_[i], voltage_limit_[i]);
+    w[i] = accel / b0[i];
   }
   x.b0 = b0;
-  return u;
+  return SafeVolts(w, voltage_limit_);
 }
 
 std::span<const std::string> RcsmcController::SignalNames() const {

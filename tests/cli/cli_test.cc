@@ -1,31 +1,20 @@
 // The eodbench binary as a user meets it: exit codes, messages, nothing half-written.
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
 
 #include <gtest/gtest.h>
 
+#include "tests/cli/cli_helpers.h"
+
 namespace eodbench {
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Outcome {
-  int code;
-  std::string output;  // stdout and stderr together
-};
-
-Outcome Eodbench(const std::string& arguments) {
-  const std::string command = std::string(EODBENCH_BINARY) + " " + arguments + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  std::string output;
-  std::array<char, 4096> buffer;
-  while (size_t n = fread(buffer.data(), 1, buffer.size(), pipe)) output.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  return {WEXITSTATUS(status), output};
-}
+using testing::Eodbench;
+using testing::Outcome;
+using testing::ScenarioWith;
 
 class Cli : public ::testing::Test {
  protected:
@@ -47,14 +36,6 @@ class Cli : public ::testing::Test {
   bool Empty() const { return !fs::exists(dir_ / "out") || fs::is_empty(dir_ / "out"); }
   fs::path dir_;
 };
-
-// A valid scenario with one field replaced; `model` points at the repo's MJCF.
-std::string ScenarioWith(const std::string& key_value) {
-  std::string base = std::string("{\"model\": \"") + EODBENCH_SOURCE_DIR +
-                     "/models/eod3.xml\", \"duration\": 1, \"initial_pose\": [90, 120, 90], "
-                     "\"reference\": {\"type\": \"steps\", \"table\": [{\"t\": 0, \"q\": [100, 130, 100]}]}";
-  return base + (key_value.empty() ? "" : ", " + key_value) + "}";
-}
 
 TEST_F(Cli, ReplayWritesATraceStartingAtTheInitialState) {
   const fs::path voltages = Write("v.csv", "t,u1,u2,u3\n0,12,0,0\n0.5,0,0,0\n");
@@ -156,6 +137,48 @@ TEST_F(Cli, EveryVerbHasHelp) {
     EXPECT_EQ(r.code, 0) << verb;
     EXPECT_NE(r.output.find("--"), std::string::npos) << verb;
   }
+}
+
+}  // namespace
+}  // namespace eodbench
+
+namespace eodbench {
+namespace {
+
+// Ctrl-C at any moment leaves either nothing or the complete file, never a half-written one
+// or a stray temporary. The signal lands at different points of the run (simulating,
+// formatting, writing) on different machines; the property holds at every one of them.
+TEST(Interrupt, CtrlCLeavesNoHalfWrittenFile) {
+  const fs::path dir = testing::ScratchFolder("interrupt");
+  const fs::path scenario = testing::WriteText(dir / "long.json", testing::ScenarioWith("\"duration\": 120"));
+  const fs::path voltages = testing::WriteText(dir / "v.csv", "t,u1,u2,u3\n0,6,3,-2\n");
+  for (const char* delay : {"0.3", "0.6", "0.9", "1.2"}) {
+    const fs::path trace = dir / "out" / "trace.csv";
+    fs::remove_all(dir / "out");
+    const std::string command = "timeout -s INT " + std::string(delay) + " " + EODBENCH_BINARY +
+                                " run --scenario " + scenario.string() +
+                                " --controller replay --voltages " + voltages.string() +
+                                " --trace " + trace.string() + " > /dev/null 2>&1";
+    std::system(command.c_str());
+    if (fs::exists(dir / "out")) {
+      for (const auto& entry : fs::directory_iterator(dir / "out")) {
+        EXPECT_EQ(entry.path(), trace) << "stray file after SIGINT at " << delay << " s";
+      }
+    }
+    if (fs::exists(trace)) {
+      // Complete: header + 120001 rows, the last at t = 120.
+      std::ifstream in(trace);
+      size_t lines = 0;
+      std::string line, last;
+      while (std::getline(in, line)) {
+        ++lines;
+        last = line;
+      }
+      EXPECT_EQ(lines, 120002u);
+      EXPECT_EQ(last.rfind("120,", 0), 0u);
+    }
+  }
+  fs::remove_all(dir);
 }
 
 }  // namespace

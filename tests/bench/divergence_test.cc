@@ -1,0 +1,90 @@
+// A run that goes wrong stops cleanly with "diverged", the time and the reason; no NaN or
+// Infinity reaches any output.
+#include <cmath>
+#include <limits>
+
+#include <gtest/gtest.h>
+
+#include "bench/report/tables.h"
+#include "bench/runner/experiment.h"
+#include "bench/runner/run_report.h"
+#include "tests/bench/test_paths.h"
+
+namespace eodbench {
+namespace {
+
+// Behaves until `fail_at`, then returns `bad` volts and a non-finite signal.
+class FailingController final : public Controller {
+ public:
+  FailingController(double fail_at, double bad) : fail_at_(fail_at), bad_(bad) {}
+  void Reset(const Measurement&, const Reference&) override {}
+  Vec3 Update(const Measurement& m, const Reference&) noexcept override {
+    signal_ = m.t >= fail_at_ ? std::numeric_limits<double>::infinity() : m.t;
+    return m.t >= fail_at_ ? Vec3(1.0, bad_, 1.0) : Vec3(1.0, 1.0, 1.0);
+  }
+  std::span<const std::string> SignalNames() const override { return names_; }
+  void ReadSignals(std::span<double> out) const noexcept override { out[0] = signal_; }
+
+ private:
+  double fail_at_, bad_;
+  double signal_ = 0.0;
+  std::vector<std::string> names_ = {"probe"};
+};
+
+TEST(Divergence, NonFiniteCommandStopsTheRunWithTimeAndReason) {
+  const PreparedScenario prepared = PrepareScenario(testing::ScenarioPath("exp2"));
+  FailingController controller(1.5, std::numeric_limits<double>::quiet_NaN());
+  const RunResult result = Simulate(prepared.scenario, *prepared.model, controller);
+  EXPECT_EQ(result.status, "diverged");
+  EXPECT_DOUBLE_EQ(result.failure_time, 1.5);
+  EXPECT_NE(result.failure_reason.find("non-finite voltage"), std::string::npos);
+  ASSERT_FALSE(result.trace.t.empty());
+  EXPECT_LT(result.trace.t.back(), 1.5);
+  EXPECT_GT(result.trace.t.back(), 1.49);
+
+  BuiltController built{"failing", nullptr, {}};
+  const auto metrics = ComputeRunMetrics(prepared.scenario, result, 12.0);
+  EXPECT_TRUE(metrics.empty());
+  const nlohmann::json report = RunReport(prepared.scenario, built, result, metrics);
+  EXPECT_EQ(report["status"], "diverged");
+  EXPECT_DOUBLE_EQ(report["failure"]["time"].get<double>(), 1.5);
+  EXPECT_TRUE(report["metrics"].is_null());
+  const std::string text = report.dump();
+  EXPECT_EQ(text.find("NaN"), std::string::npos);
+  EXPECT_EQ(text.find("nan"), std::string::npos);
+  EXPECT_EQ(text.find("inf"), std::string::npos);
+  const std::string csv = TraceCsv(result.trace);
+  EXPECT_EQ(csv.find("nan"), std::string::npos);
+  EXPECT_EQ(csv.find("inf"), std::string::npos);
+}
+
+TEST(Divergence, NonFiniteInternalSignalIsReportedEvenWithFiniteVolts) {
+  const PreparedScenario prepared = PrepareScenario(testing::ScenarioPath("exp2"));
+  FailingController controller(2.0, 3.0);  // finite volts, infinite signal from t = 2
+  const RunResult result = Simulate(prepared.scenario, *prepared.model, controller);
+  EXPECT_EQ(result.status, "diverged");
+  EXPECT_DOUBLE_EQ(result.failure_time, 2.0);
+  EXPECT_NE(result.failure_reason.find("probe"), std::string::npos);
+  EXPECT_EQ(TraceCsv(result.trace).find("inf"), std::string::npos);
+}
+
+TEST(Divergence, TablesShowADivergedRun) {
+  nlohmann::json tables = {
+      {"scenarios", {"exp2"}},
+      {"controllers", {"pid"}},
+      {"experiments",
+       {{"exp2", {{"pid", {{"status", "diverged"}, {"failure", {{"time", 1.5}, {"reason", "MuJoCo: bad joint acceleration"}}}, {"joints", nullptr}}}}}}},
+      {"paper", nlohmann::json::object()},
+      {"claims", nlohmann::json::array()},
+      {"claims_on_paper_numbers", nlohmann::json::array()},
+      {"paper_iae_note", {{"pairs", 0}, {"iae_equals_sqrt10_rmse", 0}, {"exceptions", nlohmann::json::array()}}}};
+  tables["claims"] = EvaluateClaims(tables["experiments"]);
+  tables["claims_on_paper_numbers"] = tables["claims"];
+  const std::string md = TablesMarkdown(tables);
+  EXPECT_NE(md.find("| PID | diverged"), std::string::npos) << md;
+  EXPECT_NE(md.find("diverged at t = 1.500 s: MuJoCo: bad joint acceleration"), std::string::npos);
+  for (const auto& claim : tables["claims"]) EXPECT_TRUE(claim["holds"].is_null());
+}
+
+}  // namespace
+}  // namespace eodbench

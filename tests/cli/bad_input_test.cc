@@ -1,0 +1,130 @@
+// Every input a user gives, refused the same way: exit 2, one line naming the file and the
+// field and what was expected, and nothing written.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "tests/cli/cli_helpers.h"
+
+namespace eodbench {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::Eodbench;
+using testing::ScenarioWith;
+
+struct BadInput {
+  std::string name;
+  std::string file_name;  // written into the scratch folder; "" for none
+  std::string contents;
+  std::string arguments;  // {file} is replaced by the written file, {out} by the output folder
+  std::vector<std::string> expected;  // substrings of the message
+};
+
+std::string Replace(std::string s, const std::string& from, const std::string& to) {
+  for (size_t at = s.find(from); at != std::string::npos; at = s.find(from, at + to.size())) {
+    s.replace(at, from.size(), to);
+  }
+  return s;
+}
+
+const std::string kRun = "run --controller pid --out {out} --trace {out}/t.csv --scenario {file}";
+const std::string kReplay =
+    "run --controller replay --out {out} --trace {out}/t.csv --scenario " +
+    testing::RepoScenario("exp2") + " --voltages {file}";
+const std::string kParams =
+    "run --controller pid --out {out} --scenario " + testing::RepoScenario("exp2") + " --params {file}";
+
+std::vector<BadInput> Cases() {
+  return {
+      // Scenario files.
+      {"EmptyScenario", "s.json", "", kRun, {"s.json", "empty"}},
+      {"TruncatedScenario", "s.json", "{\"duration\": 3, \"initial_", kRun, {"s.json: line 1", "expected valid JSON"}},
+      {"NullScenario", "s.json", "null", kRun, {"s.json", "top level", "expected a JSON object"}},
+      {"ArrayScenario", "s.json", "[1, 2]", kRun, {"s.json", "expected a JSON object"}},
+      {"ZeroDuration", "s.json", ScenarioWith("\"duration\": 0"), kRun, {"s.json: duration: expected a number in [0.001, 600] s, got 0"}},
+      {"NegativeDuration", "s.json", ScenarioWith("\"duration\": -1"), kRun, {"duration", "got -1"}},
+      {"HugeDuration", "s.json", ScenarioWith("\"duration\": 1e300"), kRun, {"duration", "got 1e+300"}},
+      {"HoursLongDuration", "s.json", ScenarioWith("\"duration\": 7200"), kRun, {"duration", "[0.001, 600] s"}},
+      {"StringDuration", "s.json", ScenarioWith("\"duration\": \"20\""), kRun, {"duration", "got \"20\""}},
+      {"NullDuration", "s.json", ScenarioWith("\"duration\": null"), kRun, {"duration", "null"}},
+      {"ZeroTimestep", "s.json", ScenarioWith("\"timestep\": 0"), kRun, {"timestep", "got 0"}},
+      {"ZeroControlPeriod", "s.json", ScenarioWith("\"control_period\": 0"), kRun, {"control_period"}},
+      {"FractionalControlPeriod", "s.json", ScenarioWith("\"control_period\": 0.0025"), kRun, {"control_period: expected a whole multiple of timestep"}},
+      {"NegativePayload", "s.json", ScenarioWith("\"payload_mass\": -10"), kRun, {"payload_mass", "[0, 50] kg", "got -10"}},
+      {"ShortPose", "s.json", ScenarioWith("\"initial_pose\": [1, 2]"), kRun, {"initial_pose", "expected an array of 3 numbers"}},
+      {"NonNumericPose", "s.json", ScenarioWith("\"initial_pose\": [1, \"x\", 3]"), kRun, {"initial_pose[1]", "got \"x\""}},
+      {"HugeAngle", "s.json", ScenarioWith("\"initial_pose\": [1, 1e300, 3]"), kRun, {"initial_pose[1]", "[-720, 720] deg"}},
+      {"UnknownKey", "s.json", ScenarioWith("\"payload\": 10"), kRun, {"payload: unknown key; known keys here are:", "payload_mass"}},
+      {"UnknownReferenceType", "s.json", ScenarioWith("\"reference\": {\"type\": \"spline\"}"), kRun, {"reference.type", "\"analytic\", \"steps\""}},
+      {"StepsNotFromZero", "s.json", ScenarioWith("\"reference\": {\"type\": \"steps\", \"table\": [{\"t\": 1, \"q\": [1, 2, 3]}]}"), kRun, {"reference.table[0].t", "t = 0"}},
+      {"StepsGoingBack", "s.json", ScenarioWith("\"reference\": {\"type\": \"steps\", \"table\": [{\"t\": 0, \"q\": [1, 2, 3]}, {\"t\": 0, \"q\": [1, 2, 3]}]}"), kRun, {"reference.table[1].t", "increase strictly"}},
+      {"GrowingExponential", "s.json", ScenarioWith("\"reference\": {\"type\": \"analytic\", \"joints\": [{\"offset\": 1, \"terms\": [{\"kind\": \"exp\", \"amplitude\": 1, \"rate\": 2}]}, {\"offset\": 1}, {\"offset\": 1}]}"), kRun, {"reference.joints[0].terms[0].rate", "[-100, 0]"}},
+      {"BadSensorMode", "s.json", ScenarioWith("\"sensors\": {\"mode\": \"perfect\"}"), kRun, {"sensors.mode", "\"realistic\", \"ideal\""}},
+      {"CutoffAboveNyquist", "s.json", ScenarioWith("\"sensors\": {\"velocity_cutoff_hz\": 80}"), kRun, {"sensors.velocity_cutoff_hz", "[0.001, 50] Hz"}},
+      {"NegativeNoise", "s.json", ScenarioWith("\"sensors\": {\"noise_std_deg\": -1}"), kRun, {"sensors.noise_std_deg"}},
+      {"MissingModel", "s.json", ScenarioWith("\"model\": \"/nonexistent/arm.xml\""), kRun, {"/nonexistent/arm.xml", "no such model file"}},
+      {"BadScenarioOverride", "s.json", ScenarioWith("\"controllers\": {\"pid\": {\"kp\": -5}}"), kRun, {"controllers.pid.kp", "[0, 10000]", "got -5"}},
+      {"MissingScenario", "", "", "run --controller pid --scenario {out}/../absent.json", {"absent.json", "no such file"}},
+      // --params files.
+      {"UnknownParameter", "p.json", "{\"kq\": 1}", kParams, {"p.json: kq: unknown parameter; known parameters are:", "kp"}},
+      {"ParameterOutOfRange", "p.json", "{\"kp\": 1e300}", kParams, {"p.json: kp", "got 1e+300"}},
+      {"ParameterWrongShape", "p.json", "{\"kp\": [1, 2]}", kParams, {"p.json: kp", "an array of 3 numbers"}},
+      {"ParameterWrongType", "p.json", "{\"kp\": \"fast\"}", kParams, {"p.json: kp"}},
+      {"ParameterNull", "p.json", "{\"kp\": null}", kParams, {"p.json: kp"}},
+      {"ParamsNotAnObject", "p.json", "[1]", kParams, {"p.json", "expected an object of parameter overrides"}},
+      {"ParamsBrokenJson", "p.json", "{\"kp\": ", kParams, {"p.json: line 1", "valid JSON"}},
+      // Voltage CSVs.
+      {"EmptyVoltages", "v.csv", "", kReplay, {"v.csv", "empty"}},
+      {"HeaderOnlyVoltages", "v.csv", "t,u1,u2,u3\n", kReplay, {"v.csv", "at least one data row"}},
+      {"VoltagesNotNumbers", "v.csv", "t,u1,u2,u3\n0,1,nan,3\n", kReplay, {"v.csv: line 2, column 'u2'", "finite number"}},
+      {"VoltagesShortRow", "v.csv", "t,u1,u2,u3\n0,1,2\n", kReplay, {"v.csv: line 2", "expected 4 cells, got 3"}},
+      {"VoltagesGoBack", "v.csv", "t,u1,u2,u3\n0,1,2,3\n0,1,2,3\n", kReplay, {"v.csv", "row 2", "increase strictly"}},
+      {"VoltagesNegativeTime", "v.csv", "t,u1,u2,u3\n-1,1,2,3\n", kReplay, {"v.csv", "t >= 0"}},
+      {"VoltagesMissingColumn", "v.csv", "t,u1,u3\n0,1,3\n", kReplay, {"v.csv: column 'u2'"}},
+      // Traces for `metrics`.
+      {"TraceMissing", "", "", "metrics --trace {out}/../absent.csv", {"absent.csv", "no such file"}},
+      {"TraceWithoutQ2", "t.csv", "t,qd1,qd2,qd3,q1,q3\n0,1,1,1,1,1\n0.1,1,1,1,1,1\n", "metrics --trace {file}", {"t.csv: column 'q2'"}},
+      {"TraceTimeGoesBack", "t.csv", "t,qd1,qd2,qd3,q1,q2,q3\n0,1,1,1,1,1,1\n0,1,1,1,1,1,1\n", "metrics --trace {file}", {"t.csv"}},
+      // Thresholds for `check`.
+      {"ThresholdsMissing", "", "", "check --thresholds {out}/../absent.json", {"absent.json", "no such file"}},
+      {"ThresholdsNotObject", "th.json", "[]", "check --thresholds {file} --results " + std::string(EODBENCH_SOURCE_DIR) + "/reports/tables.json", {"th.json: thresholds"}},
+      {"ThresholdNegative", "th.json", "{\"thresholds\": {\"exp1\": {\"pid\": {\"q1\": {\"rmse\": -1}}}}}", "check --thresholds {file} --results " + std::string(EODBENCH_SOURCE_DIR) + "/reports/tables.json", {"th.json: thresholds.exp1.pid.q1.rmse", "got -1"}},
+      {"ThresholdUnknownMetric", "th.json", "{\"thresholds\": {\"exp1\": {\"pid\": {\"q1\": {\"speed\": 1}}}}}", "check --thresholds {file} --results " + std::string(EODBENCH_SOURCE_DIR) + "/reports/tables.json", {"th.json: thresholds.exp1.pid.q1.speed", "unknown metric"}},
+      {"ThresholdBadJoint", "th.json", "{\"thresholds\": {\"exp1\": {\"pid\": {\"q7\": {\"rmse\": 1}}}}}", "check --thresholds {file} --results " + std::string(EODBENCH_SOURCE_DIR) + "/reports/tables.json", {"th.json: thresholds.exp1.pid.q7", "q1, q2 or q3"}},
+      // Flags.
+      {"UnknownController", "", "", "run --scenario " + testing::RepoScenario("exp2") + " --controller lqr --out {out}", {"unknown controller 'lqr'; expected one of pid, rcsmc, abftsmc"}},
+      {"NegativeJobs", "", "", "tables --jobs -1 --out {out}", {"--jobs"}},
+      {"MissingRequiredFlag", "", "", "run --controller pid", {"--scenario"}},
+      {"ZeroBudget", "", "", "tune --controller pid --budget 0", {"--budget"}},
+  };
+}
+
+class BadInputTest : public ::testing::TestWithParam<BadInput> {};
+
+TEST_P(BadInputTest, ExitsTwoWithOneLineNamingFileAndFieldAndWritesNothing) {
+  const BadInput& c = GetParam();
+  const fs::path dir = testing::ScratchFolder("bad_" + c.name);
+  const fs::path out = dir / "out";
+  fs::path file;
+  if (!c.file_name.empty()) file = testing::WriteText(dir / c.file_name, c.contents);
+  const std::string arguments =
+      Replace(Replace(c.arguments, "{file}", file.string()), "{out}", out.string());
+  const testing::Outcome r = Eodbench(arguments);
+  EXPECT_EQ(r.code, 2) << r.output;
+  for (const std::string& e : c.expected) {
+    EXPECT_NE(r.output.find(e), std::string::npos) << "expected '" << e << "' in: " << r.output;
+  }
+  // One line (CLI11's own usage errors are one line too, ended by our hint).
+  EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
+  EXPECT_TRUE(!fs::exists(out) || fs::is_empty(out)) << "something was written";
+  fs::remove_all(dir);
+}
+
+INSTANTIATE_TEST_SUITE_P(Inputs, BadInputTest, ::testing::ValuesIn(Cases()),
+                         [](const auto& info) { return info.param.name; });
+
+}  // namespace
+}  // namespace eodbench
