@@ -2,9 +2,11 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include "bench/io/input_error.h"
 #include "bench/io/json_reader.h"
+#include "controllers/common/types.h"
 
 namespace eodbench {
 namespace {
@@ -12,6 +14,47 @@ namespace {
 using nlohmann::json;
 
 constexpr const char* kGated[] = {"rmse", "iae", "settling_time"};
+constexpr double kMaxBound = 1e12;
+
+// A tables.json is user input too (--results): nothing in it is taken on trust. Its name is
+// not passed in, hence the flag in messages.
+constexpr const char* kTablesFile = "--results";
+
+// object[key], or InputError naming path.key.
+const json& Member(const json& object, const std::string& key, const std::string& path) {
+  if (!object.is_object()) {
+    throw InputError(kTablesFile, path, "expected an object, got " + Describe(object));
+  }
+  const auto it = object.find(key);
+  if (it == object.end()) {
+    throw InputError(kTablesFile, path.empty() ? key : path + "." + key,
+                     "is missing; expected a tables.json written by eodbench tables");
+  }
+  return *it;
+}
+
+std::string Status(const json& run, const std::string& path) {
+  const json& status = Member(run, "status", path);
+  if (!status.is_string()) {
+    throw InputError(kTablesFile, path + ".status", "expected a string, got " + Describe(status));
+  }
+  return status.get<std::string>();
+}
+
+// run.joints: kJoints objects, the i-th with "joint": i + 1, as eodbench tables writes them.
+const json& Joints(const json& run, const std::string& path) {
+  const json& joints = Member(run, "joints", path);
+  bool ok = joints.is_array() && joints.size() == static_cast<size_t>(kJoints);
+  for (size_t i = 0; ok && i < joints.size(); ++i) {
+    ok = joints[i].is_object() && joints[i].contains("joint") &&
+         joints[i]["joint"].is_number_integer() && joints[i]["joint"] == i + 1;
+  }
+  if (!ok) {
+    throw InputError(kTablesFile, path + ".joints",
+                     "expected [{\"joint\": 1, ...}, {\"joint\": 2, ...}, {\"joint\": 3, ...}]");
+  }
+  return joints;
+}
 
 std::string Number(double x) {
   char buffer[64];
@@ -28,18 +71,32 @@ json MakeThresholds(const json& tables, const ThresholdRule& rule) {
                 " deg*s, settling_time " + Number(rule.floor_settling) +
                 " s; a settling time that never settled has no bound";
   json bounds = json::object();
-  for (const auto& [experiment, runs] : tables["experiments"].items()) {
+  const json& experiments = Member(tables, "experiments", "");
+  if (!experiments.is_object()) {
+    throw InputError(kTablesFile, "experiments", "expected an object, got " + Describe(experiments));
+  }
+  for (const auto& [experiment, runs] : experiments.items()) {
+    if (!runs.is_object()) {
+      throw InputError(kTablesFile, "experiments." + experiment, "expected an object of controllers");
+    }
     for (const auto& [controller, run] : runs.items()) {
-      if (run["status"] != "ok") continue;
-      for (const json& joint : run["joints"]) {
-        const std::string q = "q" + std::to_string(joint["joint"].get<int>());
+      const std::string path = "experiments." + experiment + "." + controller;
+      if (Status(run, path) != "ok") continue;
+      const json& joints = Joints(run, path);
+      for (size_t i = 0; i < joints.size(); ++i) {
+        const json& joint = joints[i];
+        const std::string q = "q" + std::to_string(i + 1);
         for (const char* metric : kGated) {
-          const json& v = joint[metric];
+          const json& v = Member(joint, metric, path + ".joints[" + std::to_string(i) + "]");
           if (v.is_null()) continue;
           const double floor = std::string(metric) == "rmse"  ? rule.floor_rmse
                                : std::string(metric) == "iae" ? rule.floor_iae
                                                               : rule.floor_settling;
-          bounds[experiment][controller][q][metric] = v.get<double>() * (1 + rule.relative) + floor;
+          // So that the bound stays within what CheckThresholds accepts.
+          const double max = (kMaxBound - floor) / (1 + rule.relative);
+          const double measured = CheckedNumber(
+              v, kTablesFile, path + ".joints[" + std::to_string(i) + "]." + metric, 0.0, max, "");
+          bounds[experiment][controller][q][metric] = measured * (1 + rule.relative) + floor;
         }
       }
     }
@@ -70,8 +127,10 @@ std::vector<std::string> CheckThresholds(const json& thresholds, const json& tab
         continue;
       }
       const json& run = experiments[experiment][controller];
-      if (run["status"] != "ok") {
-        failures.push_back(who + ": " + run["status"].get<std::string>());
+      const std::string path = "experiments." + experiment + "." + controller;
+      const std::string status = Status(run, path);
+      if (status != "ok") {
+        failures.push_back(who + ": " + status);
         continue;
       }
       if (!joints.is_object()) {
@@ -82,18 +141,24 @@ std::vector<std::string> CheckThresholds(const json& thresholds, const json& tab
         if (q.size() != 2 || q[0] != 'q' || q[1] < '1' || q[1] > '3' || !metrics.is_object()) {
           throw InputError(file, field, "expected a joint q1, q2 or q3 mapping metric -> bound");
         }
-        const json& joint = run["joints"][q[1] - '1'];
+        const size_t index = static_cast<size_t>(q[1] - '1');
+        const json& joint = Joints(run, path)[index];
         for (const auto& [metric, bound] : metrics.items()) {
-          const double limit = CheckedNumber(bound, file, field + "." + metric, 0.0, 1e12, "");
+          const double limit = CheckedNumber(bound, file, field + "." + metric, 0.0, kMaxBound, "");
           if (!joint.contains(metric)) {
             throw InputError(file, field + "." + metric, "unknown metric");
           }
           const json& value = joint[metric];
           if (value.is_null()) {
             failures.push_back(who + " " + q + " " + metric + " is null (never settled), bound " + Number(limit));
-          } else if (value.get<double>() > limit) {
-            failures.push_back(who + " " + q + " " + metric + " " + Number(value.get<double>()) +
-                               " > " + Number(limit));
+            continue;
+          }
+          const double measured =
+              CheckedNumber(value, kTablesFile, path + ".joints[" + std::to_string(index) + "]." + metric,
+                            0.0, std::numeric_limits<double>::max(), "");
+          if (measured > limit) {
+            failures.push_back(who + " " + q + " " + metric + " " + Number(measured) + " > " +
+                               Number(limit));
           }
         }
       }
