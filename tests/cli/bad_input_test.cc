@@ -23,6 +23,9 @@ struct BadInput {
   std::vector<std::string> expected;  // substrings of the message
 };
 
+// gtest prints the case by its name, not as bytes.
+void PrintTo(const BadInput& c, std::ostream* os) { *os << c.name; }
+
 std::string Replace(std::string s, const std::string& from, const std::string& to) {
   for (size_t at = s.find(from); at != std::string::npos; at = s.find(from, at + to.size())) {
     s.replace(at, from.size(), to);
