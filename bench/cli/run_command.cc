@@ -44,8 +44,9 @@ void AddRunCommand(CLI::App& app) {
   CLI::App* run = app.add_subcommand("run", "Simulate one scenario with one controller");
   run->add_option("--scenario", options->scenario, "Scenario JSON (scenarios/exp1.json, ...)")
       ->required();
-  run->add_option("--controller", options->controller,
-                  "Controller: a registered control law or 'replay'")
+  std::string names;
+  for (const std::string& n : ControllerNames()) names += (names.empty() ? "" : ", ") + n;
+  run->add_option("--controller", options->controller, "Controller: one of " + names)
       ->required();
   run->add_option("--params", options->params,
                   "JSON file of parameter overrides for the controller: {\"name\": value, ...}");

@@ -20,9 +20,19 @@ std::string Range(double min, double max, const std::string& unit) {
 }  // namespace
 
 nlohmann::json ReadJsonFile(const std::filesystem::path& path) {
-  const std::string text = ReadTextFile(path);
+  return ParseJsonText(ReadTextFile(path), path.string());
+}
+
+nlohmann::json ParseJsonText(std::string_view text, const std::string& file) {
+  const auto limit_depth = [&file](int depth, nlohmann::json::parse_event_t, nlohmann::json&) {
+    if (depth >= kMaxJsonDepth) {  // depth counts from 0
+      throw InputError(file, "", "expected JSON nested at most " + std::to_string(kMaxJsonDepth) +
+                                     " levels deep");
+    }
+    return true;
+  };
   try {
-    return nlohmann::json::parse(text);
+    return nlohmann::json::parse(text, limit_depth);
   } catch (const nlohmann::json::parse_error& e) {
     // Translate the byte offset into a line and column a person can find.
     const size_t offset = std::min<size_t>(e.byte == 0 ? 0 : e.byte - 1, text.size());
@@ -35,13 +45,12 @@ nlohmann::json ReadJsonFile(const std::filesystem::path& path) {
         ++column;
       }
     }
-    throw InputError(path.string(), "line " + std::to_string(line) + ", column " +
-                                        std::to_string(column),
+    throw InputError(file, "line " + std::to_string(line) + ", column " + std::to_string(column),
                      "expected valid JSON (" + std::string(e.what()) + ")");
   } catch (const nlohmann::json::out_of_range& e) {
     // A number literal too large for a double (1e400) is out_of_range.406, not a parse_error.
-    throw InputError(path.string(), "", "expected valid JSON with numbers a double can hold (" +
-                                            std::string(e.what()) + ")");
+    throw InputError(file, "", "expected valid JSON with numbers a double can hold (" +
+                                   std::string(e.what()) + ")");
   }
 }
 

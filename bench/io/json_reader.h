@@ -6,14 +6,22 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
 namespace eodbench {
 
-// Parses a JSON file; InputError naming the file, the line and column of a syntax error.
+// Deeper nesting is refused: nlohmann copies, compares and prints values recursively, so a
+// file of 100000 '[' would overflow the stack. Our files nest at most 11 deep.
+inline constexpr int kMaxJsonDepth = 100;
+
+// Parses a JSON file; InputError naming the file, the line and column of a syntax error, a
+// number too large for a double, or nesting deeper than kMaxJsonDepth.
 nlohmann::json ReadJsonFile(const std::filesystem::path& path);
+// The same for `text`, the contents of `file` (named in messages).
+nlohmann::json ParseJsonText(std::string_view text, const std::string& file);
 
 // Reads the fields of one JSON object with range checks, and remembers which keys were read
 // so that Finish() can reject unknown ones (a typo in a key is an error, not a silent

@@ -2,7 +2,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <limits>
 
 #include "bench/io/input_error.h"
 #include "bench/io/json_reader.h"
@@ -73,11 +72,13 @@ json MakeThresholds(const json& tables, const ThresholdRule& rule) {
   json bounds = json::object();
   const json& experiments = Member(tables, "experiments", "");
   if (!experiments.is_object()) {
-    throw InputError(kTablesFile, "experiments", "expected an object, got " + Describe(experiments));
+    throw InputError(kTablesFile, "experiments",
+                     "expected an object, got " + Describe(experiments));
   }
   for (const auto& [experiment, runs] : experiments.items()) {
     if (!runs.is_object()) {
-      throw InputError(kTablesFile, "experiments." + experiment, "expected an object of controllers");
+      throw InputError(kTablesFile, "experiments." + experiment,
+                       "expected an object of controllers");
     }
     for (const auto& [controller, run] : runs.items()) {
       const std::string path = "experiments." + experiment + "." + controller;
@@ -153,9 +154,9 @@ std::vector<std::string> CheckThresholds(const json& thresholds, const json& tab
             failures.push_back(who + " " + q + " " + metric + " is null (never settled), bound " + Number(limit));
             continue;
           }
-          const double measured =
-              CheckedNumber(value, kTablesFile, path + ".joints[" + std::to_string(index) + "]." + metric,
-                            0.0, std::numeric_limits<double>::max(), "");
+          const double measured = CheckedNumber(
+              value, kTablesFile, path + ".joints[" + std::to_string(index) + "]." + metric, 0.0,
+              kMaxBound, "");
           if (measured > limit) {
             failures.push_back(who + " " + q + " " + metric + " " + Number(measured) + " > " +
                                Number(limit));
