@@ -24,11 +24,17 @@ target_include_directories(bench PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_D
 target_link_libraries(bench PUBLIC controllers mujoco::mujoco nlohmann_json::nlohmann_json
                                    Threads::Threads)
 
+add_subdirectory(render)
+
 add_executable(eodbench
   cli/main.cc
   cli/run_command.cc
   cli/metrics_command.cc
   cli/tables_command.cc
   cli/tune_command.cc
+  cli/render_command.cc
 )
 target_link_libraries(eodbench PRIVATE bench CLI11::CLI11)
+if(TARGET bench_render)
+  target_link_libraries(eodbench PRIVATE bench_render)
+endif()

@@ -1,7 +1,14 @@
 #!/usr/bin/env bash
 # Sets up (scripts/setup.sh) and runs the main job: every experiment with every controller,
-# the paper's Tables 4-9 beside ours, into reports/.
+# the paper's Tables 4-9 beside ours and the paper's figures, into reports/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
-./build/bench/eodbench tables --out reports
+B=./build/bench/eodbench
+traces=build/traces   # about 100 MB of CSV: kept out of the repository
+$B tables --out reports --traces "$traces"
+/usr/bin/python3 scripts/figures.py --traces "$traces" --tables reports/tables.json --out reports/figures
+# Fig. 19: the arm at successive instants of exp3's third step (q3 from 80 to 110 deg at t = 10 s).
+$B render --scenario scenarios/exp3.json --controller abftsmc,rcsmc,pid \
+  --sequence 10,10.5,11,11.5,12,13 --out reports/figures
+echo "reproduce: reports/tables.md and reports/figures/ are up to date"

@@ -9,7 +9,8 @@ packages=(
   libmujoco-dev libmujoco-samples libqhull-dev
   libeigen3-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  libosmesa6-dev liblodepng-dev libvalijson-dev
+  libosmesa6-dev liblodepng-dev libvalijson-dev zlib1g-dev
+  python3-matplotlib
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -20,6 +20,7 @@ void AddRunCommand(CLI::App& app);
 void AddMetricsCommand(CLI::App& app);
 void AddTablesCommand(CLI::App& app);  // tables, thresholds, check
 void AddTuneCommand(CLI::App& app);
+void AddRenderCommand(CLI::App& app);
 
 }  // namespace eodbench
 

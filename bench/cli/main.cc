@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   eodbench::AddMetricsCommand(app);
   eodbench::AddTablesCommand(app);
   eodbench::AddTuneCommand(app);
+  eodbench::AddRenderCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

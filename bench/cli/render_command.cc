@@ -1,0 +1,267 @@
+// eodbench render: off-screen pictures of a run (OSMesa, no display, no GPU).
+//
+//   frames:   one controller, DIR/frame_00000.png ... at 1/fps s steps, the first at t = 0 and
+//             the last at the run's end; the reference pose as a green translucent ghost;
+//             --video FILE.mp4 encodes them with ffmpeg if it is on PATH.
+//   sequence: --sequence t1,t2,... : the arm at those instants in one image (Fig. 19), the
+//             end effector's path (green) and its reference path (dashed blue), per controller
+//             DIR/<scenario>-<controller>-sequence.png, and with several controllers
+//             (--controller a,b,c) also the side-by-side sheet DIR/<scenario>-sequence.png.
+// The run is simulated first, exactly as `eodbench run` does; the pictures are drawn from its
+// trace afterwards with a separate model copy, so they cannot change its numbers
+// (--trace FILE writes the same bytes as `eodbench run --trace FILE`).
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "bench/cli/commands.h"
+#include "bench/io/files.h"
+#include "bench/io/input_error.h"
+#include "bench/plant/mujoco_model.h"
+#include "bench/runner/controller_setup.h"
+#include "bench/runner/simulation.h"
+#include "bench/scenario/scenario.h"
+
+#ifdef EODBENCH_HAVE_RENDER
+#include "bench/render/arm_renderer.h"
+#include "bench/render/image.h"
+#include "bench/render/run_pictures.h"
+#include "bench/render/video.h"
+#endif
+
+namespace eodbench {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr double kMaxFps = 240.0;
+constexpr size_t kMaxSequencePoses = 50;
+constexpr int kSheetGap = 6;  // px of white between the panels of a sheet
+
+struct RenderOptions {
+  fs::path scenario;
+  std::vector<std::string> controllers;
+  fs::path out;
+  double fps = 30.0;
+  int width = 640;
+  int height = 480;
+  std::string camera;  // "azimuth,elevation,distance[,x,y,z]"
+  std::optional<fs::path> video;
+  std::vector<double> sequence;
+  std::optional<fs::path> params;
+  std::optional<fs::path> voltages;
+  std::optional<fs::path> trace;
+};
+
+#ifdef EODBENCH_HAVE_RENDER
+
+std::string Fixed(double value, int digits) {
+  char text[64];
+  std::snprintf(text, sizeof text, "%.*f", digits, value);
+  return text;
+}
+
+CameraView ParseCamera(const std::string& text) {
+  CameraView view;
+  if (text.empty()) return view;
+  std::vector<double> values;
+  std::stringstream stream(text);
+  std::string item;
+  while (std::getline(stream, item, ',')) {
+    try {
+      size_t used = 0;
+      values.push_back(std::stod(item, &used));
+      if (used != item.size()) throw std::invalid_argument(item);
+    } catch (const std::exception&) {
+      throw InputError("", "--camera",
+                       "expected numbers azimuth,elevation,distance[,x,y,z], got '" + text + "'");
+    }
+  }
+  if (values.size() != 3 && values.size() != 6) {
+    throw InputError("", "--camera",
+                     "expected azimuth,elevation,distance (deg, deg, m) optionally followed by "
+                     "the look-at point x,y,z (m), got '" +
+                         text + "'");
+  }
+  for (double v : values) {
+    if (!std::isfinite(v))
+      throw InputError("", "--camera", "expected finite numbers, got '" + text + "'");
+  }
+  if (!(values[2] > 0.0)) {
+    throw InputError("", "--camera", "expected a distance > 0 m, got " + FormatExact(values[2]));
+  }
+  view.azimuth = values[0];
+  view.elevation = values[1];
+  view.distance = values[2];
+  if (values.size() == 6) {
+    for (int k = 0; k < 3; ++k) view.lookat[k] = values[3 + k];
+  }
+  return view;
+}
+
+void Render(const RenderOptions& options) {
+  // Everything is read and checked before anything runs or is written.
+  const Scenario scenario = ReadScenario(options.scenario);
+  const ModelPtr model = LoadModel(scenario.model);
+  PlantParameters nominal = ReadPlantParameters(*model);
+  nominal.payload.mass = 0.0;  // the payload is unknown to every controller
+  const NominalModel nominal_model(nominal);
+
+  const bool sequence_mode = !options.sequence.empty();
+  if (options.controllers.empty()) throw InputError("", "--controller", "expected a name");
+  if (!sequence_mode && options.controllers.size() != 1) {
+    throw InputError("", "--controller",
+                     "expected one controller for frames (several only with --sequence), got " +
+                         std::to_string(options.controllers.size()));
+  }
+  if (options.controllers.size() > 1 && (options.params || options.trace)) {
+    throw InputError("", options.params ? "--params" : "--trace",
+                     "expected a single --controller to go with it");
+  }
+  if (sequence_mode && options.video) {
+    throw InputError("", "--video", "expected frames mode (no --sequence)");
+  }
+  if (!(options.fps > 0.0 && options.fps <= kMaxFps)) {
+    throw InputError("", "--fps",
+                     "expected a rate in (0, " + Fixed(kMaxFps, 0) + "] frames/s, got " +
+                         FormatExact(options.fps));
+  }
+  RenderSettings settings;
+  settings.width = options.width;
+  settings.height = options.height;
+  for (const auto& [flag, value] :
+       {std::pair{"--width", options.width}, {"--height", options.height}}) {
+    if (value < 16 || value > 4096) {
+      throw InputError("", flag, "expected pixels in [16, 4096], got " + std::to_string(value));
+    }
+  }
+  settings.camera = ParseCamera(options.camera);
+  std::vector<double> times = options.sequence;
+  std::sort(times.begin(), times.end());
+  if (times.size() > kMaxSequencePoses) {
+    throw InputError("", "--sequence",
+                     "expected at most " + std::to_string(kMaxSequencePoses) + " times, got " +
+                         std::to_string(times.size()));
+  }
+  for (double t : times) {
+    if (!(t >= 0.0 && t <= scenario.duration)) {
+      throw InputError(scenario.file, "--sequence",
+                       "expected times in [0, duration = " + FormatExact(scenario.duration) +
+                           "] s, got " + FormatExact(t));
+    }
+  }
+  std::vector<BuiltController> built;
+  for (const std::string& name : options.controllers) {
+    built.push_back(
+        BuildController(name, scenario, nominal_model, options.params, options.voltages));
+  }
+  std::optional<fs::path> ffmpeg;
+  if (options.video) {
+    ffmpeg = FindOnPath("ffmpeg");
+    if (!ffmpeg) {
+      std::cerr << "eodbench render: ffmpeg is not installed (not on PATH): no video will be "
+                   "written to "
+                << options.video->string()
+                << "; the PNG frames will be (Debian: apt-get install ffmpeg)\n";
+    }
+  }
+
+  ModelPtr render_model = CopyModel(*model);
+  SetPayloadMass(*render_model, scenario.payload_mass);  // visible in exp3, hidden otherwise
+  ArmRenderer renderer(*render_model, settings);
+  fs::create_directories(options.out);
+
+  std::vector<Image> panels;
+  for (BuiltController& controller : built) {
+    const RunResult result = Simulate(scenario, *model, *controller.controller);
+    if (result.status != "ok") {
+      std::cerr << "eodbench render: " << scenario.name << " / " << controller.name << " "
+                << result.status << " at t = " << result.failure_time << " s ("
+                << result.failure_reason << "); drawing up to there\n";
+    }
+    if (options.trace) WriteFileAtomically(*options.trace, TraceCsv(result.trace));
+    if (!sequence_mode) {
+      const auto start = std::chrono::steady_clock::now();
+      const size_t frames = WriteRunFrames(renderer, result.trace, {scenario.name, controller.name},
+                                           options.fps, options.out);
+      const double seconds =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      std::cout << scenario.name << " / " << controller.name << ": " << frames << " frames "
+                << options.width << "x" << options.height << " in " << options.out.string() << " ("
+                << Fixed(frames / seconds, 1) << " frames/s)\n";
+      if (ffmpeg) {
+        EncodeVideo(*ffmpeg, options.out, options.fps, *options.video);
+        std::cout << "video: " << options.video->string() << "\n";
+      }
+    } else {
+      Image image = RunSequence(renderer, result.trace, {scenario.name, controller.name}, times);
+      const fs::path file = options.out / (scenario.name + "-" + controller.name + "-sequence.png");
+      WritePng(file, image);
+      std::cout << file.string() << "\n";
+      panels.push_back(std::move(image));
+    }
+  }
+  if (panels.size() > 1) {
+    const fs::path file = options.out / (scenario.name + "-sequence.png");
+    WritePng(file, SideBySide(panels, kSheetGap));
+    std::cout << file.string() << "\n";
+  }
+}
+
+#else
+
+void Render(const RenderOptions&) {
+  throw InputError("", "render",
+                   "this eodbench was built without off-screen rendering (OSMesa or lodepng "
+                   "not found, or EODBENCH_WITH_RENDER=OFF); install libosmesa6-dev and "
+                   "liblodepng-dev and rebuild");
+}
+
+#endif  // EODBENCH_HAVE_RENDER
+
+}  // namespace
+
+void AddRenderCommand(CLI::App& app) {
+  auto options = std::make_shared<RenderOptions>();
+  CLI::App* render = app.add_subcommand(
+      "render", "Off-screen PNG frames of a run, or a Fig. 19-style pose sequence (OSMesa)");
+  render->add_option("--scenario", options->scenario, "Scenario JSON (scenarios/exp1.json, ...)")
+      ->required();
+  render
+      ->add_option("--controller,--controllers", options->controllers,
+                   "Controller name; several (a,b,c) only with --sequence, for a sheet")
+      ->required()
+      ->delimiter(',');
+  render->add_option("--out", options->out, "Folder for the PNGs")->required();
+  render->add_option("--fps", options->fps, "Frames per second of simulated time")
+      ->capture_default_str();
+  render->add_option("--width", options->width, "Image width, px")->capture_default_str();
+  render->add_option("--height", options->height, "Image height, px")->capture_default_str();
+  render->add_option("--camera", options->camera,
+                     "Free camera azimuth,elevation,distance (deg, deg, m)[,lookat x,y,z (m)]; "
+                     "default 35,-12,1.5,0,0,0.35");
+  render->add_option("--video", options->video,
+                     "Also encode the frames to this file (e.g. run.mp4) if ffmpeg is on PATH");
+  render
+      ->add_option("--sequence", options->sequence,
+                   "Times t1,t2,... (s): draw the arm at those instants in one image instead "
+                   "of frames")
+      ->delimiter(',');
+  render->add_option("--params", options->params,
+                     "JSON file of parameter overrides for the controller: {\"name\": value, ...}");
+  render->add_option("--voltages", options->voltages,
+                     "CSV t,u1,u2,u3 (s, V) for --controller replay; held between rows");
+  render->add_option("--trace", options->trace,
+                     "Also write the run's trace CSV (identical to `eodbench run --trace`)");
+  render->callback([options] { Render(*options); });
+}
+
+}  // namespace eodbench

@@ -1,0 +1,79 @@
+#include "bench/render/run_pictures.h"
+
+#include <cstdio>
+#include <regex>
+#include <stdexcept>
+#include <vector>
+
+#include "bench/render/frame_schedule.h"
+#include "bench/render/png_queue.h"
+
+namespace eodbench {
+namespace {
+
+std::string Fixed(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.2f", value);
+  return text;
+}
+
+Caption RunCaption(const RunLabels& labels, const std::string& t, const std::string& legend) {
+  return Caption{{{"scenario", labels.scenario}, {"controller", labels.controller}, {"t", t}},
+                 legend};
+}
+
+void RemoveFramesFrom(const std::filesystem::path& out, size_t first_stale) {
+  const std::regex frame_name(R"(frame_(\d{5,})\.png)");
+  for (const auto& entry : std::filesystem::directory_iterator(out)) {
+    std::smatch match;
+    const std::string name = entry.path().filename().string();
+    if (std::regex_match(name, match, frame_name) && std::stoull(match[1].str()) >= first_stale) {
+      std::filesystem::remove(entry.path());
+    }
+  }
+}
+
+}  // namespace
+
+size_t WriteRunFrames(ArmRenderer& renderer, const Trace& trace, const RunLabels& labels,
+                      double fps, const std::filesystem::path& out) {
+  if (trace.rows() == 0) throw std::invalid_argument("WriteRunFrames: empty trace");
+  const std::vector<double> times = FrameTimes(trace.t.back(), fps);
+  std::filesystem::create_directories(out);
+  PngQueue queue;  // frame i+1 is drawn while frame i is encoded and written
+  for (size_t i = 0; i < times.size(); ++i) {
+    const size_t row = NearestRow(trace, times[i]);
+    const Caption caption =
+        RunCaption(labels, Fixed(trace.t[row]) + " s", "green ghost: reference");
+    queue.Push(out / FrameFileName(i), renderer.RenderFrame(trace.q[row], trace.qd[row], caption));
+  }
+  queue.Finish();
+  RemoveFramesFrom(out, times.size());
+  return times.size();
+}
+
+Image RunSequence(ArmRenderer& renderer, const Trace& trace, const RunLabels& labels,
+                  std::span<const double> times) {
+  if (trace.rows() == 0 || times.empty()) {
+    throw std::invalid_argument("RunSequence: empty trace or no times");
+  }
+  std::vector<size_t> rows;
+  for (double t : times) rows.push_back(NearestRow(trace, t));
+  PoseSequence sequence;
+  std::string list;
+  for (size_t row : rows) {
+    sequence.poses.push_back(trace.q[row]);
+    sequence.reference_marks.push_back(trace.qd[row]);
+    list += (list.empty() ? "" : ", ") + Fixed(trace.t[row]);
+  }
+  for (size_t row = rows.front(); row <= rows.back(); ++row) {
+    sequence.path.push_back(trace.q[row]);
+    sequence.reference_path.push_back(trace.qd[row]);
+  }
+  sequence.reference_pose = trace.qd[rows.back()];
+  return renderer.RenderSequence(
+      sequence, RunCaption(labels, list + " s",
+                           "green: end effector path; blue: its reference (dots at the instants)"));
+}
+
+}  // namespace eodbench

@@ -1,0 +1,117 @@
+// scripts/figures.py (the paper's figures from traces and tables) writes every expected file,
+// drops only the bar charts without tables, and refuses a bad trace without writing anything.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <set>
+#include <string>
+
+#include "bench/io/files.h"
+#include "tests/cli/cli_helpers.h"
+#include "tests/render/render_test_support.h"
+
+namespace eodbench {
+namespace {
+
+namespace fs = std::filesystem;
+
+bool HaveMatplotlib() {
+  return std::system("/usr/bin/python3 -c 'import matplotlib, numpy' >/dev/null 2>&1") == 0;
+}
+
+std::set<std::string> Files(const fs::path& dir) {
+  std::set<std::string> names;
+  if (!fs::exists(dir)) return names;
+  for (const auto& entry : fs::directory_iterator(dir)) names.insert(entry.path().filename());
+  return names;
+}
+
+std::set<std::string> Expected(const std::string& experiment, bool gains, bool bars) {
+  std::set<std::string> names;
+  std::vector<std::string> figures = {"positions", "velocities", "errors", "voltages"};
+  if (gains) figures.push_back("gains");
+  if (bars) figures.push_back("bars");
+  for (const std::string& figure : figures) {
+    for (const char* extension : {".png", ".svg"})
+      names.insert(experiment + "-" + figure + extension);
+  }
+  return names;
+}
+
+class FiguresScript : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (!HaveMatplotlib()) {
+      GTEST_SKIP() << "/usr/bin/python3 has no matplotlib: apt-get install -y "
+                      "--no-install-recommends python3-matplotlib";
+    }
+    dir_ = testing::FreshFolder("figures");
+    // Two controllers' traces of one short run; the "abftsmc" one carries adaptive gains.
+    const Scenario scenario = testing::ShortScenario(0.5);
+    const ModelPtr model = LoadModel(scenario.model);
+    Trace trace = testing::RunReplay(scenario, *model).trace;
+    WriteFileAtomically(dir_ / "traces" / "short-pid.csv", TraceCsv(trace));
+    for (const char* family : {"alpha_hat", "beta_hat", "eta_hat", "k_hat"}) {
+      for (int j = 1; j <= 3; ++j) trace.signal_names.push_back(family + std::to_string(j));
+    }
+    trace.signals.assign(trace.rows() * trace.signal_names.size(), 0.0);
+    for (size_t row = 0; row < trace.rows(); ++row) {
+      for (size_t k = 0; k < trace.signal_names.size(); ++k) {
+        trace.signals[row * trace.signal_names.size() + k] = 1.0 + k + trace.t[row];
+      }
+    }
+    WriteFileAtomically(dir_ / "traces" / "short-abftsmc.csv", TraceCsv(trace));
+    const std::string joint = R"({"rmse": 1.5, "iae": 2.5, "settling_time": null})";
+    const std::string joints = "{\"joints\": [" + joint + "," + joint + "," + joint + "]}";
+    WriteFileAtomically(dir_ / "tables.json",
+                        "{\"experiments\": {\"short\": {\"pid\": " + joints +
+                            ", \"abftsmc\": " + joints +
+                            "}}, \"paper\": {\"short\": {\"rmse\": {\"pid\": [1, 2, 3]}}}}");
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  testing::Outcome Figures(const std::string& arguments) {
+    const std::string command = "/usr/bin/python3 " + std::string(EODBENCH_SOURCE_DIR) +
+                                "/scripts/figures.py --traces " + (dir_ / "traces").string() +
+                                " --out " + (dir_ / "out").string() + " " + arguments + " 2>&1";
+    FILE* pipe = popen(command.c_str(), "r");
+    std::string output;
+    char buffer[4096];
+    while (size_t n = fread(buffer, 1, sizeof buffer, pipe)) output.append(buffer, n);
+    const int status = pclose(pipe);
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
+  }
+  fs::path dir_;
+};
+
+TEST_F(FiguresScript, WritesEveryExpectedFigure) {
+  const testing::Outcome r = Figures("--tables " + (dir_ / "tables.json").string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_EQ(Files(dir_ / "out"), Expected("short", true, true)) << r.output;
+}
+
+TEST_F(FiguresScript, WithoutTablesOnlyTheBarChartsAreMissing) {
+  const testing::Outcome r = Figures("--tables " + (dir_ / "absent.json").string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("no bar charts"), std::string::npos) << r.output;
+  EXPECT_EQ(Files(dir_ / "out"), Expected("short", true, false)) << r.output;
+}
+
+TEST_F(FiguresScript, WithoutGainColumnsThereIsNoGainsFigure) {
+  fs::remove(dir_ / "traces" / "short-abftsmc.csv");
+  const testing::Outcome r = Figures("");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_EQ(Files(dir_ / "out"), Expected("short", false, false)) << r.output;
+}
+
+TEST_F(FiguresScript, ABadTraceIsExitTwoNamingItAndWritesNothing) {
+  WriteFileAtomically(dir_ / "traces" / "short-rcsmc.csv", "t,qd1\n0,1\n1,2\n");
+  const testing::Outcome r = Figures("");
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("short-rcsmc.csv"), std::string::npos) << r.output;
+  EXPECT_TRUE(Files(dir_ / "out").empty());
+}
+
+}  // namespace
+}  // namespace eodbench

@@ -1,0 +1,115 @@
+// Frames of a run: valid PNGs of the requested size and count, first at t = 0, last at the end,
+// not blank, and the payload drawn only when the scenario has one.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <set>
+#include <string>
+
+#include "bench/render/arm_renderer.h"
+#include "bench/render/frame_schedule.h"
+#include "bench/render/image.h"
+#include "bench/render/run_pictures.h"
+#include "tests/render/render_test_support.h"
+
+namespace eodbench {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::DistinctColours;
+using testing::FreshFolder;
+
+TEST(FrameTimes, FirstAtZeroLastAtTheEnd) {
+  const std::vector<double> exp2 = FrameTimes(20.0, 30.0);
+  ASSERT_EQ(exp2.size(), 601u);
+  EXPECT_EQ(exp2.front(), 0.0);
+  EXPECT_EQ(exp2.back(), 20.0);
+  EXPECT_DOUBLE_EQ(exp2[1], 1.0 / 30.0);
+
+  // An end off the grid gets its own last frame.
+  const std::vector<double> odd = FrameTimes(1.05, 10.0);
+  ASSERT_EQ(odd.size(), 12u);
+  EXPECT_DOUBLE_EQ(odd[10], 1.0);
+  EXPECT_EQ(odd.back(), 1.05);
+
+  EXPECT_EQ(FrameTimes(0.0, 30.0), std::vector<double>{0.0});
+  EXPECT_THROW(FrameTimes(1.0, 0.0), std::invalid_argument);
+  EXPECT_THROW(FrameTimes(-1.0, 30.0), std::invalid_argument);
+}
+
+TEST(FrameTimes, NearestRowAndFileNames) {
+  Trace trace;
+  trace.t = {0.0, 0.001, 0.002, 0.003};
+  EXPECT_EQ(NearestRow(trace, -1.0), 0u);
+  EXPECT_EQ(NearestRow(trace, 0.0014), 1u);
+  EXPECT_EQ(NearestRow(trace, 0.0016), 2u);
+  EXPECT_EQ(NearestRow(trace, 9.0), 3u);
+  EXPECT_EQ(FrameFileName(0), "frame_00000.png");
+  EXPECT_EQ(FrameFileName(1234), "frame_01234.png");
+}
+
+TEST(RunFrames, ValidPngsOfTheRequestedSizeAndCountAndNotBlank) {
+  const Scenario scenario = testing::ShortScenario(1.0);
+  const ModelPtr model = LoadModel(scenario.model);
+  const RunResult run = testing::RunReplay(scenario, *model);
+  ASSERT_EQ(run.status, "ok");
+
+  ArmRenderer renderer(*model, testing::Sized(320, 240));
+  const fs::path dir = FreshFolder("frames");
+  WritePng(dir / "frame_00042.png", Image{16, 16, std::vector<unsigned char>(16 * 16 * 3, 0)});
+
+  const size_t frames = WriteRunFrames(renderer, run.trace, {"short", "replay"}, 10.0, dir);
+  EXPECT_EQ(frames, 11u);  // t = 0, 0.1, ..., 1.0 s
+
+  std::set<std::string> names;
+  for (const auto& entry : fs::directory_iterator(dir)) names.insert(entry.path().filename());
+  std::set<std::string> expected;
+  for (size_t i = 0; i < frames; ++i) expected.insert(FrameFileName(i));
+  EXPECT_EQ(names, expected) << "the stale frame_00042.png must be gone, and no temporaries left";
+
+  std::vector<Image> images;
+  for (size_t i = 0; i < frames; ++i) {
+    images.push_back(ReadPng(dir / FrameFileName(i)));
+    const Image& image = images.back();
+    EXPECT_EQ(image.width, 320);
+    EXPECT_EQ(image.height, 240);
+    EXPECT_GT(DistinctColours(image), 200u) << FrameFileName(i) << " looks blank";
+  }
+  // The arm moves under 12 V: the first and last frames differ in many pixels.
+  size_t changed = 0;
+  for (size_t i = 0; i < images.front().rgb.size(); ++i) {
+    changed += images.front().rgb[i] != images.back().rgb[i];
+  }
+  EXPECT_GT(changed, 1000u);
+  fs::remove_all(dir);
+}
+
+TEST(RunFrames, ThePayloadIsDrawnOnlyWhenTheScenarioHasOne) {
+  const ModelPtr plain = LoadModel(testing::ModelPath());
+  ModelPtr loaded = CopyModel(*plain);
+  SetPayloadMass(*loaded, 10.0);
+  ModelPtr absent = CopyModel(*plain);
+  SetPayloadMass(*absent, 0.0);
+  const Vec3 q(1.75, 2.27, 1.75);  // exp2's first reference, rad
+
+  const Caption none;
+  ArmRenderer with(*loaded, RenderSettings{});
+  const Image with_image = with.RenderFrame(q, std::nullopt, none);
+  // The payload's centre is at the end effector; the sphere (r = 5 cm) is red.
+  const auto pixel = with.Project(with.EndEffector(q));
+  ASSERT_TRUE(pixel);
+  const int column = static_cast<int>((*pixel)[0]);
+  const int row = static_cast<int>((*pixel)[1]);
+  ArmRenderer without(*absent, RenderSettings{});
+  const Image without_image = without.RenderFrame(q, std::nullopt, none);
+
+  // Just beside the end effector, off the forearm and its tip: payload or background.
+  const unsigned char* red = with_image.At(column, row - 12);
+  const unsigned char* bare = without_image.At(column, row - 12);
+  EXPECT_GT(red[0], 2 * red[1]) << "expected the red payload";
+  EXPECT_GT(red[0], 2 * red[2]);
+  EXPECT_LT(bare[0], 2 * bare[1] + 10) << "expected no payload";
+}
+
+}  // namespace
+}  // namespace eodbench
