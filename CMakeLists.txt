@@ -18,6 +18,16 @@ if(EODBENCH_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+option(EODBENCH_FUZZ "Build the libFuzzer targets in tests/fuzz (needs clang)" OFF)
+if(EODBENCH_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "EODBENCH_FUZZ needs clang: configure with CC=clang CXX=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 # Every number a test or report depends on must be bit-for-bit repeatable: no -ffast-math,
 # no FMA contraction that could differ between translation units.
 add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off)
@@ -41,4 +51,8 @@ if(EODBENCH_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
+endif()
+
+if(EODBENCH_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "bench/io/csv.h"
+#include "bench/io/files.h"
 #include "bench/io/input_error.h"
 #include "bench/io/json_reader.h"
 
@@ -204,7 +205,11 @@ Scenario ReadScenario(const std::filesystem::path& path) {
 }
 
 std::vector<VoltageRow> ReadVoltageCsv(const std::filesystem::path& path) {
-  const CsvTable table = CsvTable::Read(path);
+  return ParseVoltageCsv(ReadTextFile(path), path.string());
+}
+
+std::vector<VoltageRow> ParseVoltageCsv(std::string_view text, const std::string& file) {
+  const CsvTable table = CsvTable::Parse(text, file);
   const std::vector<double>& t = table.Column("t");
   const std::vector<double>* u[kJoints] = {&table.Column("u1"), &table.Column("u2"),
                                            &table.Column("u3")};
@@ -213,7 +218,7 @@ std::vector<VoltageRow> ReadVoltageCsv(const std::filesystem::path& path) {
     rows[k].t = t[k];
     for (int i = 0; i < kJoints; ++i) rows[k].u[i] = (*u[i])[k];
   }
-  return CheckSchedule(std::move(rows), path.string(), "t,u1,u2,u3");
+  return CheckSchedule(std::move(rows), file, "t,u1,u2,u3");
 }
 
 }  // namespace eodbench

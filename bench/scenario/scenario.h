@@ -51,6 +51,8 @@ Scenario ParseScenario(const nlohmann::json& json, const std::string& file,
 
 // Rows t,u1,u2,u3 (s, V) from a voltage CSV, validated (t >= 0, strictly increasing).
 std::vector<VoltageRow> ReadVoltageCsv(const std::filesystem::path& path);
+// The same from the file's text; `file` names it in messages.
+std::vector<VoltageRow> ParseVoltageCsv(std::string_view text, const std::string& file);
 
 }  // namespace eodbench
 

@@ -1,0 +1,97 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer targets of tests/fuzz with clang into build-fuzz/ (installing clang and
+# libclang-rt-14-dev from Debian's archive if missing) and runs each for a bounded time on a
+# copy of its committed seed corpus, so tests/fuzz/corpus/ is never modified.
+#
+#   scripts/fuzz.sh [SECONDS] [TARGET...]    default: 60 s each, every target
+#
+# Prints libFuzzer's final stats (executions, coverage) per target and exits 1 if any
+# target found a crash; the crashing inputs are kept in build-fuzz/fuzz-findings/<target>/.
+# Environment: EODBENCH_FUZZ_BUILD_DIR (default build-fuzz), EODBENCH_FUZZ_JOBS (build -j).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+seconds="${1:-60}"
+shift || true
+targets=("$@")
+[ ${#targets[@]} -gt 0 ] || targets=(scenario params csv thresholds)
+if ! [[ "$seconds" =~ ^[0-9]+$ ]] || [ "$seconds" -lt 1 ]; then
+  echo "fuzz: expected a whole number of seconds, got '$seconds'" >&2
+  exit 2
+fi
+
+packages=(cmake make clang libclang-rt-14-dev
+          libmujoco-dev libeigen3-dev libcli11-dev nlohmann-json3-dev)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "fuzz: installing ${missing[*]}"
+  sudo=""
+  [ "$(id -u)" -ne 0 ] && sudo="sudo"
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends \
+    "${missing[@]}"
+fi
+
+build_dir="${EODBENCH_FUZZ_BUILD_DIR:-build-fuzz}"
+# RelWithDebInfo without -DNDEBUG: assertions (nlohmann's JSON_ASSERT, Eigen's) stay on, so an
+# unchecked access that would be silent undefined behaviour in Release aborts here.
+CC=clang CXX=clang++ cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O2 -g" -DEODBENCH_FUZZ=ON \
+  -DEODBENCH_BUILD_TESTS=OFF -DEODBENCH_BUILD_BENCHMARKS=OFF >/dev/null
+if ! grep -q "^EODBENCH_FUZZ:BOOL=ON" "$build_dir/CMakeCache.txt"; then
+  echo "fuzz: the top-level CMakeLists.txt has no EODBENCH_FUZZ option (tests/fuzz/README.md)" >&2
+  exit 2
+fi
+cmake --build "$build_dir" -j"${EODBENCH_FUZZ_JOBS:-$(nproc)}" \
+  --target "${targets[@]/%/_fuzzer}"
+
+work="$(mktemp -d "${TMPDIR:-/tmp}/eodbench-fuzz.XXXXXX")"
+trap 'rm -rf "$work"' EXIT
+findings_root="$(cd "$build_dir" && pwd)/fuzz-findings"
+failed=()
+for t in "${targets[@]}"; do
+  binary="$build_dir/tests/fuzz/${t}_fuzzer"
+  corpus="tests/fuzz/corpus/$t"
+  if [ ! -x "$binary" ] || [ ! -d "$corpus" ]; then
+    echo "fuzz: no target '$t' (expected $binary and $corpus)" >&2
+    exit 2
+  fi
+  cp -r "$corpus" "$work/$t"
+  findings="$findings_root/$t"
+  rm -rf "$findings" && mkdir -p "$findings"
+  status=0
+  # Every input that once crashed this target runs once, before any fuzzing.
+  regressions=(tests/fuzz/regressions/"$t"/*)
+  if [ -e "${regressions[0]}" ]; then
+    echo "== $t: ${#regressions[@]} regression inputs"
+    "$binary" -artifact_prefix="$findings/" "${regressions[@]}" >"$work/$t.log" 2>&1 || status=$?
+  fi
+  if [ "$status" -eq 0 ]; then
+    echo "== $t: ${seconds} s"
+    # -rss_limit_mb: the readers hold one small document; more is a leak or a blow-up.
+    dict=()
+    [ -f "tests/fuzz/dict/$t.dict" ] && dict=(-dict="tests/fuzz/dict/$t.dict")
+    "$binary" -max_total_time="$seconds" -print_final_stats=1 -timeout=10 -rss_limit_mb=2048 \
+      -max_len=8192 "${dict[@]}" -artifact_prefix="$findings/" "$work/$t" \
+      >"$work/$t.log" 2>&1 || status=$?
+  fi
+  grep -E "^(#[0-9]+[[:space:]]+DONE|stat::)" "$work/$t.log" || true
+  if [ "$status" -ne 0 ] || ls "$findings" | grep -q .; then
+    echo "fuzz: $t FOUND A CRASH (exit $status); inputs in $findings; from the log:"
+    grep -E "FINDING|ERROR|SUMMARY|Assertion|runtime error|what\(\)| in eodbench::|Test unit" \
+      "$work/$t.log" | head -30 || true
+    cp "$work/$t.log" "$findings/log.txt"
+    failed+=("$t")
+  else
+    rm -rf "$findings"
+  fi
+done
+
+if [ ${#failed[@]} -gt 0 ]; then
+  echo "fuzz: crashes in ${failed[*]}" >&2
+  exit 1
+fi
+echo "fuzz: no crashes in ${targets[*]}"

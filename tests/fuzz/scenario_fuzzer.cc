@@ -1,0 +1,74 @@
+// libFuzzer target: the scenario reader. Bytes -> ParseJsonText (as ReadJsonFile) ->
+// ParseScenario, then every controller the scenario could run is built from it
+// (BuildController, which applies the scenario's "controllers" overrides and, for replay,
+// its "voltages").
+//
+// Expected outcomes: JSON that ReadJsonFile refuses (the input is then kept out of the
+// corpus) or an InputError. A crash, a sanitizer report, any other exception, or an
+// accepted scenario that breaks a promise of scenario.h (checked below) is a finding.
+
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <exception>
+#include <optional>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "bench/io/input_error.h"
+#include "bench/runner/controller_setup.h"
+#include "bench/scenario/scenario.h"
+#include "tests/controllers/test_plant.h"
+#include "tests/fuzz/fuzz_support.h"
+
+namespace eodbench {
+namespace {
+
+using fuzz::Finding;
+
+void CheckAccepted(const Scenario& s) {
+  if (!(s.duration > 0 && s.duration <= kMaxDuration)) Finding("duration out of range");
+  if (!(s.timestep >= kMinTimestep && s.timestep <= kMaxTimestep)) Finding("timestep out of range");
+  if (s.StepsPerSample() < 1) Finding("control period shorter than one timestep");
+  if (s.PhysicsSteps() < s.StepsPerSample()) Finding("duration shorter than one control period");
+  if (!s.initial_pose_deg.allFinite()) Finding("non-finite initial pose");
+  if (!(s.payload_mass >= 0 && s.payload_mass <= kMaxPayload)) Finding("payload out of range");
+  for (const double t : {0.0, 0.5 * s.duration, s.duration}) {
+    const Reference r = s.reference.Evaluate(t);
+    if (!r.q.allFinite() || !r.qdot.allFinite() || !r.qddot.allFinite()) {
+      Finding("non-finite reference at t = " + std::to_string(t));
+    }
+  }
+}
+
+void Run(const nlohmann::json& json) {
+  const Scenario scenario = ParseScenario(json, "fuzz.json", "/nonexistent/scenarios");
+  CheckAccepted(scenario);
+  for (const std::string& name : ControllerNames()) {
+    try {
+      BuiltController built =
+          BuildController(name, scenario, TestModel(), std::nullopt, std::nullopt);
+      if (built.controller == nullptr) Finding("BuildController built no controller for " + name);
+    } catch (const InputError&) {
+      // expected: bad overrides, or replay without a schedule
+    }
+  }
+}
+
+}  // namespace
+}  // namespace eodbench
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  nlohmann::json json;
+  // Refused by ReadJsonFile: keep it out of the corpus.
+  if (!eodbench::fuzz::ParseJson(eodbench::fuzz::Text(data, size), json)) return -1;
+  try {
+    eodbench::Run(json);
+  } catch (const eodbench::InputError&) {
+    // expected: a refused scenario
+  } catch (const std::exception& e) {
+    eodbench::fuzz::UnexpectedException(e);
+  }
+  return 0;
+}
