@@ -115,3 +115,43 @@ TEST(Abftsmc, AdaptiveGainsStayInsideTheirProjectionBoundsOnEveryExperiment) {
 
 }  // namespace
 }  // namespace eodbench
+
+namespace eodbench {
+namespace {
+
+// On the MuJoCo plant, holding still against the unknown 10 kg payload: q'' = 0, so the
+// plant's true lumped disturbance f in q'' = f + b0 u is exactly -b0 u. The ESO's estimate z3
+// must converge to it (RCSMC's signal eso_disturbance<i>).
+TEST(Rcsmc, ObserverConvergesToTheConstantDisturbanceOfAHeldPayload) {
+  const nlohmann::json json = {
+      {"model", (testing::SourceDir() / "models/eod3.xml").string()},
+      {"duration", 6.0},
+      {"initial_pose", {100, 130, 100}},
+      {"payload_mass", 10.0},
+      {"sensors", "ideal"},
+      {"reference", {{"type", "steps"}, {"table", {{{"t", 0}, {"q", {100, 130, 100}}}}}}}};
+  PreparedScenario prepared;
+  prepared.scenario = ParseScenario(json, "hold.json", testing::SourceDir());
+  prepared.model = LoadModel(prepared.scenario.model);
+  prepared.nominal.emplace(ReadPlantParameters(*prepared.model));  // payload 0: unknown
+  const ExperimentRun run = RunExperiment(prepared, "rcsmc");
+  ASSERT_EQ(run.result.status, "ok");
+  const Trace& trace = run.result.trace;
+  const size_t n = trace.signal_names.size();
+  const size_t last = trace.rows() - 2;  // the last row carries no new sample
+  const Vec3 q = trace.q[last];
+  const Vec3 b0 = prepared.nominal->VoltageMassMatrix(q).diagonal().cwiseInverse();
+  const Vec3 u = run.result.sample_u.back();
+  for (int i = 1; i < kJoints; ++i) {  // q2, q3 carry the payload's weight; q1 carries none
+    const std::string name = "eso_disturbance" + std::to_string(i + 1);
+    const auto it = std::find(trace.signal_names.begin(), trace.signal_names.end(), name);
+    ASSERT_NE(it, trace.signal_names.end());
+    const double z3 = trace.signals[last * n + (it - trace.signal_names.begin())];
+    const double f = -b0[i] * u[i];
+    EXPECT_GT(std::abs(f), 0.1) << name << ": the payload should need a holding voltage";
+    EXPECT_NEAR(z3, f, 0.02 * std::abs(f)) << name;
+  }
+}
+
+}  // namespace
+}  // namespace eodbench
