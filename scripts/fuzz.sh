@@ -22,18 +22,7 @@ fi
 
 packages=(cmake make clang libclang-rt-14-dev
           libmujoco-dev libeigen3-dev libcli11-dev nlohmann-json3-dev)
-missing=()
-for p in "${packages[@]}"; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
-done
-if [ ${#missing[@]} -gt 0 ]; then
-  echo "fuzz: installing ${missing[*]}"
-  sudo=""
-  [ "$(id -u)" -ne 0 ] && sudo="sudo"
-  $sudo apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends \
-    "${missing[@]}"
-fi
+bash scripts/ensure-packages.sh "${packages[@]}"
 
 build_dir="${EODBENCH_FUZZ_BUILD_DIR:-build-fuzz}"
 # RelWithDebInfo without -DNDEBUG: assertions (nlohmann's JSON_ASSERT, Eigen's) stay on, so an
