@@ -1,20 +1,14 @@
 #include "bench/metrics/trace_metrics.h"
 
-#include <charconv>
 #include <stdexcept>
 #include <string_view>
 
+#include "bench/io/files.h"
 #include "bench/io/input_error.h"
 #include "controllers/common/types.h"
 
 namespace eodbench {
 namespace {
-
-std::string Number(double value) {
-  char buffer[32];
-  const auto result = std::to_chars(buffer, buffer + sizeof(buffer), value);
-  return std::string(buffer, result.ptr);
-}
 
 std::string ColumnName(std::string_view stem, int joint) {
   return std::string(stem) + std::to_string(joint);
@@ -30,8 +24,8 @@ void RequireIncreasingTime(const std::vector<double>& t, const std::string& file
   for (std::size_t i = 1; i < t.size(); ++i) {
     if (!(t[i] > t[i - 1])) {
       throw InputError(file, RowField("t", i),
-                       "expected a time after the previous row's " + Number(t[i - 1]) +
-                           " s, got " + Number(t[i]));
+                       "expected a time after the previous row's " + FormatExact(t[i - 1]) +
+                           " s, got " + FormatExact(t[i]));
     }
   }
 }
@@ -47,7 +41,7 @@ std::vector<std::size_t> ControlSampleRows(const CsvTable& table, const std::str
   const std::vector<double>& flag = table.Column("sample");
   for (std::size_t i = 0; i < flag.size(); ++i) {
     if (flag[i] != 0.0 && flag[i] != 1.0) {
-      throw InputError(file, RowField("sample", i), "expected 0 or 1, got " + Number(flag[i]));
+      throw InputError(file, RowField("sample", i), "expected 0 or 1, got " + FormatExact(flag[i]));
     }
     if (flag[i] == 1.0) rows.push_back(i);
   }

@@ -16,8 +16,9 @@ constexpr const char* kName = "ctpd";
 }  // namespace
 
 ParameterList ComputedTorqueDefaults() {
-  // Critically damped error dynamics at 20 rad/s: Kp = 20^2, Kd = 2 * 20. Without an
-  // integral the worm gear's drag (~0.6 V) leaves 0.6 / (M_T Kp) ~ 0.13 deg of error.
+  // Frozen output of `eodbench tune --budget 150 --seed 1` on exp1 (controllers/README.md),
+  // from the critically damped start Kp = 20^2, Kd = 2 * 20. Without an integral the worm
+  // gear's drag (~0.6 V) leaves about 0.6 / (M_T Kp) ~ 0.02 deg of error at these gains.
   return {
       {"kp", "1/s^2", "position gain", 0.0, 1e5, {2573.0}},
       {"kd", "1/s", "rate gain", 0.0, 1e3, {32.0}},
