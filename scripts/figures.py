@@ -19,9 +19,10 @@ Trace columns (bench/runner/simulation.h, TraceCsv): t,qd1..3,q1..3,u1..3,dq1..3
 dqm1..3,sample, then the controller's signals (ABFTSMC: alpha_hat1.., beta_hat1..,
 eta_hat1.., k_hat1..). Degrees, deg/s, volts, seconds.
 
-Tables (eodbench tables): {"experiments": {"exp1": {"pid": {"joints": [{"rmse", "iae",
-...}, ...]}, "abftsmc": {"parameters": {"alpha0", ..., "gain_min_factor", ...}, ...}}},
-"paper": {"exp1": {"rmse": {"pid": [3 values]}, "iae": {...}}}}; a missing --tables file
+Tables (eodbench tables): {"experiments": {"exp1": {"pid": {"joints": [{"rmse_10s",
+"iae_paper", ...}, ...]}, "abftsmc": {"parameters": {"alpha0", ..., "gain_min_factor", ...},
+...}}}, "paper_of": {"real-arm-exp1": "exp1", ...}, "paper": {"exp1": {"rmse": {"pid": [3
+values]}, "iae": {...}}}}; a missing --tables file
 only drops the bar charts and the gains' bounds (with a note), a malformed one is an error.
 
 The time-series figures are rows of the FIGURES table, all drawn by plot(); a new one is a
@@ -109,7 +110,7 @@ def find_traces(folder):
         stem, extension = os.path.splitext(name)
         if extension != ".csv" or "-" not in stem:
             continue
-        experiment, controller = stem.split("-", 1)
+        experiment, controller = stem.rsplit("-", 1)  # controller names have no "-"
         found.setdefault(experiment, {})[controller] = os.path.join(folder, name)
     if not found:
         raise InputError(f"{folder}: --traces: no <exp>-<controller>.csv files in it")
@@ -331,7 +332,11 @@ def table_values(tables, path, experiment, controller, metric):
 
 
 def paper_values(tables, experiment, controller, metric):
-    """The paper's three values from tables["paper"], or None where it has none."""
+    """The paper's three values from tables["paper"] for the paper experiment that
+    `experiment` stands for (tables["paper_of"], else its own name), or None where it has none."""
+    paper_of = tables.get("paper_of")
+    if isinstance(paper_of, dict) and experiment in paper_of:
+        experiment = paper_of[experiment]
     values = tables
     for key in ("paper", experiment, metric, controller):
         values = values.get(key) if isinstance(values, dict) else None
@@ -367,19 +372,27 @@ def gain_bounds(tables, path, experiment):
             for (family, _), initial in zip(GAIN_FAMILIES, GAIN_INITIAL_VALUES)}
 
 
+# Our metric and the paper's column it is set beside: the paper's RMSE and IAE columns are
+# over the first 10 s (bench/metrics/README.md), so the bars are too.
+BAR_METRICS = (("rmse_10s", "rmse"), ("iae_paper", "iae"))
+BAR_LABELS = {"rmse_10s": "RMSE$_{10}$", "iae_paper": "IAE (paper)"}
+
+
 def plot_bars(experiment, tables, path, out, written):
     """RMSE and IAE bars (ours solid, the paper's hatched); returns whether it drew."""
     controllers = ordered(tables["experiments"].get(experiment, {}).keys())
     if not controllers:
         return False
     figure, axes = plt.subplots(1, 2, figsize=(10.0, 4.2), constrained_layout=True)
-    figure.suptitle(f"{experiment}: RMSE and IAE per joint (solid: ours, hatched: paper)")
-    for axis, metric, unit in zip(axes, ("rmse", "iae"), ("deg", "deg·s")):
+    figure.suptitle(f"{experiment}: RMSE and IAE over the first 10 s, per joint "
+                    "(solid: ours, hatched: paper)")
+    for axis, (metric, paper_metric), unit in zip(
+            axes, BAR_METRICS, ("deg", "deg·s$^{1/2}$")):
         series = []
         for controller in controllers:
             ours = table_values(tables, path, experiment, controller, metric)
             if ours is not None:
-                paper = paper_values(tables, experiment, controller, metric)
+                paper = paper_values(tables, experiment, controller, paper_metric)
                 series.append((controller, ours, paper))
         with_paper = any(paper is not None for _, _, paper in series)
         bars_per_joint = len(series) * (2 if with_paper else 1)
@@ -397,7 +410,7 @@ def plot_bars(experiment, tables, path, out, written):
                              label=f"{label(controller)}, paper")
                 slot += 1
         axis.set_xticks(x, [f"$q_{j}$" for j in JOINTS])
-        axis.set_ylabel(f"{metric.upper()} ({unit})")
+        axis.set_ylabel(f"{BAR_LABELS[metric]} ({unit})")
         axis.grid(True, axis="y", alpha=0.3)
     axes[0].legend(loc="best", fontsize="x-small")
     save(figure, out, f"{experiment}-bars", written)
@@ -435,7 +448,7 @@ def main(argv):
         if tables is not None:
             for e in experiments:
                 for c in tables["experiments"].get(e, {}):
-                    for metric in ("rmse", "iae"):
+                    for metric, _ in BAR_METRICS:
                         table_values(tables, arguments.tables, e, c, metric)
                 bounds[e] = gain_bounds(tables, arguments.tables, e)
         for e in experiments:

@@ -17,6 +17,7 @@
 #include "bench/report/thresholds.h"
 #include "bench/runner/experiment.h"
 #include "bench/runner/job_pool.h"
+#include "bench/runner/data_files.h"
 #include "bench/runner/memory_budget.h"
 
 namespace eodbench {
@@ -27,27 +28,21 @@ namespace fs = std::filesystem;
 struct TablesArgs {
   fs::path out = "reports";
   int jobs = 0;
-  std::vector<fs::path> scenarios = {"scenarios/exp1.json", "scenarios/exp2.json",
-                                     "scenarios/exp3.json"};
+  std::vector<fs::path> scenarios;  // empty: DefaultSections
   std::vector<std::string> controllers;
-  fs::path paper = "reports/paper.json";
+  std::optional<fs::path> paper;    // empty: reports/paper.json here or in the data folder
   std::optional<fs::path> traces;
 };
 
-// Results, traces and reports are keyed by the scenario's file stem and the controller's
-// name: two of either would overwrite each other's results.
-void CheckUniqueNames(const std::vector<fs::path>& scenarios,
-                      const std::vector<std::string>& controllers) {
-  std::map<std::string, fs::path> stems;
-  for (const fs::path& s : scenarios) {
-    const auto [it, fresh] = stems.emplace(s.stem().string(), s);
-    if (!fresh) {
-      throw InputError("command line", "--scenarios",
-                       it->second.string() + " and " + s.string() + " share the name '" +
-                           it->first + "'; results are keyed by the file name without .json, "
-                           "so expected scenarios with different names");
-    }
-  }
+// `relative` in the current folder if it is there, else in eodbench's data folder (an installed
+// eodbench run from anywhere), else as given, for the error message to name.
+fs::path HereOrData(const fs::path& relative) {
+  if (fs::exists(relative)) return relative;
+  return FindDataFile(relative).value_or(relative);
+}
+
+// Two controllers of one name would overwrite each other's results.
+void CheckUniqueControllers(const std::vector<std::string>& controllers) {
   for (size_t i = 0; i < controllers.size(); ++i) {
     if (std::find(controllers.begin(), controllers.begin() + i, controllers[i]) !=
         controllers.begin() + i) {
@@ -60,25 +55,33 @@ void CheckUniqueNames(const std::vector<fs::path>& scenarios,
 void WriteTables(const TablesArgs& args) {
   // Everything is read and checked before anything runs: the paper, every scenario with every
   // controller (its overrides included), the output paths, and the memory of the runs.
-  const PaperTables paper = ReadPaperTables(args.paper);
+  const fs::path paper_path = args.paper.value_or(HereOrData("reports/paper.json"));
+  const PaperTables paper = ReadPaperTables(paper_path);
   TablesOptions options;
-  options.scenarios = args.scenarios;
   options.controllers = args.controllers;
   if (options.controllers.empty()) {
     for (const ControlLawEntry& entry : Catalog()) options.controllers.push_back(entry.law.name);
   }
-  if (options.scenarios.empty()) throw InputError("command line", "--scenarios", "expected at least one scenario");
-  CheckUniqueNames(options.scenarios, options.controllers);
+  CheckUniqueControllers(options.controllers);
+  std::vector<fs::path> scenario_files;
+  if (args.scenarios.empty()) {
+    options.sections = DefaultSections(HereOrData("scenarios"));
+  } else {
+    options.sections = {{"Scenarios", SectionKind::kPaper, args.scenarios}};
+  }
+  for (const TablesSection& section : options.sections) {
+    scenario_files.insert(scenario_files.end(), section.scenarios.begin(), section.scenarios.end());
+  }
 
   OutputSet outputs;
-  outputs.AddInput(args.paper);
-  const size_t runs = options.scenarios.size() * options.controllers.size();
+  outputs.AddInput(paper_path);
+  const size_t runs = scenario_files.size() * options.controllers.size();
   const int threads = JobThreads(args.jobs, runs);
   RunMemory largest;
   const Scenario* largest_scenario = nullptr;
   std::vector<PreparedScenario> prepared;
-  prepared.reserve(options.scenarios.size());  // largest_scenario points into it
-  for (const fs::path& path : options.scenarios) {
+  prepared.reserve(scenario_files.size());  // largest_scenario points into it
+  for (const fs::path& path : scenario_files) {
     prepared.push_back(PrepareScenario(path));
     const Scenario& scenario = prepared.back().scenario;
     outputs.AddInput(path);
@@ -92,6 +95,14 @@ void WriteTables(const TablesArgs& args) {
         largest_scenario = &prepared.back().scenario;
       }
     }
+  }
+  // Given scenarios make a paper section when each stands for one of the paper's experiments,
+  // else a precision section.
+  if (!args.scenarios.empty()) {
+    const bool all_paper = std::all_of(prepared.begin(), prepared.end(), [&](const PreparedScenario& p) {
+      return paper.Find(p.scenario.paper) != nullptr;
+    });
+    if (!all_paper) options.sections.front().kind = SectionKind::kPrecision;
   }
   outputs.AddFolder(args.out, "--out");
   const size_t json_file = outputs.AddFile(args.out / "tables.json", "--out");
@@ -114,7 +125,7 @@ void WriteTables(const TablesArgs& args) {
   if (args.traces) options.traces = outputs.StagingFolder(*args.traces);
   Tables tables;
   try {
-    tables = BuildTables(options, paper);
+    tables = BuildTables(options, paper, prepared);
   } catch (const MujocoError& e) {
     throw InputError("command line", "--scenarios",
                      std::string("MuJoCo stopped the simulation of one of the scenarios' models: ") + e.what());
@@ -134,9 +145,12 @@ void WriteTables(const TablesArgs& args) {
             << (args.traces ? " and the traces" : "") << " (" << FormatExact(tables.physics_steps)
             << " physics steps on " << threads_used << " in " << FormatFixed(tables.wall_seconds, 2)
             << " s)\n";
-  for (const ClaimVerdict& claim : tables.claims) {
-    std::cout << (!claim.holds ? "  n/a   " : *claim.holds ? "  holds " : "  FAILS ")
-              << claim.text << "\n";
+  for (const SectionResult& section : tables.sections) {
+    std::cout << section.title << ":\n";
+    for (const ClaimVerdict& claim : section.claims) {
+      std::cout << (!claim.holds ? "  n/a   " : *claim.holds ? "  holds " : "  FAILS ")
+                << claim.text << "\n";
+    }
   }
 }
 
@@ -149,9 +163,12 @@ void AddTablesCommand(CLI::App& app) {
   tables->add_option("--out", args->out, "Output folder")->capture_default_str();
   tables->add_option("--jobs", args->jobs, "Worker threads (default: all cores, at most one per run); results do not depend on it")
       ->check(CLI::Range(0, 256));
-  tables->add_option("--scenarios", args->scenarios, "Scenario files, in report order (their names must differ)")->capture_default_str();
+  tables->add_option("--scenarios", args->scenarios,
+                     "Scenario files, in report order, as one section (their names must differ; "
+                     "default: scenarios/exp1-3, scenarios/real-arm/exp1-3 and scenarios/precision/*, "
+                     "here or in the data folder)");
   tables->add_option("--controllers", args->controllers, "Controllers (default: every registered control law)");
-  tables->add_option("--paper", args->paper, "The paper's values")->capture_default_str();
+  tables->add_option("--paper", args->paper, "The paper's values (default: reports/paper.json, here or in the data folder)");
   tables->add_option("--traces", args->traces, "Also write every run's trace CSV into this folder");
   tables->callback([args] { WriteTables(*args); });
 

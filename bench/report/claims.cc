@@ -1,5 +1,6 @@
 #include "bench/report/claims.h"
 
+#include <algorithm>
 #include <limits>
 
 #include "bench/io/format.h"
@@ -36,6 +37,12 @@ std::string_view ClaimMetricKey(ClaimMetric metric) {
       return "steady_rmse";
     case ClaimMetric::kLimitCycle:
       return "limit_cycle";
+    case ClaimMetric::kPeakDeviation:
+      return "peak_deviation";
+    case ClaimMetric::kRecoveryTime:
+      return "recovery_time";
+    case ClaimMetric::kChattering:
+      return "chattering";
   }
   return "";
 }
@@ -57,6 +64,12 @@ double JointScore::Value(ClaimMetric metric) const {
       return steady_rmse.value_or(kNever);
     case ClaimMetric::kLimitCycle:
       return limit_cycle;
+    case ClaimMetric::kPeakDeviation:
+      return peak_deviation;
+    case ClaimMetric::kRecoveryTime:
+      return recovery_time.value_or(kNever);
+    case ClaimMetric::kChattering:
+      return chattering;
   }
   return 0.0;
 }
@@ -64,7 +77,31 @@ double JointScore::Value(ClaimMetric metric) const {
 bool JointScore::Has(ClaimMetric metric) const {
   if (metric == ClaimMetric::kSettlingTime) return settling_time.has_value();
   if (metric == ClaimMetric::kSteadyRmse) return steady_rmse.has_value();
+  if (metric == ClaimMetric::kRecoveryTime) return recovery_time.has_value();
   return true;
+}
+
+JointScore JointScoreOf(const JointMetrics& metrics) {
+  const JointTrackingMetrics& m = metrics.tracking;
+  JointScore score;
+  score.settling_time = m.settling_time;
+  score.rmse = m.rmse;
+  score.iae = m.iae;
+  score.rmse_10s = m.rmse_10s;
+  score.iae_paper = m.iae_paper;
+  score.steady_rmse = m.steady_rmse;
+  score.limit_cycle = m.limit_cycle;
+  score.recovery_time = 0.0;
+  for (const DisturbanceMetrics& d : metrics.disturbances) {
+    score.peak_deviation = std::max(score.peak_deviation, d.peak_deviation);
+    if (!d.recovery_time) {
+      score.recovery_time.reset();
+    } else if (score.recovery_time) {
+      score.recovery_time = std::max(*score.recovery_time, *d.recovery_time);
+    }
+  }
+  score.chattering = metrics.control ? metrics.control->chattering : 0.0;
+  return score;
 }
 
 std::span<const Claim> PaperClaims() {
@@ -153,6 +190,35 @@ std::vector<ClaimVerdict> EvaluateClaims(std::span<const Claim> claims, const Sc
     verdicts.push_back(verdict);
   }
   return verdicts;
+}
+
+std::span<const Claim> PrecisionClaims() {
+  using enum ClaimKind;
+  constexpr ClaimMetric kSettling = ClaimMetric::kSettlingTime;
+  constexpr ClaimMetric kSteady = ClaimMetric::kSteadyRmse;
+  constexpr ClaimMetric kCycle = ClaimMetric::kLimitCycle;
+  constexpr ClaimMetric kRmse = ClaimMetric::kRmse;
+  static const std::vector<Claim> kClaims = {
+      {"small-steps-settling", "ABFTSMC settles fastest on all three joints after small steps",
+       "precision-small-steps", kBest, {kSettling}, "abftsmc", "", {1, 2, 3}},
+      {"small-steps-accuracy", "ABFTSMC has the lowest steady RMSE on all three joints after small steps",
+       "precision-small-steps", kBest, {kSteady}, "abftsmc", "", {1, 2, 3}},
+      {"small-steps-no-hunting", "ABFTSMC has the smallest limit cycle on all three joints after small steps",
+       "precision-small-steps", kBest, {kCycle}, "abftsmc", "", {1, 2, 3}},
+      {"small-steps-chattering", "ABFTSMC's command chatters least on all three joints (small steps)",
+       "precision-small-steps", kBest, {ClaimMetric::kChattering}, "abftsmc", "", {1, 2, 3}},
+      {"slow-tracking-accuracy", "ABFTSMC tracks a slow sinusoid with the lowest RMSE on all three joints",
+       "precision-slow-tracking", kBest, {kRmse}, "abftsmc", "", {1, 2, 3}},
+      {"knocks-deviation", "ABFTSMC is knocked the least far off its pose on all three joints",
+       "precision-knocks", kBest, {ClaimMetric::kPeakDeviation}, "abftsmc", "", {1, 2, 3}},
+      {"knocks-recovery", "ABFTSMC recovers from knocks fastest on all three joints",
+       "precision-knocks", kBest, {ClaimMetric::kRecoveryTime}, "abftsmc", "", {1, 2, 3}},
+      {"grab-accuracy", "ABFTSMC tracks with the lowest RMSE on all three joints when it grabs the package",
+       "precision-grab", kBest, {kRmse}, "abftsmc", "", {1, 2, 3}},
+      {"grab-pid-most-affected", "When it grabs the package, the PID is the worst of the three on q2 and q3 (RMSE)",
+       "precision-grab", kWorst, {kRmse}, "pid", "", {2, 3}},
+  };
+  return kClaims;
 }
 
 ScoreTable PaperScores(const PaperTables& paper) {

@@ -11,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "bench/metrics/metrics.h"
 #include "bench/report/paper.h"
 #include "controllers/common/types.h"
 
@@ -29,6 +30,9 @@ enum class ClaimMetric {
   kIaePaper,      // sqrt(∫ e² dt) over that window: the paper's apparent IAE
   kSteadyRmse,    // deg, after the transients
   kLimitCycle,    // deg, peak to peak over each segment's last 2 s
+  kPeakDeviation, // deg, the largest of the joint's knocks
+  kRecoveryTime,  // s, the slowest recovery from the joint's knocks (never: infinity)
+  kChattering,    // V/s, the command's total variation per second
 };
 
 // The metric's key in tables.json and in the evidence text, e.g. "settling_time", "rmse_10s".
@@ -62,6 +66,9 @@ struct JointScore {
   double iae_paper = 0.0;               // deg s^(1/2)
   std::optional<double> steady_rmse;    // deg; empty = no steady window
   double limit_cycle = 0.0;             // deg
+  double peak_deviation = 0.0;          // deg; 0 without knocks
+  std::optional<double> recovery_time;  // s; empty = some knock never recovered (0 without)
+  double chattering = 0.0;              // V/s
   // The value compared; an empty optional compares as infinity.
   double Value(ClaimMetric metric) const;
   // Whether the metric has a value (false: settling time never came, no steady window).
@@ -72,6 +79,9 @@ struct RunScore {
   bool ok = false;  // false: diverged, nothing to compare
   std::array<JointScore, kJoints> joints{};
 };
+
+// The scores of one joint's metrics.
+JointScore JointScoreOf(const JointMetrics& metrics);
 
 // experiment -> controller -> scores.
 using ScoreTable = std::map<std::string, std::map<std::string, RunScore>>;
@@ -85,6 +95,11 @@ struct ClaimVerdict {
 
 // The nine claims of the paper's section VI about Tables 4-9.
 std::span<const Claim> PaperClaims();
+
+// The paper's claims (fast settling, accuracy, robustness to disturbances and to the payload,
+// a chattering-free command) judged where the paper has no table: on the precision suite's
+// scenarios (precision-small-steps, -slow-tracking, -knocks, -grab), after the transient.
+std::span<const Claim> PrecisionClaims();
 
 std::vector<ClaimVerdict> EvaluateClaims(std::span<const Claim> claims, const ScoreTable& scores);
 

@@ -1,9 +1,11 @@
 #include "bench/report/tables.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
 #include "bench/io/files.h"
+#include "bench/io/input_error.h"
 #include "bench/metrics/metrics_json.h"
 #include "bench/runner/experiment.h"
 #include "bench/runner/job_pool.h"
@@ -28,18 +30,57 @@ json RunJson(const TableRun& run) {
 
 }  // namespace
 
+std::string_view SectionKindName(SectionKind kind) {
+  return kind == SectionKind::kPaper ? "paper" : "precision";
+}
+
+std::vector<TablesSection> DefaultSections(const std::filesystem::path& scenarios) {
+  return {
+      {"The paper's experiments on the ideal plant", SectionKind::kPaper,
+       {scenarios / "exp1.json", scenarios / "exp2.json", scenarios / "exp3.json"}},
+      {"The paper's experiments on the real-arm profile", SectionKind::kPaper,
+       {scenarios / "real-arm/exp1.json", scenarios / "real-arm/exp2.json",
+        scenarios / "real-arm/exp3.json"}},
+      {"The precision suite (real arm, 10 kg)", SectionKind::kPrecision,
+       {scenarios / "precision/small-steps.json", scenarios / "precision/slow-tracking.json",
+        scenarios / "precision/knocks.json", scenarios / "precision/grab.json"}},
+  };
+}
+
 Tables BuildTables(const TablesOptions& options, const PaperTables& paper) {
+  std::vector<PreparedScenario> prepared;
+  for (const TablesSection& section : options.sections) {
+    for (const auto& path : section.scenarios) prepared.push_back(PrepareScenario(path));
+  }
+  return BuildTables(options, paper, prepared);
+}
+
+Tables BuildTables(const TablesOptions& options, const PaperTables& paper,
+                   const std::vector<PreparedScenario>& scenarios) {
   using Clock = std::chrono::steady_clock;
   const auto start = Clock::now();
-  // Read and check every input before running anything.
-  std::vector<PreparedScenario> scenarios;
-  for (const auto& path : options.scenarios) scenarios.push_back(PrepareScenario(path));
+  // Check every input before running anything: one name per scenario, every controller
+  // buildable.
+  Tables tables;
+  for (size_t s = 0; s < scenarios.size(); ++s) {
+    const Scenario& scenario = scenarios[s].scenario;
+    for (size_t k = 0; k < s; ++k) {
+      if (tables.scenarios[k] == scenario.name) {
+        throw InputError(scenario.file, "name",
+                         "another scenario of these tables (" + scenarios[k].scenario.file +
+                             ") has the name '" + scenario.name + "'; results are keyed by "
+                             "name, so give one of them its own \"name\"");
+      }
+    }
+    tables.scenarios.push_back(scenario.name);
+    tables.papers.push_back(paper.Find(scenario.paper) != nullptr ? scenario.paper : "");
+    tables.descriptions.push_back(scenario.description);
+  }
+  if (scenarios.empty()) throw InputError("command line", "--scenarios", "expected at least one scenario");
   for (const std::string& name : options.controllers) {
     BuildController(name, scenarios.front().scenario, scenarios.front().Context(), {}, {});
   }
 
-  Tables tables;
-  for (const PreparedScenario& p : scenarios) tables.scenarios.push_back(p.scenario.name);
   tables.controllers = options.controllers;
   const size_t count = scenarios.size() * options.controllers.size();
   tables.runs.resize(count);
@@ -70,24 +111,37 @@ Tables BuildTables(const TablesOptions& options, const PaperTables& paper) {
   }
 
   tables.paper = paper;
-  tables.claims = EvaluateClaims(PaperClaims(), RunScores(tables));
-  tables.claims_on_paper = EvaluateClaims(PaperClaims(), PaperScores(paper));
+  size_t next = 0;
+  for (const TablesSection& section : options.sections) {
+    SectionResult result;
+    result.title = section.title;
+    result.kind = section.kind;
+    for (size_t k = 0; k < section.scenarios.size(); ++k) result.scenarios.push_back(next++);
+    if (section.kind == SectionKind::kPaper) {
+      result.claims = EvaluateClaims(PaperClaims(), RunScores(tables, result.scenarios, true));
+      result.claims_on_paper = EvaluateClaims(PaperClaims(), PaperScores(paper));
+    } else {
+      result.claims = EvaluateClaims(PrecisionClaims(), RunScores(tables, result.scenarios, false));
+    }
+    tables.sections.push_back(std::move(result));
+  }
   tables.paper_iae_note = MakePaperIaeNote(paper);
   tables.paper_window_note = MakePaperWindowNote(tables);
   tables.wall_seconds = std::chrono::duration<double>(Clock::now() - start).count();
   return tables;
 }
 
-ScoreTable RunScores(const Tables& tables) {
+ScoreTable RunScores(const Tables& tables, const std::vector<size_t>& scenarios, bool by_paper) {
   ScoreTable scores;
-  for (const TableRun& run : tables.runs) {
-    RunScore& score = scores[run.scenario][run.controller];
-    score.ok = run.status == RunStatus::kOk;
-    if (!score.ok) continue;
-    for (int j = 0; j < kJoints; ++j) {
-      const JointTrackingMetrics& m = run.joints[j].tracking;
-      score.joints[j] = {m.settling_time, m.rmse,        m.iae,        m.rmse_10s,
-                         m.iae_paper,     m.steady_rmse, m.limit_cycle};
+  for (size_t s : scenarios) {
+    const std::string& key = by_paper ? tables.papers[s] : tables.scenarios[s];
+    if (key.empty()) continue;
+    for (size_t c = 0; c < tables.controllers.size(); ++c) {
+      const TableRun& run = tables.Run(s, c);
+      RunScore& score = scores[key][run.controller];
+      score.ok = run.status == RunStatus::kOk;
+      if (!score.ok) continue;
+      for (int j = 0; j < kJoints; ++j) score.joints[j] = JointScoreOf(run.joints[j]);
     }
   }
   return scores;
@@ -114,12 +168,17 @@ PaperIaeNote MakePaperIaeNote(const PaperTables& paper) {
 
 PaperWindowNote MakePaperWindowNote(const Tables& tables) {
   PaperWindowNote note;
-  for (const TableRun& run : tables.runs) {
-    const PaperExperiment* paper = tables.paper.Find(run.scenario);
+  const auto section = std::find_if(tables.sections.begin(), tables.sections.end(),
+                                    [](const SectionResult& r) { return r.kind == SectionKind::kPaper; });
+  if (section == tables.sections.end()) return note;
+  for (size_t s : section->scenarios) {
+   for (size_t c = 0; c < tables.controllers.size(); ++c) {
+    const TableRun& run = tables.Run(s, c);
+    const PaperExperiment* paper = tables.paper.Find(tables.papers[s]);
     if (paper == nullptr || run.status != RunStatus::kOk) continue;
     const auto row = paper->rmse.find(run.controller);
     if (row == paper->rmse.end()) continue;
-    PaperWindowNote::Row r{run.scenario, run.controller, 0.0, 0.0};
+    PaperWindowNote::Row r{tables.papers[s], run.controller, 0.0, 0.0};
     for (int j = 0; j < kJoints; ++j) {
       const double theirs = *row->second[j];
       const JointTrackingMetrics& m = run.joints[j].tracking;
@@ -129,6 +188,7 @@ PaperWindowNote MakePaperWindowNote(const Tables& tables) {
     note.whole_run += r.whole_run;
     note.first_10s += r.first_10s;
     note.rows.push_back(r);
+   }
   }
   return note;
 }
@@ -140,12 +200,25 @@ json TablesJson(const Tables& tables) {
   json experiments = json::object();
   for (const TableRun& run : tables.runs) experiments[run.scenario][run.controller] = RunJson(run);
   out["experiments"] = experiments;
+  json paper_of = json::object();
+  for (size_t s = 0; s < tables.scenarios.size(); ++s) {
+    paper_of[tables.scenarios[s]] = tables.papers[s].empty() ? json(nullptr) : json(tables.papers[s]);
+  }
+  out["paper_of"] = paper_of;
+  json sections = json::array();
+  for (const SectionResult& section : tables.sections) {
+    json names = json::array(), claims = json::array(), on_paper = json::array();
+    for (size_t s : section.scenarios) names.push_back(tables.scenarios[s]);
+    for (const ClaimVerdict& v : section.claims) claims.push_back(ClaimVerdictJson(v));
+    for (const ClaimVerdict& v : section.claims_on_paper) on_paper.push_back(ClaimVerdictJson(v));
+    sections.push_back({{"title", section.title},
+                        {"kind", SectionKindName(section.kind)},
+                        {"scenarios", names},
+                        {"claims", claims},
+                        {"claims_on_paper_numbers", on_paper}});
+  }
+  out["sections"] = sections;
   out["paper"] = PaperExperimentsJson(tables.paper);
-  json claims = json::array(), on_paper = json::array();
-  for (const ClaimVerdict& v : tables.claims) claims.push_back(ClaimVerdictJson(v));
-  for (const ClaimVerdict& v : tables.claims_on_paper) on_paper.push_back(ClaimVerdictJson(v));
-  out["claims"] = claims;
-  out["claims_on_paper_numbers"] = on_paper;
   const PaperIaeNote& note = tables.paper_iae_note;
   json exceptions = json::array();
   for (const PaperIaeNote::Exception& e : note.exceptions) {

@@ -16,12 +16,33 @@
 
 namespace eodbench {
 
-struct TablesOptions {
-  std::vector<std::filesystem::path> scenarios;  // in report order (exp1, exp2, exp3)
-  std::vector<std::string> controllers;          // in report order
-  int jobs = 1;                                  // worker threads; results do not depend on it
-  std::optional<std::filesystem::path> traces;   // also write <exp>-<controller>.csv here
+struct PreparedScenario;  // bench/runner/experiment.h
+
+// What a section of the tables reports. kPaper: scenarios that stand for the paper's
+// experiments (their "paper" key names one of paper.json's), set beside its Tables 4-9 and
+// judged by its claims. kPrecision: scenarios the paper has no table for, judged after the
+// transient (steady RMSE, limit cycles, knocks) by the precision claims.
+enum class SectionKind { kPaper, kPrecision };
+
+std::string_view SectionKindName(SectionKind kind);  // "paper", "precision"
+
+struct TablesSection {
+  std::string title;
+  SectionKind kind = SectionKind::kPaper;
+  std::vector<std::filesystem::path> scenarios;  // in report order
 };
+
+struct TablesOptions {
+  std::vector<TablesSection> sections;
+  std::vector<std::string> controllers;         // in report order
+  int jobs = 1;                                 // worker threads; results do not depend on it
+  std::optional<std::filesystem::path> traces;  // also write <name>-<controller>.csv here
+};
+
+// The sections `eodbench tables` reports by default: the paper's experiments on the ideal plant
+// (scenarios/exp1-3), the same on the real-arm profile (scenarios/real-arm/), and the
+// precision suite (scenarios/precision/); paths under `scenarios`.
+std::vector<TablesSection> DefaultSections(const std::filesystem::path& scenarios);
 
 // One scenario x controller of the tables.
 struct TableRun {
@@ -68,14 +89,24 @@ struct PaperWindowNote {
   double first_10s = 0.0;
 };
 
+// A section's scenarios (indices into Tables::scenarios) and the claims judged on them.
+struct SectionResult {
+  std::string title;
+  SectionKind kind = SectionKind::kPaper;
+  std::vector<size_t> scenarios;
+  std::vector<ClaimVerdict> claims;           // on our runs
+  std::vector<ClaimVerdict> claims_on_paper;  // on the paper's own numbers (kPaper only)
+};
+
 // Everything `eodbench tables` reports, as values; tables.json and tables.md render it.
 struct Tables {
   std::vector<std::string> scenarios;    // names, in report order
+  std::vector<std::string> papers;       // per scenario: the paper experiment it stands for, or ""
+  std::vector<std::string> descriptions; // per scenario: its "description"
   std::vector<std::string> controllers;  // in report order
   std::vector<TableRun> runs;            // scenario-major: runs[s * controllers + c]
+  std::vector<SectionResult> sections;
   PaperTables paper;
-  std::vector<ClaimVerdict> claims;           // on our runs
-  std::vector<ClaimVerdict> claims_on_paper;  // on the paper's own numbers
   PaperIaeNote paper_iae_note;
   PaperWindowNote paper_window_note;
   int jobs = 1;                // timing.json only
@@ -90,22 +121,30 @@ struct Tables {
 // Runs every scenario with every controller on `jobs` threads (one plant and mjData per job)
 // and collects the results in a fixed order, so the output is identical for any number of
 // jobs. With `traces`, each run's trace CSV is written as soon as that run ends. InputError
-// for a bad scenario or controller, before anything runs.
+// for a bad scenario or controller, or two scenarios with one name, before anything runs.
 Tables BuildTables(const TablesOptions& options, const PaperTables& paper);
 
-// Our runs as scores for the claims.
-ScoreTable RunScores(const Tables& tables);
+// The same with the sections' scenarios already prepared (`prepared`, in section order).
+Tables BuildTables(const TablesOptions& options, const PaperTables& paper,
+                   const std::vector<PreparedScenario>& prepared);
+
+// Our runs of `scenarios` (indices) as scores for the claims, keyed by each scenario's paper
+// experiment (`by_paper`) or by its name.
+ScoreTable RunScores(const Tables& tables, const std::vector<size_t>& scenarios, bool by_paper);
 
 // The paper's IAE = sqrt(10) x RMSE pattern.
 PaperIaeNote MakePaperIaeNote(const PaperTables& paper);
 
-// Our RMSE against the paper's, whole run and first 10 s (needs tables.runs and .paper).
+// Our RMSE against the paper's, whole run and first 10 s, over the first kPaper section (needs
+// tables.runs, .papers, .sections and .paper).
 PaperWindowNote MakePaperWindowNote(const Tables& tables);
 
-// tables.json: {"scenarios", "controllers", "experiments": {"exp1": {"pid": {"status",
-// "joints" (every metric of bench/metrics/metrics.h, segments included), "parameters"} or
-// {"status": "diverged", "failure": {"time", "reason"}, "joints": null}}}, "paper",
-// "claims", "claims_on_paper_numbers", "paper_iae_note"}. Reproducible bit for bit.
+// tables.json: {"scenarios", "controllers", "paper_of": {"<scenario>": "exp1" or null},
+// "experiments": {"<scenario>": {"pid": {"status", "joints" (every metric of
+// bench/metrics/metrics.h, segments and pulses included), "parameters"} or {"status":
+// "diverged", "failure": {"time", "reason"}, "joints": null}}}, "sections": [{"title", "kind",
+// "scenarios", "claims", "claims_on_paper_numbers"}], "paper", "paper_iae_note",
+// "paper_window_note"}. Reproducible bit for bit.
 nlohmann::json TablesJson(const Tables& tables);
 
 // timing.json: wall clock of the runs and of the whole command (not reproducible).

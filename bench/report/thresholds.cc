@@ -12,7 +12,18 @@ namespace {
 
 using nlohmann::json;
 
-constexpr const char* kGated[] = {"rmse", "iae", "settling_time"};
+// The gated metrics of each joint (bench/metrics/README.md) and the floor each one's bound has.
+struct Gated {
+  const char* metric;
+  double ThresholdRule::*floor;
+};
+constexpr Gated kGated[] = {
+    {"rmse", &ThresholdRule::floor_rmse},
+    {"iae", &ThresholdRule::floor_iae},
+    {"settling_time", &ThresholdRule::floor_settling},
+    {"steady_rmse", &ThresholdRule::floor_steady},
+    {"limit_cycle", &ThresholdRule::floor_steady},
+};
 constexpr double kMaxBound = 1e12;
 constexpr double kMaxRelative = 10.0;
 
@@ -77,7 +88,7 @@ void CheckRule(const ThresholdRule& rule) {
                      "expected a number in " + FormatRange(0.0, kMaxRelative, "") + ", got " +
                          FormatExact(rule.relative));
   }
-  for (double floor : {rule.floor_rmse, rule.floor_iae, rule.floor_settling}) {
+  for (double floor : {rule.floor_rmse, rule.floor_iae, rule.floor_settling, rule.floor_steady}) {
     if (!(floor >= 0.0 && floor <= 1e6)) {
       throw InputError("command line", "threshold floor",
                        "expected a number in [0, 1e+06], got " + FormatExact(floor));
@@ -94,8 +105,9 @@ json MakeThresholds(const json& tables, const ThresholdRule& rule, const std::st
   json out;
   out["rule"] = "bound = measured * (1 + " + Number(rule.relative) + ") + floor; floors: rmse " +
                 Number(rule.floor_rmse) + " deg, iae " + Number(rule.floor_iae) +
-                " deg*s, settling_time " + Number(rule.floor_settling) +
-                " s; a settling time that never settled has no bound";
+                " deg*s, settling_time " + Number(rule.floor_settling) + " s, steady_rmse and "
+                "limit_cycle " + Number(rule.floor_steady) + " deg; a null metric (never settled, "
+                "no steady window) has no bound";
   json bounds = json::object();
   const json& experiments = Object(TablesMember(tables, "experiments", tables_file, ""),
                                    tables_file, "experiments", "an object of experiments");
@@ -109,12 +121,10 @@ json MakeThresholds(const json& tables, const ThresholdRule& rule, const std::st
       for (size_t i = 0; i < joints.size(); ++i) {
         const std::string joint_path = path + ".joints[" + std::to_string(i) + "]";
         const std::string q = "q" + std::to_string(i + 1);
-        for (const char* metric : kGated) {
+        for (const auto& [metric, floor_member] : kGated) {
           const json& v = TablesMember(joints[i], metric, tables_file, joint_path);
           if (v.is_null()) continue;
-          const double floor = std::string(metric) == "rmse"  ? rule.floor_rmse
-                               : std::string(metric) == "iae" ? rule.floor_iae
-                                                              : rule.floor_settling;
+          const double floor = rule.*floor_member;
           // So that the bound stays within what CheckThresholds accepts.
           const double max = (kMaxBound - floor) / (1 + rule.relative);
           const double measured =
@@ -174,7 +184,7 @@ std::vector<std::string> CheckThresholds(const json& thresholds, const json& tab
           const json* value = Find(joint, metric);
           if (value == nullptr) throw InputError(file, field + "." + metric, "unknown metric");
           if (value->is_null()) {
-            failures.push_back(who + " " + q + " " + metric + " is null (never settled), bound " +
+            failures.push_back(who + " " + q + " " + metric + " is null (never settled or no steady window), bound " +
                                Number(limit));
             continue;
           }

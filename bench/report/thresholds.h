@@ -9,14 +9,16 @@
 namespace eodbench {
 
 // The regression rule (reports/README.md): for every experiment, controller, joint and
-// gated metric, bound = measured x (1 + relative) + floor, with floors of 0.01 deg (RMSE),
-// 0.05 deg s (IAE) and 0.05 s (settling time). A settling time that was null (never
-// settled) gets no bound.
+// gated metric, bound = measured x (1 + relative) + floor, with floors of 0.01 deg (RMSE,
+// steady RMSE, limit cycle), 0.05 deg s (IAE) and 0.05 s (settling time). A metric that was
+// null (a settling time that never settled, a steady RMSE without a steady window) gets no
+// bound.
 struct ThresholdRule {
   double relative = 0.05;
   double floor_rmse = 0.01;      // deg
   double floor_iae = 0.05;       // deg s
   double floor_settling = 0.05;  // s
+  double floor_steady = 0.01;    // deg, steady RMSE and limit cycle
 };
 
 // Bounds for every run of a tables.json (`tables_file` names it in messages). Nothing in the

@@ -48,7 +48,7 @@ PreparedScenario PrepareScenario(const std::filesystem::path& path) {
 RunResult SimulateAndScore(const PreparedScenario& prepared, Controller& controller,
                            std::vector<JointMetrics>* metrics) {
   RunResult result = Simulate(prepared.scenario, prepared.PlantModel(), controller);
-  *metrics = ComputeRunMetrics(result, prepared.voltage_limit);
+  *metrics = ComputeRunMetrics(result, prepared.voltage_limit, prepared.scenario.plant.disturbances);
   return result;
 }
 

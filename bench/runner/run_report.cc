@@ -1,5 +1,6 @@
 #include "bench/runner/run_report.h"
 
+#include <algorithm>
 #include <numbers>
 
 #include <mujoco/mujoco.h>
@@ -9,13 +10,18 @@
 
 namespace eodbench {
 
-std::vector<JointMetrics> ComputeRunMetrics(const RunResult& result, const Vec3& voltage_limit) {
+std::vector<JointMetrics> ComputeRunMetrics(const RunResult& result, const Vec3& voltage_limit,
+                                            std::span<const TorquePulse> pulses) {
   std::vector<JointMetrics> joints;
   if (result.status != RunStatus::kOk) return joints;
   const Trace& trace = result.trace;
   constexpr double kDegPerRad = 180.0 / std::numbers::pi;
   std::vector<double> qd(trace.rows()), q(trace.rows());
   std::vector<double> sample_u(result.sample_u.size());
+  std::vector<Pulse> by_start;
+  for (const TorquePulse& p : pulses) by_start.push_back({p.joint + 1, p.t, p.duration});
+  std::stable_sort(by_start.begin(), by_start.end(),
+                   [](const Pulse& a, const Pulse& b) { return a.start < b.start; });
   for (int i = 0; i < kJoints; ++i) {
     ControlSettings control;
     control.voltage_limit = voltage_limit[i];
@@ -27,6 +33,7 @@ std::vector<JointMetrics> ComputeRunMetrics(const RunResult& result, const Vec3&
     JointMetrics m;
     m.tracking = ComputeTrackingMetrics(i + 1, trace.t, qd, q);
     m.control = ComputeControlMetrics(result.sample_t, sample_u, trace.t.back(), control);
+    if (!by_start.empty()) m.disturbances = ComputeDisturbanceMetrics(i + 1, trace.t, qd, q, by_start);
     joints.push_back(std::move(m));
   }
   return joints;

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "bench/metrics/metrics.h"
+#include "bench/plant/plant_effects.h"
 #include "bench/runner/controller_setup.h"
 #include "bench/runner/simulation.h"
 
@@ -15,7 +16,10 @@ namespace eodbench {
 // angles at every physics step (degrees), control on the voltage applied from each of the
 // runner's control samples (saturated when |u| reaches that joint's `voltage_limit`, V).
 // Empty if the run diverged.
-std::vector<JointMetrics> ComputeRunMetrics(const RunResult& result, const Vec3& voltage_limit);
+// With `pulses` (a scenario's disturbances), each joint also gets the response to the pulses
+// that hit it.
+std::vector<JointMetrics> ComputeRunMetrics(const RunResult& result, const Vec3& voltage_limit,
+                                            std::span<const TorquePulse> pulses = {});
 
 // The run's JSON record (DIR/<scenario>-<controller>.json): status, metrics, the scenario and
 // the parameters used, versions, and timing. "deterministic" holds what is bit-for-bit

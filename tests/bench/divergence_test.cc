@@ -72,6 +72,8 @@ TEST(Divergence, NonFiniteInternalSignalIsReportedEvenWithFiniteVolts) {
 TEST(Divergence, TablesShowADivergedRun) {
   Tables tables;
   tables.scenarios = {"exp2"};
+  tables.papers = {"exp2"};
+  tables.descriptions = {""};
   tables.controllers = {"pid"};
   TableRun run;
   run.scenario = "exp2";
@@ -80,12 +82,14 @@ TEST(Divergence, TablesShowADivergedRun) {
   run.failure_time = 1.5;
   run.failure_reason = "MuJoCo: bad joint acceleration";
   tables.runs = {run};
-  tables.claims = EvaluateClaims(PaperClaims(), RunScores(tables));
-  tables.claims_on_paper = tables.claims;
+  SectionResult section{"paper", SectionKind::kPaper, {0}, {}, {}};
+  section.claims = EvaluateClaims(PaperClaims(), RunScores(tables, section.scenarios, true));
+  section.claims_on_paper = section.claims;
+  tables.sections = {section};
   const std::string md = TablesMarkdown(tables);
   EXPECT_NE(md.find("| PID | diverged"), std::string::npos) << md;
   EXPECT_NE(md.find("diverged at t = 1.500 s: MuJoCo: bad joint acceleration"), std::string::npos);
-  for (const ClaimVerdict& claim : tables.claims) EXPECT_FALSE(claim.holds.has_value());
+  for (const ClaimVerdict& claim : tables.sections[0].claims) EXPECT_FALSE(claim.holds.has_value());
   const nlohmann::json json = TablesJson(tables);
   EXPECT_EQ(json["experiments"]["exp2"]["pid"]["status"], "diverged");
   EXPECT_TRUE(json["experiments"]["exp2"]["pid"]["joints"].is_null());

@@ -1,8 +1,11 @@
 #include "bench/report/tables.h"
 
+#include <algorithm>
+
 #include <gtest/gtest.h>
 
 #include "bench/catalog/control_laws.h"
+#include "bench/io/input_error.h"
 #include "bench/io/json_reader.h"
 #include "bench/report/tables_markdown.h"
 #include "bench/report/thresholds.h"
@@ -15,7 +18,9 @@ using nlohmann::json;
 
 TablesOptions PaperOptions(int jobs) {
   TablesOptions options;
-  for (const char* name : {"exp1", "exp2", "exp3"}) options.scenarios.push_back(testing::ScenarioPath(name));
+  TablesSection section{"paper", SectionKind::kPaper, {}};
+  for (const char* name : {"exp1", "exp2", "exp3"}) section.scenarios.push_back(testing::ScenarioPath(name));
+  options.sections = {section};
   for (const ControlLawEntry& e : Catalog()) options.controllers.push_back(e.law.name);
   options.jobs = jobs;
   return options;
@@ -50,12 +55,15 @@ TEST(Tables, PaperIaeIsSqrtTenTimesRmseInAllButOnePair) {
   EXPECT_EQ(tables["paper_iae_note"]["exceptions"][0]["joint"], 1);
 }
 
-json FakeTables(double rmse, const json& settling) {
+json FakeTables(double rmse, const json& settling, double limit_cycle = 0.5) {
+  const auto joint = [&](int j, double r, const json& t, const json& steady) {
+    return json{{"joint", j}, {"rmse", r}, {"iae", 3.0}, {"settling_time", t},
+                {"steady_rmse", steady}, {"limit_cycle", j == 1 ? limit_cycle : 0.5}};
+  };
   return {{"experiments",
            {{"exp1", {{"pid", {{"status", "ok"},
-                               {"joints", {{{"joint", 1}, {"rmse", rmse}, {"iae", 3.0}, {"settling_time", settling}},
-                                           {{"joint", 2}, {"rmse", 1.0}, {"iae", 3.0}, {"settling_time", 1.0}},
-                                           {{"joint", 3}, {"rmse", 1.0}, {"iae", 3.0}, {"settling_time", nullptr}}}}}}}}}}};
+                               {"joints", {joint(1, rmse, settling, 0.2), joint(2, 1.0, 1.0, 0.2),
+                                           joint(3, 1.0, nullptr, nullptr)}}}}}}}}};
 }
 
 TEST(Thresholds, RuleIsMeasuredTimesOnePointZeroFivePlusFloor) {
@@ -63,7 +71,10 @@ TEST(Thresholds, RuleIsMeasuredTimesOnePointZeroFivePlusFloor) {
   EXPECT_DOUBLE_EQ(t["thresholds"]["exp1"]["pid"]["q1"]["rmse"].get<double>(), 2.0 * 1.05 + 0.01);
   EXPECT_DOUBLE_EQ(t["thresholds"]["exp1"]["pid"]["q1"]["iae"].get<double>(), 3.0 * 1.05 + 0.05);
   EXPECT_DOUBLE_EQ(t["thresholds"]["exp1"]["pid"]["q1"]["settling_time"].get<double>(), 1.0 * 1.05 + 0.05);
+  EXPECT_DOUBLE_EQ(t["thresholds"]["exp1"]["pid"]["q1"]["steady_rmse"].get<double>(), 0.2 * 1.05 + 0.01);
+  EXPECT_DOUBLE_EQ(t["thresholds"]["exp1"]["pid"]["q1"]["limit_cycle"].get<double>(), 0.5 * 1.05 + 0.01);
   EXPECT_FALSE(t["thresholds"]["exp1"]["pid"]["q3"].contains("settling_time"));
+  EXPECT_FALSE(t["thresholds"]["exp1"]["pid"]["q3"].contains("steady_rmse"));
 }
 
 TEST(Thresholds, CheckPassesOnItsOwnResultsAndFailsOnWorseOnes) {
@@ -73,12 +84,56 @@ TEST(Thresholds, CheckPassesOnItsOwnResultsAndFailsOnWorseOnes) {
   const auto worse = CheckThresholds(thresholds, FakeTables(2.2, 1.0), "t.json");
   ASSERT_EQ(worse.size(), 1u);
   EXPECT_NE(worse[0].find("exp1 pid q1 rmse 2.2 > 2.11"), std::string::npos) << worse[0];
+  const auto hunting = CheckThresholds(thresholds, FakeTables(2.0, 1.0, 0.6), "t.json");
+  ASSERT_EQ(hunting.size(), 1u);
+  EXPECT_NE(hunting[0].find("exp1 pid q1 limit_cycle 0.6 > 0.535"), std::string::npos) << hunting[0];
   const auto unsettled = CheckThresholds(thresholds, FakeTables(2.0, nullptr), "t.json");
   ASSERT_EQ(unsettled.size(), 1u);
   EXPECT_NE(unsettled[0].find("never settled"), std::string::npos);
   json diverged = FakeTables(2.0, 1.0);
   diverged["experiments"]["exp1"]["pid"]["status"] = "diverged";
   EXPECT_EQ(CheckThresholds(thresholds, diverged, "t.json").size(), 1u);
+}
+
+TEST(Tables, SectionsJudgeTheirOwnClaimsOnTheirOwnScenarios) {
+  // The real-arm scenarios stand for the paper's experiments through their "paper" key; the
+  // precision scenarios stand for none and are judged by the precision claims, by name.
+  TablesOptions options;
+  options.sections = {
+      {"real arm", SectionKind::kPaper, {testing::SourceDir() / "scenarios/real-arm/exp1.json"}},
+      {"precision", SectionKind::kPrecision, {testing::SourceDir() / "scenarios/precision/knocks.json"}}};
+  options.controllers = {"pid", "rcsmc", "abftsmc"};
+  options.jobs = 2;
+  const Tables tables = BuildTables(options, Paper());
+  ASSERT_EQ(tables.scenarios, (std::vector<std::string>{"real-arm-exp1", "precision-knocks"}));
+  EXPECT_EQ(tables.papers, (std::vector<std::string>{"exp1", ""}));
+  ASSERT_EQ(tables.sections.size(), 2u);
+  EXPECT_EQ(tables.sections[0].claims.size(), PaperClaims().size());
+  EXPECT_EQ(tables.sections[1].claims.size(), PrecisionClaims().size());
+  // exp1's claims have a verdict from real-arm-exp1.
+  const auto settling = std::find_if(tables.sections[0].claims.begin(), tables.sections[0].claims.end(),
+                                     [](const ClaimVerdict& v) { return v.id == "exp1-settling"; });
+  ASSERT_NE(settling, tables.sections[0].claims.end());
+  EXPECT_TRUE(settling->holds.has_value()) << settling->evidence;
+  // The knock claims are judged on precision-knocks, the others (no scenario) are n/a.
+  for (const ClaimVerdict& v : tables.sections[1].claims) {
+    EXPECT_EQ(v.holds.has_value(), v.id.rfind("knocks-", 0) == 0) << v.id << ": " << v.evidence;
+  }
+  const json out = TablesJson(tables);
+  EXPECT_EQ(out["paper_of"]["real-arm-exp1"], "exp1");
+  EXPECT_TRUE(out["paper_of"]["precision-knocks"].is_null());
+  EXPECT_EQ(out["sections"][1]["kind"], "precision");
+  const std::string md = TablesMarkdown(tables);
+  EXPECT_NE(md.find("Beside the paper's exp1: Table 4"), std::string::npos);
+  EXPECT_NE(md.find("| PID | q2 | 3.00–3.20 |"), std::string::npos) << md;
+}
+
+TEST(Tables, TwoScenariosOfOneNameAreRefusedBeforeAnythingRuns) {
+  TablesOptions options;
+  options.sections = {{"twice", SectionKind::kPaper,
+                       {testing::ScenarioPath("exp1"), testing::ScenarioPath("exp1")}}};
+  options.controllers = {"pid"};
+  EXPECT_THROW(BuildTables(options, Paper()), InputError);
 }
 
 }  // namespace

@@ -199,8 +199,8 @@ std::vector<BadInput> Cases() {
       {"TraceIsAHardLinkOfTheScenario", "s.json", ScenarioWith(""), "run --controller pid --scenario {file} --trace {dir}/link.csv", {"link.csv: --trace: is also an input"}, [](const fs::path& d) { fs::create_hard_link(d / "s.json", d / "link.csv"); }},
       {"ThresholdsOutIsResults", "r.json", ReadFile(kRepoTables), "thresholds --results {file} --out {file}", {"r.json: --out: is also an input"}},
       {"TablesOutHoldsThePaper", "tables.json", ReadFile(kRepoPaper), kTables + " --paper {file} --out {dir}", {"tables.json: --out: is also an input"}, ShortScenario},
-      // Results are keyed by the scenario's file stem and the controller's name.
-      {"ScenariosShareAStem", "", "", "tables --controllers pid --paper " + kRepoPaper + " --out {out} --scenarios {dir}/a/x.json {dir}/b/x.json", {"--scenarios", "share the name 'x'"}, [](const fs::path& d) { fs::create_directories(d / "a"); fs::create_directories(d / "b"); testing::WriteText(d / "a/x.json", testing::ScenarioWith("")); testing::WriteText(d / "b/x.json", testing::ScenarioWith("\"duration\": 2")); }},
+      // Results are keyed by the scenario's name (its "name", else its file stem) and the controller's.
+      {"ScenariosShareAStem", "", "", "tables --controllers pid --paper " + kRepoPaper + " --out {out} --scenarios {dir}/a/x.json {dir}/b/x.json", {"b/x.json: name:", "has the name 'x'"}, [](const fs::path& d) { fs::create_directories(d / "a"); fs::create_directories(d / "b"); testing::WriteText(d / "a/x.json", testing::ScenarioWith("")); testing::WriteText(d / "b/x.json", testing::ScenarioWith("\"duration\": 2")); }},
       {"ControllerTwice", "", "", "tables --controllers pid pid --paper " + kRepoPaper + " --out {out} --scenarios {dir}/short.json", {"--controllers", "'pid' is given twice"}, ShortScenario},
       // FIFOs and other non-regular inputs: refused before they are opened (opening blocks).
       {"ScenarioIsAFifo", "", "", "run --controller pid --scenario {dir}/fifo.json", {"fifo.json", "found a FIFO"}, [](const fs::path& d) { MakeFifo(d / "fifo.json"); }},

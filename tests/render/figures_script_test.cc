@@ -72,7 +72,7 @@ class FiguresScript : public ::testing::Test {
   }
   // A tables.json with experiment "short", its abftsmc entry extended by `abftsmc_extra`.
   static std::string Tables(const std::string& abftsmc_extra) {
-    const std::string joint = R"({"rmse": 1.5, "iae": 2.5, "settling_time": null})";
+    const std::string joint = R"({"rmse_10s": 1.5, "iae_paper": 2.5, "settling_time": null})";
     const std::string joints = "\"joints\": [" + joint + "," + joint + "," + joint + "]";
     return "{\"experiments\": {\"short\": {\"pid\": {" + joints + "}, \"abftsmc\": {" + joints +
            abftsmc_extra + "}}}, \"paper\": {\"short\": {\"rmse\": {\"pid\": [1, 2, 3]}}}}";
