@@ -35,6 +35,9 @@ add_library(bench
   runner/simulation.cc
   scenario/reference.cc
   scenario/scenario.cc
+  sensitivity/effects.cc
+  sensitivity/report.cc
+  sensitivity/study.cc
   sensors/sensor_model.cc
   tuning/nelder_mead.cc
   tuning/tuner.cc
@@ -59,6 +62,7 @@ add_executable(eodbench
   cli/render_command.cc
   cli/sweep_command.cc
   cli/conform_command.cc
+  cli/sensitivity_command.cc
 )
 target_link_libraries(eodbench PRIVATE bench conformance CLI11::CLI11)
 if(TARGET bench_render)
