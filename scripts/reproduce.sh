@@ -16,4 +16,6 @@ $B tables --out reports --traces "$traces"
 # Fig. 19: the arm at successive instants of exp3's third step (q3 from 80 to 110 deg at t = 10 s).
 $B render --scenario scenarios/exp3.json --controller abftsmc,rcsmc,pid \
   --sequence 10,10.5,11,11.5,12,13 --out reports/figures
-echo "reproduce: reports/tables.md and reports/figures/ are up to date"
+# Each real-arm effect alone, at both ends of its plausible range: reports/sensitivity.md and .json.
+$B sensitivity --out reports
+echo "reproduce: reports/tables.md, reports/sensitivity.md and reports/figures/ are up to date"

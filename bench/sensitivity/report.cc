@@ -12,6 +12,7 @@ namespace {
 
 constexpr double kNoMove = 1e-3;     // a relative change below 0.1 % is "no change"
 constexpr size_t kMaxListed = 4;     // ranking changes listed per effect in the findings
+constexpr double kSeparates = 1.2;   // a spread below this everywhere: the metric does not separate
 
 bool Finite(double v) { return std::isfinite(v); }
 
@@ -28,13 +29,21 @@ std::string WithUnit(double v, HeadlineMetric metric) {
 }
 
 std::string Level(const Effect& effect, double value) {
-  return FormatExact(value) + (effect.unit.empty() ? "" : " " + std::string(effect.unit));
+  if (effect.unit.empty()) return FormatExact(value);
+  const std::string unit = effect.unit == "samples" && value == 1.0 ? "sample" : std::string(effect.unit);
+  return FormatExact(value) + " " + unit;
 }
 
-std::string Percent(double v, double v0) {
+// The change against the baseline: relative, or absolute (with the unit) when the baseline is
+// below the metric's floor, where a ratio would only magnify nothing.
+std::string Change(double v, double v0, HeadlineMetric metric) {
   if (Finite(v0) && !Finite(v)) return "none";
   if (!Finite(v0) && Finite(v)) return "new";
-  if (!Finite(v0) || v0 == 0.0) return "";
+  if (!Finite(v0)) return "";
+  if (v0 < MetricFloor(metric)) {
+    if (v == v0) return "";
+    return (v > v0 ? "+" : "") + FormatSignificant(v - v0, 2) + " " + std::string(HeadlineMetricUnit(metric));
+  }
   const double pct = 100.0 * (v / v0 - 1.0);
   std::string s = FormatFixed(pct, std::fabs(pct) < 10.0 ? 1 : 0);
   if (s == "-0.0") s = "0.0";
@@ -85,8 +94,9 @@ Move LargestMove(const Study& study, size_t e) {
       for (size_t c = 0; c < study.controllers.size(); ++c) {
         const double v0 = Headline(study.Run(0, cell.scenario, c), cell.metric);
         const double v = Headline(study.Run(p, cell.scenario, c), cell.metric);
-        if (!Finite(v0) || !Finite(v) || v0 <= 0.0) continue;
-        const double rel = std::fabs(v / v0 - 1.0);
+        if (!Finite(v0) || !Finite(v)) continue;
+        const double floor = MetricFloor(cell.metric);
+        const double rel = std::fabs(std::max(v, floor) / std::max(v0, floor) - 1.0);
         if (rel > best.rel) best = {rel, p, cell.scenario, c, cell.metric};
       }
     }
@@ -114,9 +124,17 @@ std::string MoveSentence(const Study& study, const Move& m) {
          (v > v0 ? " raises " : " lowers ") + study.controllers[m.controller] + "'s " +
          std::string(HeadlineMetricKey(m.metric)) + " on " + study.scenarios[m.scenario] +
          " from " + WithUnit(v0, m.metric) + " to " + WithUnit(v, m.metric) +
-         " (mean of the joints, " + Percent(v, v0) + "; on q" + std::to_string(joint + 1) + " " +
+         " (mean of the joints, " + Change(v, v0, m.metric) + "; on q" + std::to_string(joint + 1) + " " +
          WithUnit(JointValue(base.joints[joint], m.metric), m.metric) + " → " +
          WithUnit(JointValue(run.joints[joint], m.metric), m.metric) + ")";
+}
+
+// The best changes when none of the baseline's best (ties included) is among the best now.
+bool BestChanged(const Ranking& base, const Ranking& now) {
+  for (size_t c : base.best) {
+    if (std::find(now.best.begin(), now.best.end(), c) != now.best.end()) return false;
+  }
+  return true;
 }
 
 }  // namespace
@@ -146,7 +164,7 @@ std::vector<std::string> StudyFindings(const Study& study) {
           }
         }
         flips += Flips(base, now).size();
-        if (std::find(now.best.begin(), now.best.end(), base.order.front()) == now.best.end()) {
+        if (BestChanged(base, now)) {
           ++ranking_total;
           if (ranking.size() < kMaxListed) {
             ranking.push_back(study.scenarios[cell.scenario] + " " +
@@ -190,7 +208,7 @@ std::vector<std::string> StudyFindings(const Study& study) {
   // effect that widens a cell's spread most against the baseline's.
   for (SectionKind kind : {SectionKind::kPaper, SectionKind::kPrecision}) {
     for (HeadlineMetric m : HeadlineMetrics(kind)) {
-      double base_max = 0.0, widen = 0.0;
+      double base_max = 0.0, widen = 0.0, overall = 0.0;
       std::string base_where, widen_what;
       bool any = false;
       for (const Cell& cell : cells) {
@@ -203,6 +221,7 @@ std::vector<std::string> StudyFindings(const Study& study) {
         }
         for (size_t p = 1; p < study.plants.size(); ++p) {
           const double now = RankControllers(study, p, cell.scenario, m).spread;
+          overall = std::max(overall, now);
           if (!Finite(b) || !Finite(now) || now / b <= widen) continue;
           widen = now / b;
           const Effect& effect = *study.effects[study.plants[p].effect].effect;
@@ -218,6 +237,11 @@ std::vector<std::string> StudyFindings(const Study& study) {
                       "× the best" + (base_where.empty() ? "" : " (" + base_where + ")");
       if (!widen_what.empty()) {
         s += "; the effect that widens a spread most is " + widen_what + ", ×" + FormatFixed(widen, 2);
+      }
+      overall = std::max(overall, base_max);
+      if (overall < kSeparates) {
+        s += ". With every effect of the study the controllers stay within " + Spread(overall) +
+             "× of each other on it: no single imperfection separates them there";
       }
       findings.push_back(s + ".");
     }
@@ -342,7 +366,7 @@ std::string StudyMarkdown(const Study& study) {
       for (const Cell& cell : cells) {
         const Ranking base = RankControllers(study, 0, cell.scenario, cell.metric);
         const Ranking now = RankControllers(study, p, cell.scenario, cell.metric);
-        if (std::find(now.best.begin(), now.best.end(), base.order.front()) == now.best.end()) ++changes;
+        if (BestChanged(base, now)) ++changes;
         flips += Flips(base, now).size();
       }
       md += "| `" + std::string(effect.key) + "` | " + std::string(effect.meaning) + " | " +
@@ -386,7 +410,7 @@ std::string StudyMarkdown(const Study& study) {
         md += "| " + study.scenarios[cell.scenario] + " | " + std::string(HeadlineMetricKey(cell.metric)) +
               " | " + Level(effect, study.plants[p].value) + " |";
         for (size_t c = 0; c < r.values.size(); ++c) {
-          const std::string change = Percent(r.values[c], base.values[c]);
+          const std::string change = Change(r.values[c], base.values[c], cell.metric);
           md += " " + Number(r.values[c], cell.metric) + (change.empty() ? "" : " (" + change + ")") + " |";
         }
         const std::string flips = FlipText(study, Flips(base, r));

@@ -60,14 +60,19 @@ double Headline(const RunScore& score, HeadlineMetric metric) {
   return sum / static_cast<double>(score.joints.size());
 }
 
-bool ClearlyBetter(double a, double b) {
+double MetricFloor(HeadlineMetric metric) {
+  return metric == HeadlineMetric::kSettlingTime ? kTimeFloorS : kAngleFloorDeg;
+}
+
+bool ClearlyBetter(double a, double b, double floor) {
   if (std::isinf(a)) return false;
   if (std::isinf(b)) return true;
-  return a * (1.0 + kRankTolerance) < b;
+  return a * (1.0 + kRankTolerance) < b && b - a > floor;
 }
 
 Ranking RankControllers(const Study& study, size_t plant, size_t scenario, HeadlineMetric metric) {
   Ranking r;
+  r.floor = MetricFloor(metric);
   for (size_t c = 0; c < study.controllers.size(); ++c) {
     r.values.push_back(Headline(study.Run(plant, scenario, c), metric));
   }
@@ -76,11 +81,10 @@ Ranking RankControllers(const Study& study, size_t plant, size_t scenario, Headl
   std::stable_sort(r.order.begin(), r.order.end(),
                    [&](size_t a, size_t b) { return r.values[a] < r.values[b]; });
   for (size_t c : r.order) {
-    if (!ClearlyBetter(r.values[r.order.front()], r.values[c])) r.best.push_back(c);
+    if (!ClearlyBetter(r.values[r.order.front()], r.values[c], r.floor)) r.best.push_back(c);
   }
   const auto [lo, hi] = std::minmax_element(r.values.begin(), r.values.end());
-  r.spread = (*lo > 0.0 && std::isfinite(*hi)) ? *hi / *lo : kNone;
-  if (*lo == 0.0 && *hi == 0.0) r.spread = 1.0;  // every controller exactly on the reference
+  r.spread = std::isfinite(*hi) ? std::max(*hi, r.floor) / std::max(*lo, r.floor) : kNone;
   return r;
 }
 
@@ -88,8 +92,8 @@ std::vector<Flip> Flips(const Ranking& baseline, const Ranking& effect) {
   std::vector<Flip> flips;
   for (size_t a = 0; a < effect.values.size(); ++a) {
     for (size_t b = 0; b < effect.values.size(); ++b) {
-      if (ClearlyBetter(effect.values[a], effect.values[b]) &&
-          ClearlyBetter(baseline.values[b], baseline.values[a])) {
+      if (ClearlyBetter(effect.values[a], effect.values[b], effect.floor) &&
+          ClearlyBetter(baseline.values[b], baseline.values[a], baseline.floor)) {
         flips.push_back({a, b});
       }
     }

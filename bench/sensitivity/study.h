@@ -59,11 +59,17 @@ double Headline(const RunScore& score, HeadlineMetric metric);
 double JointValue(const JointScore& joint, HeadlineMetric metric);
 
 // Two controllers are ordered only when one's value is below the other's by more than this
-// fraction: a = b within 1 % is a tie, not a ranking.
+// fraction and by more than the metric's floor: closer than that is a tie, not a ranking.
 inline constexpr double kRankTolerance = 0.01;
+// Below the floor a difference is not one a user could see: 0.01 deg is a ninth of one count of
+// the arm's 12-bit encoder (0.088 deg), 0.01 s is one control period.
+inline constexpr double kAngleFloorDeg = 0.01;
+inline constexpr double kTimeFloorS = 0.01;
+double MetricFloor(HeadlineMetric metric);
 
-// a is clearly better than b: a (1 + kRankTolerance) < b (a finite value beats infinity).
-bool ClearlyBetter(double a, double b);
+// a is clearly better than b: a (1 + kRankTolerance) < b and b - a > floor (a finite value
+// beats infinity).
+bool ClearlyBetter(double a, double b, double floor);
 
 // A plant of the study: the baseline (effect = -1) or one effect at one level.
 struct StudyPlant {
@@ -95,7 +101,9 @@ struct Ranking {
   std::vector<double> values;   // per controller (infinity: none)
   std::vector<size_t> order;    // controllers, best first (ties by report order)
   std::vector<size_t> best;     // every controller not clearly worse than the first
-  double spread = 0.0;          // max / min of values; infinity if min is 0 or a value is none
+  // max(worst, floor) / max(best, floor); infinity if a value is none
+  double spread = 0.0;
+  double floor = 0.0;           // MetricFloor of the metric ranked
 };
 
 Ranking RankControllers(const Study& study, size_t plant, size_t scenario, HeadlineMetric metric);

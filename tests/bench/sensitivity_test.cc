@@ -1,0 +1,140 @@
+// The sensitivity study (bench/sensitivity/): stripping gives the ideal plant, an effect moves
+// what it should, the result does not depend on the thread count, rankings as defined.
+#include <cmath>
+#include <limits>
+
+#include <gtest/gtest.h>
+
+#include "bench/io/input_error.h"
+#include "bench/io/json_reader.h"
+#include "bench/runner/experiment.h"
+#include "bench/sensitivity/effects.h"
+#include "bench/sensitivity/report.h"
+#include "bench/sensitivity/study.h"
+#include "tests/bench/test_paths.h"
+
+namespace eodbench {
+namespace {
+
+using testing::ScenarioPath;
+
+EffectLevels Levels(std::string_view key) {
+  const Effect& e = FindEffect(key, "test", "effect");
+  return {&e, e.low, e.high};
+}
+
+TEST(SensitivityEffects, StripRemovesThePlantAndTheLatencyAndKeepsTheTask) {
+  const nlohmann::json source = ReadJsonFile(ScenarioPath("precision/knocks"));
+  ASSERT_TRUE(source.contains("plant"));
+  const nlohmann::json stripped = StripEffects(source);
+  EXPECT_FALSE(stripped.contains("plant"));
+  EXPECT_FALSE(stripped["sensors"].contains("latency_samples"));
+  EXPECT_EQ(stripped["sensors"]["encoder_bits"], source["sensors"]["encoder_bits"]);
+  EXPECT_EQ(stripped["payload_mass"], source["payload_mass"]);
+  EXPECT_EQ(stripped["disturbances"], source["disturbances"]);
+  const Scenario parsed = ParseScenario(stripped, "knocks", ScenarioPath("precision/knocks").parent_path());
+  EXPECT_FALSE(parsed.plant.HasBacklash());
+  EXPECT_FALSE(parsed.plant.HasWormGear());
+  EXPECT_EQ(parsed.sensors.latency_samples, 0);
+  EXPECT_EQ(parsed.plant.disturbances.size(), 4u);
+}
+
+TEST(SensitivityEffects, EachEffectSetsItsOwnKeyOnEveryJoint) {
+  nlohmann::json base = StripEffects(ReadJsonFile(ScenarioPath("exp2")));
+  const auto folder = ScenarioPath("exp2").parent_path();
+  const Scenario backlash = ParseScenario(WithEffect(base, Levels("backlash_deg").effect[0], 3.0), "exp2", folder);
+  EXPECT_EQ(backlash.plant.backlash_deg, Vec3::Constant(3.0));
+  const Scenario latency = ParseScenario(WithEffect(base, Levels("latency_samples").effect[0], 2.0), "exp2", folder);
+  EXPECT_EQ(latency.sensors.latency_samples, 2);
+  EXPECT_FALSE(latency.plant.HasBacklash());
+  base["sensors"] = "realistic";  // the shorthand becomes an object
+  const Scenario shorthand = ParseScenario(WithEffect(base, Levels("latency_samples").effect[0], 1.0), "exp2", folder);
+  EXPECT_EQ(shorthand.sensors.latency_samples, 1);
+  for (const Effect& e : Effects()) {  // both ends of every range are legal scenario values
+    EXPECT_NO_THROW(ParseScenario(WithEffect(base, e, e.low), "exp2", folder)) << e.key;
+    EXPECT_NO_THROW(ParseScenario(WithEffect(base, e, e.high), "exp2", folder)) << e.key;
+  }
+}
+
+TEST(SensitivityEffects, BadKeysAndLevelsAreInputErrors) {
+  EXPECT_THROW(FindEffect("backlash", "f", "--effects"), InputError);
+  const Effect& backlash = FindEffect("backlash_deg", "f", "--level");
+  EXPECT_NO_THROW(CheckLevel(backlash, 10.0, "f", "--level"));
+  EXPECT_THROW(CheckLevel(backlash, 10.5, "f", "--level"), InputError);
+  EXPECT_THROW(CheckLevel(backlash, std::nan(""), "f", "--level"), InputError);
+  EXPECT_THROW(CheckLevel(FindEffect("latency_samples", "f", "x"), 1.5, "f", "--level"), InputError);
+}
+
+TEST(SensitivityRanking, TiesWithinTheToleranceAndReversedPairs) {
+  const double inf = std::numeric_limits<double>::infinity();
+  EXPECT_TRUE(ClearlyBetter(1.0, 1.02, 0.0));
+  EXPECT_FALSE(ClearlyBetter(1.0, 1.005, 0.0));
+  EXPECT_FALSE(ClearlyBetter(0.001, 0.005, kAngleFloorDeg));  // five times, but below a count
+  EXPECT_TRUE(ClearlyBetter(0.001, 0.02, kAngleFloorDeg));
+  EXPECT_TRUE(ClearlyBetter(5.0, inf, 0.0));
+  EXPECT_FALSE(ClearlyBetter(inf, inf, 0.0));
+  Ranking base, now;
+  base.values = {1.0, 2.0, 3.0};
+  now.values = {2.0, 1.0, 3.0};
+  const std::vector<Flip> flips = Flips(base, now);
+  ASSERT_EQ(flips.size(), 1u);
+  EXPECT_EQ(flips[0].better, 1u);
+  EXPECT_EQ(flips[0].worse, 0u);
+  now.values = {1.0, 1.005, 3.0};  // a tie is not a reversal
+  EXPECT_TRUE(Flips(base, now).empty());
+}
+
+// The baseline is the ideal plant: a real-arm scenario, stripped, scores exactly what a plain
+// run of the ideal scenario scores.
+TEST(SensitivityStudy, StrippedRealArmGivesThePlainIdealRun) {
+  StudyOptions options;
+  options.scenarios = {{ScenarioPath("real-arm/exp1"), SectionKind::kPaper}};
+  options.controllers = {"pid"};
+  const Study study = RunStudy(options);
+  ASSERT_EQ(study.plants.size(), 1u);
+  const RunScore& stripped = study.Run(0, 0, 0);
+  ASSERT_TRUE(stripped.ok);
+  const ExperimentRun plain = RunExperiment(PrepareScenario(ScenarioPath("exp1")), "pid");
+  for (int j = 0; j < kJoints; ++j) {
+    const JointScore ideal = JointScoreOf(plain.metrics[j]);
+    EXPECT_EQ(stripped.joints[j].rmse_10s, ideal.rmse_10s) << "q" << j + 1;
+    EXPECT_EQ(stripped.joints[j].rmse, ideal.rmse) << "q" << j + 1;
+    EXPECT_EQ(stripped.joints[j].settling_time, ideal.settling_time) << "q" << j + 1;
+    EXPECT_EQ(stripped.joints[j].steady_rmse, ideal.steady_rmse) << "q" << j + 1;
+    EXPECT_EQ(stripped.joints[j].limit_cycle, ideal.limit_cycle) << "q" << j + 1;
+  }
+  EXPECT_EQ(study.scenarios[0], "real-arm-exp1");
+}
+
+StudyOptions SmallStudy(int jobs) {
+  StudyOptions options;
+  options.scenarios = {{ScenarioPath("exp2"), SectionKind::kPaper},
+                       {ScenarioPath("precision/small-steps"), SectionKind::kPrecision}};
+  options.controllers = {"pid", "abftsmc"};
+  options.effects = {Levels("backlash_deg")};
+  options.jobs = jobs;
+  return options;
+}
+
+TEST(SensitivityStudy, SameResultsOnOneAndOnTwoThreadsAndBacklashMovesTheLimitCycle) {
+  const Study one = RunStudy(SmallStudy(1));
+  const Study two = RunStudy(SmallStudy(2));
+  EXPECT_EQ(one.jobs, 1);
+  EXPECT_EQ(two.jobs, 2);
+  ASSERT_EQ(one.runs.size(), 3u * 2u * 2u);
+  EXPECT_EQ(StudyJson(one).dump(), StudyJson(two).dump());
+  EXPECT_EQ(StudyMarkdown(one), StudyMarkdown(two));
+  EXPECT_TRUE(one.failures.empty());
+  // 3 deg of play makes pid hunt on the small steps: its limit cycle grows beyond the
+  // baseline's, and the report says so.
+  const size_t precision = 1, pid = 0;
+  const double base = Headline(one.Run(0, precision, pid), HeadlineMetric::kLimitCycle);
+  const double play = Headline(one.Run(one.PlantOf(0, true), precision, pid), HeadlineMetric::kLimitCycle);
+  EXPECT_GT(play, 1.5 * base) << "baseline " << base << " deg, with 3 deg of backlash " << play;
+  const std::string md = StudyMarkdown(one);
+  EXPECT_NE(md.find("## `backlash_deg`"), std::string::npos);
+  EXPECT_NE(md.find("## What it says"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace eodbench
