@@ -31,6 +31,7 @@ add_library(bench
   runner/experiment.cc
   runner/job_pool.cc
   runner/memory_budget.cc
+  runner/model_cache.cc
   runner/run_report.cc
   runner/simulation.cc
   scenario/reference.cc

@@ -149,8 +149,8 @@ std::string SummaryMarkdown(const Campaign& campaign, const CampaignSummary& sum
   if (!campaign.description.empty()) md << campaign.description << "\n\n";
   for (std::size_t s = 0; s < campaign.scenarios.size(); ++s) {
     md << "## " << campaign.scenarios[s].name << "\n\n"
-       << "| controller | failure share [95 % interval] | score median | p95 | worst | CVaR95 | steady RMSE q1/q2/q3 (median) | limit cycle q1/q2/q3 (p95) |\n"
-       << "|---|---|---|---|---|---|---|---|\n";
+       << "| controller | failure share [95 % interval] | score n | mean | p5 | median | p95 | worst | CVaR95 | steady RMSE q1/q2/q3 (median) | limit cycle q1/q2/q3 (p95) |\n"
+       << "|---|---|---|---|---|---|---|---|---|---|---|\n";
     const auto metric_index = [](const std::string& name) {
       for (std::size_t k = 0; k < RunRowMetrics().size(); ++k) {
         if (RunRowMetrics()[k] == name) return k;
@@ -163,10 +163,12 @@ std::string SummaryMarkdown(const Campaign& campaign, const CampaignSummary& sum
       md << "| " << campaign.controllers[cell.controller].label << " | "
          << F(cell.failure_share.share) << " [" << F(cell.failure_share.low) << ", "
          << F(cell.failure_share.high) << "]";
+      md << " | " << FormatExact(cell.score.n);
       if (cell.score.n == 0) {
-        md << " | — | — | — | —";
+        md << " | — | — | — | — | — | —";
       } else {
-        md << " | " << F(cell.score.median) << " | " << F(cell.score.p95) << " | "
+        md << " | " << F(cell.score.mean) << " | " << F(cell.score.p5) << " | "
+           << F(cell.score.median) << " | " << F(cell.score.p95) << " | "
            << F(cell.score.worst) << " | " << F(cell.score.cvar95);
       }
       for (const auto& [k, pick] : {std::pair{steady, 0}, std::pair{cycle, 1}}) {

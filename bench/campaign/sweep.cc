@@ -412,13 +412,11 @@ std::vector<long long> ShareOf(const Campaign& campaign, const std::optional<Sha
   return runs;
 }
 
-// A compiled model per MJCF path, for the worker thread that uses it: a campaign compiles
-// each model once per thread, not once per run.
-const mjModel& CachedModel(const fs::path& path) {
-  thread_local std::map<fs::path, ModelPtr> cache;
-  auto it = cache.find(path);
-  if (it == cache.end()) it = cache.emplace(path, LoadModel(path)).first;
-  return *it->second;
+// The worker thread's compiled models: a campaign compiles each model (and each backlash
+// shape) once per thread, not once per run.
+ModelCache& WorkerModels() {
+  thread_local ModelCache cache;
+  return cache;
 }
 
 }  // namespace
@@ -455,8 +453,7 @@ RunRow RunCampaignRow(const Campaign& campaign, long long run, std::string* trac
   try {
     Scenario scenario = ParseScenario(SampleScenario(campaign, row.scenario, row.values),
                                       base.path.string(), base.path.parent_path());
-    const mjModel& model = CachedModel(scenario.model);
-    prepared.emplace(PrepareScenario(std::move(scenario), model));
+    prepared.emplace(PrepareScenario(std::move(scenario), WorkerModels()));
     const ControlLawEntry& entry = *FindInCatalog(c.law);
     ParameterList parameters = ResolveParameters(entry, prepared->scenario, std::nullopt);
     ApplyOverrides(parameters, c.parameters, campaign.file, "controllers." + c.label + ".params");
@@ -467,7 +464,10 @@ RunRow RunCampaignRow(const Campaign& campaign, long long run, std::string* trac
     return row;
   }
   std::vector<JointMetrics> metrics;
-  const RunResult result = SimulateAndScore(*prepared, *controller, &metrics);
+  // Without --traces only what the metrics need is kept (same metrics: TraceDetail).
+  const RunResult result = SimulateAndScore(
+      *prepared, *controller, &metrics,
+      trace_csv != nullptr ? TraceDetail::kFull : TraceDetail::kMetrics);
   if (trace_csv != nullptr) *trace_csv = TraceCsv(result.trace);
   if (result.status != RunStatus::kOk) {
     row.status = RowStatus::kDiverged;

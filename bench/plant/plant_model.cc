@@ -134,7 +134,62 @@ void UseEulerWithEmfDamping(mjModel& model, const PlantLayout& layout) {
   }
 }
 
+namespace {
+
+// The play hinge's half range as it appears in the edited MJCF, in its angle units.
+double HalfPlayInMjcfUnits(double play_rad, double angle_unit) {
+  return 0.5 * play_rad * angle_unit;
+}
+
+// What MuJoCo's compiler makes of that number: it reads the attribute (written in shortest
+// round-trip form, so it reads back exactly) and converts degrees to radians.
+double CompiledHalfPlay(double play_rad, double angle_unit) {
+  const double half = HalfPlayInMjcfUnits(play_rad, angle_unit);
+  return angle_unit == 1.0 ? half : half * (mjPI / 180.0);
+}
+
+ModelPtr CompileBacklashModel(const std::filesystem::path& mjcf, const Vec3& play_rad,
+                              double* angle_unit_out);
+
+}  // namespace
+
 ModelPtr BuildBacklashModel(const std::filesystem::path& mjcf, const Vec3& play_rad) {
+  return CompileBacklashModel(mjcf, play_rad, nullptr);
+}
+
+BacklashShape ShapeOf(const Vec3& play_rad) {
+  BacklashShape shape{};
+  for (int i = 0; i < kJoints; ++i) shape[i] = play_rad[i] > 0.0;
+  return shape;
+}
+
+BacklashTemplate::BacklashTemplate(const std::filesystem::path& mjcf, const BacklashShape& shape)
+    : shape_(shape) {
+  Vec3 play = Vec3::Zero();
+  for (int i = 0; i < kJoints; ++i) play[i] = shape[i] ? 1e-2 : 0.0;  // any play: reset in Make
+  model_ = CompileBacklashModel(mjcf, play, &angle_unit_);
+  layout_ = ReadPlantLayout(*model_);
+}
+
+ModelPtr BacklashTemplate::Make(const Vec3& play_rad) const {
+  if (ShapeOf(play_rad) != shape_) {
+    throw std::invalid_argument("BacklashTemplate: the play's joints differ from the template's");
+  }
+  ModelPtr model = CopyModel(*model_);
+  for (int i = 0; i < kJoints; ++i) {
+    if (!shape_[i]) continue;
+    const int joint = model->dof_jntid[layout_[i].link_dof];
+    const double half = CompiledHalfPlay(play_rad[i], angle_unit_);
+    model->jnt_range[2 * joint] = -half;
+    model->jnt_range[2 * joint + 1] = half;
+  }
+  return model;
+}
+
+namespace {
+
+ModelPtr CompileBacklashModel(const std::filesystem::path& mjcf, const Vec3& play_rad,
+                              double* angle_unit_out) {
   InstallMujocoHandlers();
   const std::string file = mjcf.string();
   tinyxml2::XMLDocument doc;
@@ -146,6 +201,7 @@ ModelPtr BuildBacklashModel(const std::filesystem::path& mjcf, const Vec3& play_
     throw InputError(file, "", "expected an MJCF file with a <mujoco> root");
   }
   const double angle_unit = AnglesInDegrees(root) ? 180.0 / std::numbers::pi : 1.0;
+  if (angle_unit_out != nullptr) *angle_unit_out = angle_unit;
   for (int i = 0; i < kJoints; ++i) {
     if (!(play_rad[i] > 0.0)) continue;
     XMLElement* joint = FindNamed(root, "joint", kJointNames[i]);
@@ -163,7 +219,7 @@ ModelPtr BuildBacklashModel(const std::filesystem::path& mjcf, const Vec3& play_
       body->InsertFirstChild(motor);
     }
     // The link-side hinge: nothing but the play.
-    const double half = 0.5 * play_rad[i] * angle_unit;
+    const double half = HalfPlayInMjcfUnits(play_rad[i], angle_unit);
     joint->SetAttribute("armature", "0");
     joint->SetAttribute("damping", "0");
     joint->SetAttribute("frictionloss", "0");
@@ -204,5 +260,7 @@ ModelPtr BuildBacklashModel(const std::filesystem::path& mjcf, const Vec3& play_
   }
   return model;
 }
+
+}  // namespace
 
 }  // namespace eodbench

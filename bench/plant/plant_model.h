@@ -47,6 +47,32 @@ PlantLayout ReadPlantLayout(const mjModel& model);
 // Throws InputError naming the file if it cannot be read, edited or compiled.
 ModelPtr BuildBacklashModel(const std::filesystem::path& mjcf, const Vec3& play_rad);
 
+// Which joints have play: the shape of a backlash model (its hinges, dofs and actuators).
+using BacklashShape = std::array<bool, kJoints>;
+BacklashShape ShapeOf(const Vec3& play_rad);  // play_rad[i] > 0
+
+// BuildBacklashModel compiled once per shape, for callers that need many plays (a campaign
+// draws one per run): Make(play_rad) copies the compiled model and sets each play hinge's
+// jnt_range to what compiling the MJCF with that play would give, bit for bit (the play
+// enters the compiled model nowhere else; tests/bench/backlash_test.cc compares whole
+// models). Immutable after construction: Make is safe from several threads.
+class BacklashTemplate {
+ public:
+  // Throws as BuildBacklashModel does.
+  BacklashTemplate(const std::filesystem::path& mjcf, const BacklashShape& shape);
+
+  // Throws std::invalid_argument if ShapeOf(play_rad) is not this template's shape.
+  ModelPtr Make(const Vec3& play_rad) const;
+
+  const BacklashShape& shape() const { return shape_; }
+
+ private:
+  ModelPtr model_{nullptr, mj_deleteModel};
+  BacklashShape shape_{};
+  PlantLayout layout_{};
+  double angle_unit_ = 1.0;  // MJCF angle units per radian: 180/pi, or 1 with angle="radian"
+};
+
 // Applies the mismatch settings of `effects` to the plant's own copy of the model, each only
 // where it differs from 1 (or is given): link i's body mass and inertia times mass_scale;
 // the actuator's gain K_t/R times kt/R_scale and its back-EMF term -K_t K_e/R times

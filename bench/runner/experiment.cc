@@ -25,19 +25,41 @@ PreparedScenario PrepareScenario(Scenario scenario) {
   return PrepareScenario(std::move(scenario), *model);
 }
 
+namespace {
+
+constexpr double kRadPerDeg = std::numbers::pi / 180.0;
+
+// The rest of PrepareScenario once `prepared` has its scenario and models.
+void FinishPreparing(PreparedScenario& prepared) {
+  prepared.nominal.emplace(ControllerView(*prepared.model));
+  for (int i = 0; i < kJoints; ++i) {
+    prepared.voltage_limit[i] = prepared.nominal->parameters().motors[i].voltage_limit;
+  }
+}
+
+}  // namespace
+
 PreparedScenario PrepareScenario(Scenario scenario, const mjModel& model) {
   PreparedScenario prepared;
   prepared.scenario = std::move(scenario);
   prepared.model = CopyModel(model);
   if (prepared.scenario.plant.HasBacklash()) {
-    constexpr double kRadPerDeg = std::numbers::pi / 180.0;
     prepared.backlash_model = BuildBacklashModel(prepared.scenario.model,
                                                  prepared.scenario.plant.backlash_deg * kRadPerDeg);
   }
-  prepared.nominal.emplace(ControllerView(*prepared.model));
-  for (int i = 0; i < kJoints; ++i) {
-    prepared.voltage_limit[i] = prepared.nominal->parameters().motors[i].voltage_limit;
+  FinishPreparing(prepared);
+  return prepared;
+}
+
+PreparedScenario PrepareScenario(Scenario scenario, ModelCache& cache) {
+  PreparedScenario prepared;
+  prepared.scenario = std::move(scenario);
+  prepared.model = CopyModel(cache.Rigid(prepared.scenario.model));
+  if (prepared.scenario.plant.HasBacklash()) {
+    prepared.backlash_model = cache.Backlash(prepared.scenario.model,
+                                             prepared.scenario.plant.backlash_deg * kRadPerDeg);
   }
+  FinishPreparing(prepared);
   return prepared;
 }
 
@@ -46,8 +68,8 @@ PreparedScenario PrepareScenario(const std::filesystem::path& path) {
 }
 
 RunResult SimulateAndScore(const PreparedScenario& prepared, Controller& controller,
-                           std::vector<JointMetrics>* metrics) {
-  RunResult result = Simulate(prepared.scenario, prepared.PlantModel(), controller);
+                           std::vector<JointMetrics>* metrics, TraceDetail detail) {
+  RunResult result = Simulate(prepared.scenario, prepared.PlantModel(), controller, detail);
   *metrics = ComputeRunMetrics(result, prepared.voltage_limit, prepared.scenario.plant.disturbances);
   return result;
 }

@@ -11,6 +11,7 @@
 #include "bench/metrics/metrics.h"
 #include "bench/plant/mujoco_model.h"
 #include "bench/runner/controller_setup.h"
+#include "bench/runner/model_cache.h"
 #include "bench/runner/simulation.h"
 
 namespace eodbench {
@@ -42,9 +43,12 @@ struct PreparedScenario {
 
 PreparedScenario PrepareScenario(Scenario scenario);
 PreparedScenario PrepareScenario(const std::filesystem::path& path);
-// The same with the scenario's MJCF already compiled as `model` (copied): for campaigns,
-// which compile each model once per thread rather than once per run.
+// The same with the scenario's MJCF already compiled as `model` (copied).
 PreparedScenario PrepareScenario(Scenario scenario, const mjModel& model);
+// The same with the models from `cache` (the MJCF and, with backlash, its backlash model):
+// for campaigns, which compile each model once per thread rather than once per run. The
+// result equals PrepareScenario(scenario)'s bit for bit.
+PreparedScenario PrepareScenario(Scenario scenario, ModelCache& cache);
 
 struct ExperimentRun {
   BuiltController controller;
@@ -59,9 +63,11 @@ ExperimentRun RunExperiment(const PreparedScenario& prepared, const std::string&
                             const std::optional<std::filesystem::path>& params_file = {},
                             const std::optional<std::filesystem::path>& voltages_file = {});
 
-// Simulates an already built controller on the scenario and scores it (no report).
+// Simulates an already built controller on the scenario and scores it (no report). With
+// TraceDetail::kMetrics the result's trace holds only what the metrics need.
 RunResult SimulateAndScore(const PreparedScenario& prepared, Controller& controller,
-                           std::vector<JointMetrics>* metrics);
+                           std::vector<JointMetrics>* metrics,
+                           TraceDetail detail = TraceDetail::kFull);
 
 }  // namespace eodbench
 

@@ -4,6 +4,8 @@
 #include <chrono>
 #include <cmath>
 #include <numbers>
+#include <optional>
+#include <utility>
 
 #include "bench/io/files.h"
 #include "bench/io/format.h"
@@ -29,7 +31,8 @@ std::string_view RunStatusName(RunStatus status) {
   return "diverged";
 }
 
-RunResult Simulate(const Scenario& scenario, const mjModel& model, Controller& controller) {
+RunResult Simulate(const Scenario& scenario, const mjModel& model, Controller& controller,
+                   TraceDetail detail) {
   using Clock = std::chrono::steady_clock;
   const auto wall_start = Clock::now();
 
@@ -49,16 +52,24 @@ RunResult Simulate(const Scenario& scenario, const mjModel& model, Controller& c
   const std::span<const std::string> names = controller.SignalNames();
   trace.signal_names.assign(names.begin(), names.end());
   const size_t n_signals = names.size();
-  for (auto* v : {&trace.qd, &trace.q, &trace.qdot, &trace.u, &trace.q_measured,
-                  &trace.qdot_measured}) {
-    v->reserve(rows);
-  }
+  const bool full = detail == TraceDetail::kFull;
   trace.t.reserve(rows);
-  trace.sample.reserve(rows);
-  trace.signals.reserve(rows * n_signals);
+  trace.qd.reserve(rows);
+  trace.q.reserve(rows);
+  if (full) {
+    for (auto* v : {&trace.qdot, &trace.u, &trace.q_measured, &trace.qdot_measured}) {
+      v->reserve(rows);
+    }
+    trace.sample.reserve(rows);
+    trace.signals.reserve(rows * n_signals);
+  }
   result.sample_t.reserve(static_cast<size_t>(steps / per_sample) + 1);
   result.sample_u.reserve(static_cast<size_t>(steps / per_sample) + 1);
   std::vector<double> signal_values(n_signals, 0.0);
+
+  // kMetrics: the first row whose signals were not all finite, as the scan of the kept
+  // signals below would find it (signals change only at control samples).
+  std::optional<std::pair<double, size_t>> bad_signal;  // (t, index of the signal)
 
   Vec3 u_applied = Vec3::Zero();
   Measurement measurement;
@@ -91,17 +102,27 @@ RunResult Simulate(const Scenario& scenario, const mjModel& model, Controller& c
       result.sample_t.push_back(t);
       result.sample_u.push_back(u_applied);
       controller.ReadSignals(signal_values);
+      if (!full && !bad_signal) {
+        for (size_t k = 0; k < n_signals; ++k) {
+          if (!std::isfinite(signal_values[k])) {
+            bad_signal.emplace(t, k);
+            break;
+          }
+        }
+      }
     }
 
     trace.t.push_back(t);
     trace.qd.push_back(reference.q);
     trace.q.push_back(plant.q());
-    trace.qdot.push_back(plant.qdot());
-    trace.u.push_back(u_applied);
-    trace.q_measured.push_back(measurement.q);
-    trace.qdot_measured.push_back(measurement.qdot);
-    trace.sample.push_back(is_sample ? 1 : 0);
-    trace.signals.insert(trace.signals.end(), signal_values.begin(), signal_values.end());
+    if (full) {
+      trace.qdot.push_back(plant.qdot());
+      trace.u.push_back(u_applied);
+      trace.q_measured.push_back(measurement.q);
+      trace.qdot_measured.push_back(measurement.qdot);
+      trace.sample.push_back(is_sample ? 1 : 0);
+      trace.signals.insert(trace.signals.end(), signal_values.begin(), signal_values.end());
+    }
 
     if (step == steps) break;
     plant.Step();
@@ -115,6 +136,12 @@ RunResult Simulate(const Scenario& scenario, const mjModel& model, Controller& c
   }
   // The signals of a row with no finite value would poison every output: a controller whose
   // internals overflowed is reported as diverged even if its voltage stayed finite.
+  if (result.status == RunStatus::kOk && bad_signal) {
+    result.status = RunStatus::kDiverged;
+    result.failure_time = bad_signal->first;
+    result.failure_reason = "controller signal " + trace.signal_names[bad_signal->second] +
+                            " became non-finite";
+  }
   if (result.status == RunStatus::kOk) {
     for (size_t k = 0; k < trace.signals.size(); ++k) {
       if (!std::isfinite(trace.signals[k])) {

@@ -28,6 +28,13 @@ struct Trace {
   size_t rows() const { return t.size(); }
 };
 
+// What Simulate records. kFull: every column of Trace, for the trace CSV and the figures.
+// kMetrics: only what ComputeRunMetrics reads (t, qd, q, and RunResult's control samples);
+// the other columns stay empty, and the signals are checked for finiteness as they are read
+// instead of being kept. A campaign's runs keep a third of the bytes per step this way, and
+// the status, failure and metrics are the same as with kFull (tests/bench/simulation_test.cc).
+enum class TraceDetail { kFull, kMetrics };
+
 // How a run ended. Text ("ok", "diverged") only at the JSON boundary: RunStatusName().
 enum class RunStatus { kOk, kDiverged };
 
@@ -58,7 +65,8 @@ struct RunResult {
 // With backlash, q is the link's angle (what the encoder reads), as everywhere else.
 // A non-finite command, a non-finite state or a MuJoCo warning that invalidates the step ends
 // the run with RunStatus::kDiverged; the trace then stops at the last good row.
-RunResult Simulate(const Scenario& scenario, const mjModel& model, Controller& controller);
+RunResult Simulate(const Scenario& scenario, const mjModel& model, Controller& controller,
+                   TraceDetail detail = TraceDetail::kFull);
 
 // The trace as CSV: t,qd1,qd2,qd3,q1,q2,q3,u1,u2,u3,dq1,dq2,dq3,qm1,qm2,qm3,dqm1,dqm2,dqm3,
 // sample, then the controller's signals. Degrees and deg/s for angles and rates, volts.

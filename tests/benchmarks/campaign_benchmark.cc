@@ -1,0 +1,145 @@
+// Cost of a campaign's runs against MuJoCo alone on the same steps, measured in one run:
+//   BM_CampaignOverBareStep: each iteration computes one run of a 200-sample exp2 campaign
+//     (payload 0-15 kg grabbed in the first 5 s; pid, rcsmc, abftsmc), exactly as
+//     `eodbench sweep` does (RunCampaignRow: sampling, scenario, controller, simulation,
+//     metrics, the row), then steps the bare MJCF with mj_step for as many steps as the run
+//     took, as mujoco-testspeed does. Whatever else the machine does slows both alike; the
+//     ratio of their sums is printed at the end (goal <= 1.15).
+//   BM_CampaignJobsSpeedUp: the same runs on one thread, then on two (RunJobs, as --jobs 2),
+//     alternately; prints the speed-up (goal >= 1.9 on two free cores).
+//
+//   build/tests/campaign_benchmark
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <string>
+
+#include <benchmark/benchmark.h>
+#include <unistd.h>
+
+#include "bench/campaign/campaign.h"
+#include "bench/campaign/sweep.h"
+#include "bench/plant/mujoco_model.h"
+#include "bench/runner/job_pool.h"
+#include "bench/scenario/scenario.h"
+
+namespace eodbench {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+const std::string kSource = EODBENCH_SOURCE_DIR;
+
+// The 200-sample exp2 campaign, written next to nothing else in a private temporary file.
+const Campaign& Exp2Campaign() {
+  static const Campaign campaign = [] {
+    const std::string path = "/tmp/eodbench-campaign-benchmark-" + std::to_string(::getpid()) + ".json";
+    std::ofstream(path) << R"({"scenarios": [")" << kSource << R"(/scenarios/exp2.json"],
+      "controllers": ["pid", "rcsmc", "abftsmc"], "samples": 200, "seed": 1,
+      "vary": {"/payload_mass": {"uniform": [0, 15]}, "/payload_attach_at": {"uniform": [0, 5]}}})";
+    Campaign c = ReadCampaign(path);
+    std::remove(path.c_str());
+    return c;
+  }();
+  return campaign;
+}
+
+// What mujoco-testspeed times: mj_step on the MJCF as compiled, from mj_resetData.
+void BareSteps(const mjModel& model, mjData& data, long long steps) {
+  mj_resetData(&model, &data);
+  for (long long k = 0; k < steps; ++k) {
+    if (k % 10 == 0) {
+      for (int a = 0; a < model.nu; ++a) data.ctrl[a] = (a % 2 ? 6.0 : -4.0);
+    }
+    mj_step(&model, &data);
+  }
+}
+
+void BM_CampaignOverBareStep(benchmark::State& state) {
+  const Campaign& campaign = Exp2Campaign();
+  const long long steps = ReadScenario(kSource + "/scenarios/exp2.json").PhysicsSteps();
+  ModelPtr model = LoadModel(kSource + "/models/eod3.xml");
+  DataPtr data = MakeData(*model);
+  RunCampaignRow(campaign, 0);  // the worker's models compiled, as after a sweep's first run
+  double campaign_ns = 0.0, bare_ns = 0.0;
+  long long run = 0;
+  for (auto _ : state) {
+    const auto t0 = Clock::now();
+    const RunRow row = RunCampaignRow(campaign, run);
+    const auto t1 = Clock::now();
+    BareSteps(*model, *data, steps);
+    const auto t2 = Clock::now();
+    benchmark::DoNotOptimize(row.metrics.data());
+    campaign_ns += std::chrono::duration<double, std::nano>(t1 - t0).count();
+    bare_ns += std::chrono::duration<double, std::nano>(t2 - t1).count();
+    run = (run + 1) % campaign.Runs();
+  }
+  const double n = static_cast<double>(state.iterations());
+  state.counters["run_ms"] = campaign_ns / n * 1e-6;
+  state.counters["bare_ms"] = bare_ns / n * 1e-6;
+  state.counters["ratio"] = campaign_ns / bare_ns;
+}
+BENCHMARK(BM_CampaignOverBareStep)->Unit(benchmark::kMillisecond)->Iterations(30);
+
+void BM_CampaignJobsSpeedUp(benchmark::State& state) {
+  const Campaign& campaign = Exp2Campaign();
+  constexpr int kRuns = 8;
+  RunJobs(2, 2, [&](size_t) { RunCampaignRow(campaign, 0); });  // both workers' models
+  double one_ns = 0.0, two_ns = 0.0;
+  long long first = 0;
+  for (auto _ : state) {
+    const auto job = [&](size_t k) {
+      benchmark::DoNotOptimize(RunCampaignRow(campaign, (first + static_cast<long long>(k)) %
+                                                            campaign.Runs()));
+    };
+    const auto t0 = Clock::now();
+    RunJobs(kRuns, 1, job);
+    const auto t1 = Clock::now();
+    RunJobs(kRuns, 2, job);
+    const auto t2 = Clock::now();
+    one_ns += std::chrono::duration<double, std::nano>(t1 - t0).count();
+    two_ns += std::chrono::duration<double, std::nano>(t2 - t1).count();
+    first += kRuns;
+  }
+  state.counters["speed_up"] = one_ns / two_ns;
+}
+BENCHMARK(BM_CampaignJobsSpeedUp)->Unit(benchmark::kMillisecond)->Iterations(4);
+
+// The console output as usual, and the counters of both benchmarks kept.
+class RatioReporter : public benchmark::ConsoleReporter {
+ public:
+  void ReportRuns(const std::vector<Run>& runs) override {
+    for (const Run& run : runs) {
+      if (run.run_type != Run::RT_Iteration) continue;
+      for (const auto& [name, counter] : run.counters) counters_[name] = counter.value;
+    }
+    ConsoleReporter::ReportRuns(runs);
+  }
+  bool has(const std::string& name) const { return counters_.count(name) > 0; }
+  double counter(const std::string& name) const { return counters_.at(name); }
+
+ private:
+  std::map<std::string, double> counters_;
+};
+
+}  // namespace
+}  // namespace eodbench
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  eodbench::RatioReporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  if (reporter.has("ratio")) {
+    std::printf("campaign run / bare mj_step on the same steps, interleaved in one loop: %.3f "
+                "(%.1f ms / %.1f ms per run; goal <= 1.15)\n",
+                reporter.counter("ratio"), reporter.counter("run_ms"), reporter.counter("bare_ms"));
+  }
+  if (reporter.has("speed_up")) {
+    std::printf("campaign runs on 2 threads vs 1, alternately: speed-up %.2f (goal >= 1.9 on two "
+                "free cores; this machine has %ld)\n",
+                reporter.counter("speed_up"), sysconf(_SC_NPROCESSORS_ONLN));
+  }
+  benchmark::Shutdown();
+  return 0;
+}
