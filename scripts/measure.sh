@@ -66,8 +66,10 @@ s2=$(best sweep "$tmp/exp2-campaign.json" 2)
 echo "sweep, $samples-sample exp2 campaign, $campaign_steps steps: --jobs 1 ${s1} s, mujoco-testspeed ${mj} s, ratio $(ratio "$s1" "$mj") (goal <= 1.15)"
 echo "sweep --jobs 2: ${s2} s, speed-up over --jobs 1: $(ratio "$s1" "$s2") on $(nproc) cores (goal >= 1.9)"
 
-# 5. Peak memory against N: a short campaign (exp2 cut to 0.5 s, one controller) at N = 100 and
-# N = 2000, the maximum resident set size of the sweep (getrusage of the waited-for child).
+# 5. Peak memory against N: a short campaign (exp2 cut to 0.5 s and one step, one controller)
+# at N = 100 and N = 2000, the maximum resident set size of the sweep (getrusage of the
+# waited-for child). What a run holds does not depend on N; what could grow with N is the
+# rows, the journal and the summary.
 maxrss() {  # KiB
   /usr/bin/python3 -c 'import resource, subprocess, sys
 subprocess.run(sys.argv[1:], check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
@@ -76,7 +78,8 @@ print(resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss)' "$@"
 for n in 100 2000; do
   cat > "$tmp/memory-$n.json" <<JSON
 {"scenarios": ["$PWD/scenarios/exp2.json"], "controllers": ["pid"], "samples": $n, "seed": 1,
- "set": {"/duration": 0.5}, "vary": {"/payload_mass": {"uniform": [0, 15]}}}
+ "set": {"/duration": 0.5, "/reference/table": [{"t": 0, "q": [100, 130, 100]}]},
+ "vary": {"/payload_mass": {"uniform": [0, 15]}}}
 JSON
   rm -rf "$tmp/mem"
   kib=$(EODBENCH_PYTHON=/nonexistent maxrss "$B" sweep --campaign "$tmp/memory-$n.json" --out "$tmp/mem" --jobs 2)

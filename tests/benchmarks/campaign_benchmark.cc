@@ -6,7 +6,11 @@
 //     took, as mujoco-testspeed does. Whatever else the machine does slows both alike; the
 //     ratio of their sums is printed at the end (goal <= 1.15).
 //   BM_CampaignJobsSpeedUp: the same runs on one thread, then on two (RunJobs, as --jobs 2),
-//     alternately; prints the speed-up (goal >= 1.9 on two free cores).
+//     alternately; prints the speed-up (goal >= 1.9 on two free cores), and, since a shared
+//     machine may not give two free cores, the cores the two threads actually got (process
+//     CPU time / wall time) and their CPU time per run against one thread's: with no
+//     contention between the workers that is 1, and the speed-up on two free cores would be
+//     about 2 / it.
 //
 //   build/tests/campaign_benchmark
 #include <chrono>
@@ -16,6 +20,7 @@
 #include <string>
 
 #include <benchmark/benchmark.h>
+#include <time.h>
 #include <unistd.h>
 
 #include "bench/campaign/campaign.h"
@@ -81,27 +86,40 @@ void BM_CampaignOverBareStep(benchmark::State& state) {
 }
 BENCHMARK(BM_CampaignOverBareStep)->Unit(benchmark::kMillisecond)->Iterations(30);
 
+double ProcessCpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
 void BM_CampaignJobsSpeedUp(benchmark::State& state) {
   const Campaign& campaign = Exp2Campaign();
   constexpr int kRuns = 8;
   RunJobs(2, 2, [&](size_t) { RunCampaignRow(campaign, 0); });  // both workers' models
-  double one_ns = 0.0, two_ns = 0.0;
+  double one_ns = 0.0, two_ns = 0.0, one_cpu = 0.0, two_cpu = 0.0;
   long long first = 0;
   for (auto _ : state) {
     const auto job = [&](size_t k) {
       benchmark::DoNotOptimize(RunCampaignRow(campaign, (first + static_cast<long long>(k)) %
                                                             campaign.Runs()));
     };
+    const double c0 = ProcessCpuSeconds();
     const auto t0 = Clock::now();
     RunJobs(kRuns, 1, job);
+    const double c1 = ProcessCpuSeconds();
     const auto t1 = Clock::now();
     RunJobs(kRuns, 2, job);
+    const double c2 = ProcessCpuSeconds();
     const auto t2 = Clock::now();
     one_ns += std::chrono::duration<double, std::nano>(t1 - t0).count();
     two_ns += std::chrono::duration<double, std::nano>(t2 - t1).count();
+    one_cpu += c1 - c0;
+    two_cpu += c2 - c1;
     first += kRuns;
   }
   state.counters["speed_up"] = one_ns / two_ns;
+  state.counters["cores_used"] = two_cpu / (two_ns * 1e-9);
+  state.counters["cpu_ratio"] = two_cpu / one_cpu;
 }
 BENCHMARK(BM_CampaignJobsSpeedUp)->Unit(benchmark::kMillisecond)->Iterations(4);
 
@@ -137,8 +155,10 @@ int main(int argc, char** argv) {
   }
   if (reporter.has("speed_up")) {
     std::printf("campaign runs on 2 threads vs 1, alternately: speed-up %.2f (goal >= 1.9 on two "
-                "free cores; this machine has %ld)\n",
-                reporter.counter("speed_up"), sysconf(_SC_NPROCESSORS_ONLN));
+                "free cores; this machine has %ld); the 2 threads got %.2f cores and used %.3f "
+                "times 1 thread's CPU time per run\n",
+                reporter.counter("speed_up"), sysconf(_SC_NPROCESSORS_ONLN),
+                reporter.counter("cores_used"), reporter.counter("cpu_ratio"));
   }
   benchmark::Shutdown();
   return 0;
