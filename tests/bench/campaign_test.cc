@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <initializer_list>
 #include <numbers>
 #include <vector>
 
@@ -181,10 +182,10 @@ TEST(CampaignStatistics, WilsonIntervalMatchesTheTextbookValue) {
 
 // ---- A campaign run is `eodbench run` on its sampled scenario.
 
-TEST(CampaignRun, EqualsRunOnTheSampledScenario) {
-  const Campaign campaign = ReadCampaign(SmallCampaign());
-  ASSERT_EQ(campaign.Runs(), 5 * 2 * 2);
-  for (long long run : {0LL, 7LL, 19LL}) {
+// Each run of `runs`, computed as a sweep does, against `eodbench run`'s way on the same
+// sampled scenario written to a file: the same metrics, to the last bit.
+void ExpectRowsEqualPlainRuns(const Campaign& campaign, std::initializer_list<long long> runs) {
+  for (long long run : runs) {
     const RunRow row = RunCampaignRow(campaign, run);
     ASSERT_EQ(row.status, RowStatus::kOk) << row.reason;
     // The same scenario, written to a file and run the ordinary way.
@@ -212,6 +213,20 @@ TEST(CampaignRun, EqualsRunOnTheSampledScenario) {
     const RunRow parsed = ParseRunRow(campaign, FormatRunRow(campaign, row));
     EXPECT_EQ(FormatRunRow(campaign, parsed), FormatRunRow(campaign, row));
   }
+}
+
+TEST(CampaignRun, EqualsRunOnTheSampledScenario) {
+  const Campaign campaign = ReadCampaign(SmallCampaign());
+  ASSERT_EQ(campaign.Runs(), 5 * 2 * 2);
+  ExpectRowsEqualPlainRuns(campaign, {0, 7, 19});
+}
+
+// The runs of one thread share a backlash template (each play set per run); each equals a
+// run on a freshly compiled backlash model.
+TEST(CampaignRun, WithBacklashEqualsRunOnAFreshlyCompiledModel) {
+  const Campaign campaign =
+      ReadCampaign(testing::SourceDir() / "tests/bench/data/small_backlash_campaign.json");
+  ExpectRowsEqualPlainRuns(campaign, {0, 1, 2, 3, 4, 5});
 }
 
 TEST(CampaignRun, TheSameSampleIsTheSamePlantForEveryController) {
