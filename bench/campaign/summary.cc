@@ -1,5 +1,6 @@
 #include "bench/campaign/summary.h"
 
+#include <cmath>
 #include <limits>
 #include <sstream>
 
@@ -42,6 +43,8 @@ CampaignSummary Summarize(const Campaign& campaign, const std::function<RunRow(l
     // Per sample and controller: valid, and the comparable score (for the pairs).
     std::vector<std::vector<double>> comparable(campaign.controllers.size());
     std::vector<std::vector<char>> valid(campaign.controllers.size());
+    // The score of a finished run, NaN for the others.
+    std::vector<std::vector<double>> finished(campaign.controllers.size());
     for (std::size_t c = 0; c < campaign.controllers.size(); ++c) {
       CampaignCell cell;
       cell.scenario = s;
@@ -53,6 +56,7 @@ CampaignSummary Summarize(const Campaign& campaign, const std::function<RunRow(l
         ++cell.runs;
         valid[c].push_back(r.status != RowStatus::kInvalid);
         comparable[c].push_back(Comparable(r, campaign.score));
+        finished[c].push_back(std::numeric_limits<double>::quiet_NaN());
         if (r.status == RowStatus::kInvalid) {
           ++cell.invalid;
           continue;
@@ -60,7 +64,10 @@ CampaignSummary Summarize(const Campaign& campaign, const std::function<RunRow(l
         if (r.status == RowStatus::kDiverged) ++cell.diverged;
         if (r.status == RowStatus::kDiverged || r.failed) ++cell.failures;
         if (r.status != RowStatus::kOk) continue;
-        if (const std::optional<double> v = SumOverJoints(r, campaign.score)) score.push_back(*v);
+        if (const std::optional<double> v = SumOverJoints(r, campaign.score)) {
+          score.push_back(*v);
+          finished[c].back() = *v;
+        }
         for (std::size_t k = 0; k < metric_count; ++k) {
           for (int j = 0; j < kJoints; ++j) {
             if (r.metrics[k][j]) values[k][j].push_back(*r.metrics[k][j]);
@@ -78,14 +85,19 @@ CampaignSummary Summarize(const Campaign& campaign, const std::function<RunRow(l
     }
     for (std::size_t a = 0; a < campaign.controllers.size(); ++a) {
       for (std::size_t b = a + 1; b < campaign.controllers.size(); ++b) {
-        double wins = 0.0, n = 0.0;
+        double wins = 0.0, n = 0.0, finished_wins = 0.0, finished_n = 0.0;
         for (long long i = 0; i < campaign.samples; ++i) {
           if (!valid[a][i] || !valid[b][i]) continue;
           n += 1.0;
           const double x = comparable[a][i], y = comparable[b][i];
           wins += x < y ? 1.0 : (x == y ? 0.5 : 0.0);
+          const double fx = finished[a][i], fy = finished[b][i];
+          if (std::isnan(fx) || std::isnan(fy)) continue;
+          finished_n += 1.0;
+          finished_wins += fx < fy ? 1.0 : (fx == fy ? 0.5 : 0.0);
         }
-        summary.pairs.push_back({s, a, b, WilsonShare(wins, n)});
+        summary.pairs.push_back(
+            {s, a, b, WilsonShare(wins, n), WilsonShare(finished_wins, finished_n)});
       }
     }
   }
@@ -129,7 +141,8 @@ json SummaryJson(const Campaign& campaign, const CampaignSummary& summary) {
     pairs.push_back({{"scenario", campaign.scenarios[p.scenario].name},
                      {"a", campaign.controllers[p.a].label},
                      {"b", campaign.controllers[p.b].label},
-                     {"a_beats_b", ShareJson(p.a_beats_b)}});
+                     {"a_beats_b", ShareJson(p.a_beats_b)},
+                     {"a_beats_b_finished", ShareJson(p.a_beats_b_finished)}});
   }
   out["pairs"] = pairs;
   return out;
@@ -181,12 +194,22 @@ std::string SummaryMarkdown(const Campaign& campaign, const CampaignSummary& sum
       md << " |\n";
     }
     md << "\nPaired comparisons on the same samples: the share of samples where the first "
-          "beats the second on the score.\n\n| pair | share [95 % interval] | samples |\n|---|---|---|\n";
+          "beats the second (a failure loses to a run that did not fail; two failures count "
+          "half), and the same on the score alone over the samples where both runs finished, "
+          "failed or not.\n\n| pair | share [95 % interval] | samples | on the score alone "
+          "[95 % interval] | samples |\n|---|---|---|---|---|\n";
     for (const CampaignPair& p : summary.pairs) {
       if (p.scenario != s) continue;
       md << "| " << campaign.controllers[p.a].label << " beats " << campaign.controllers[p.b].label
          << " | " << F(p.a_beats_b.share) << " [" << F(p.a_beats_b.low) << ", "
-         << F(p.a_beats_b.high) << "] | " << FormatExact(p.a_beats_b.n) << " |\n";
+         << F(p.a_beats_b.high) << "] | " << FormatExact(p.a_beats_b.n) << " | ";
+      if (p.a_beats_b_finished.n == 0) {
+        md << "— | 0 |\n";
+      } else {
+        md << F(p.a_beats_b_finished.share) << " [" << F(p.a_beats_b_finished.low) << ", "
+           << F(p.a_beats_b_finished.high) << "] | " << FormatExact(p.a_beats_b_finished.n)
+           << " |\n";
+      }
     }
     md << "\n";
   }

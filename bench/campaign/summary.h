@@ -36,6 +36,10 @@ struct CampaignPair {
   // The share of samples where a's score beats b's (a failed or diverged run loses to one that
   // did not; two failures, or equal scores, count half), over the samples valid for both.
   Share a_beats_b;
+  // The same on the score alone, over the samples where both runs finished (ok, with a
+  // score), failed or not: what the pair says when both fail (a plant on which every
+  // controller limit-cycles makes a_beats_b one half whatever the scores).
+  Share a_beats_b_finished;
 };
 
 struct CampaignSummary {

@@ -14,6 +14,7 @@
 #include "bench/campaign/run_row.h"
 #include "bench/campaign/sampler.h"
 #include "bench/campaign/statistics.h"
+#include "bench/campaign/summary.h"
 #include "bench/campaign/sweep.h"
 #include "bench/runner/experiment.h"
 #include "tests/bench/test_paths.h"
@@ -166,6 +167,53 @@ TEST(CampaignStatistics, MatchHandComputedValuesOnASmallTable) {
   EXPECT_EQ(d.std, 0.0);
   EXPECT_EQ(d.p5, 3.25);
   EXPECT_EQ(d.cvar95, 3.25);
+}
+
+// The pairs on five hand-made samples of scenario 0 (a = pid, b = rcsmc-slow), score iae:
+//   0: both fine, 3 vs 6        a wins                  on the score: a wins
+//   1: a failed (1), b fine (9) a loses                 on the score: a wins
+//   2: both failed, 5 vs 2      half                    on the score: a loses
+//   3: a diverged, b fine (4)   a loses                 on the score: not counted
+//   4: b invalid                not counted             not counted
+TEST(CampaignSummary, PairsCountFailuresAndTheScoreAloneAsDefined) {
+  const Campaign campaign = ReadCampaign(SmallCampaign());
+  const size_t iae = static_cast<size_t>(
+      std::find(RunRowMetrics().begin(), RunRowMetrics().end(), "iae") - RunRowMetrics().begin());
+  struct Made {
+    RowStatus status;
+    bool failed;
+    double score;
+  };
+  const Made a[5] = {{RowStatus::kOk, false, 3}, {RowStatus::kOk, true, 1},
+                     {RowStatus::kOk, true, 5}, {RowStatus::kDiverged, true, 0},
+                     {RowStatus::kOk, false, 7}};
+  const Made b[5] = {{RowStatus::kOk, false, 6}, {RowStatus::kOk, false, 9},
+                     {RowStatus::kOk, true, 2}, {RowStatus::kOk, false, 4},
+                     {RowStatus::kInvalid, false, 0}};
+  const auto row = [&](long long run) {
+    RunRow r;
+    r.run = run;
+    r.controller = static_cast<size_t>(run % 2);
+    r.scenario = static_cast<size_t>((run / 2) % 2);
+    r.sample = run / 4;
+    r.metrics.assign(RunRowMetrics().size(), {});
+    const Made& m = (r.controller == 0 ? a : b)[r.sample];
+    r.status = r.scenario == 0 ? m.status : RowStatus::kOk;
+    r.failed = r.scenario == 0 && m.failed;
+    if (r.status == RowStatus::kOk) r.metrics[iae] = {r.scenario == 0 ? m.score : 1.0, 0.0, 0.0};
+    return r;
+  };
+  const CampaignSummary summary = Summarize(campaign, row);
+  ASSERT_EQ(summary.pairs.size(), 2u);
+  const CampaignPair& p = summary.pairs[0];
+  ASSERT_EQ(p.scenario, 0u);
+  EXPECT_EQ(p.a_beats_b.n, 4.0);
+  EXPECT_EQ(p.a_beats_b.k, 1.5);
+  EXPECT_EQ(p.a_beats_b_finished.n, 3.0);
+  EXPECT_EQ(p.a_beats_b_finished.k, 2.0);
+  // Scenario 1: every run fine with equal scores: half a win each, both ways of counting.
+  EXPECT_EQ(summary.pairs[1].a_beats_b.k, 2.5);
+  EXPECT_EQ(summary.pairs[1].a_beats_b_finished.k, 2.5);
 }
 
 TEST(CampaignStatistics, WilsonIntervalMatchesTheTextbookValue) {
