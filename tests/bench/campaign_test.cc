@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <initializer_list>
 #include <numbers>
 #include <vector>
 
@@ -13,6 +14,7 @@
 #include "bench/campaign/run_row.h"
 #include "bench/campaign/sampler.h"
 #include "bench/campaign/statistics.h"
+#include "bench/campaign/summary.h"
 #include "bench/campaign/sweep.h"
 #include "bench/runner/experiment.h"
 #include "tests/bench/test_paths.h"
@@ -167,6 +169,53 @@ TEST(CampaignStatistics, MatchHandComputedValuesOnASmallTable) {
   EXPECT_EQ(d.cvar95, 3.25);
 }
 
+// The pairs on five hand-made samples of scenario 0 (a = pid, b = rcsmc-slow), score iae:
+//   0: both fine, 3 vs 6        a wins                  on the score: a wins
+//   1: a failed (1), b fine (9) a loses                 on the score: a wins
+//   2: both failed, 5 vs 2      half                    on the score: a loses
+//   3: a diverged, b fine (4)   a loses                 on the score: not counted
+//   4: b invalid                not counted             not counted
+TEST(CampaignSummary, PairsCountFailuresAndTheScoreAloneAsDefined) {
+  const Campaign campaign = ReadCampaign(SmallCampaign());
+  const size_t iae = static_cast<size_t>(
+      std::find(RunRowMetrics().begin(), RunRowMetrics().end(), "iae") - RunRowMetrics().begin());
+  struct Made {
+    RowStatus status;
+    bool failed;
+    double score;
+  };
+  const Made a[5] = {{RowStatus::kOk, false, 3}, {RowStatus::kOk, true, 1},
+                     {RowStatus::kOk, true, 5}, {RowStatus::kDiverged, true, 0},
+                     {RowStatus::kOk, false, 7}};
+  const Made b[5] = {{RowStatus::kOk, false, 6}, {RowStatus::kOk, false, 9},
+                     {RowStatus::kOk, true, 2}, {RowStatus::kOk, false, 4},
+                     {RowStatus::kInvalid, false, 0}};
+  const auto row = [&](long long run) {
+    RunRow r;
+    r.run = run;
+    r.controller = static_cast<size_t>(run % 2);
+    r.scenario = static_cast<size_t>((run / 2) % 2);
+    r.sample = run / 4;
+    r.metrics.assign(RunRowMetrics().size(), {});
+    const Made& m = (r.controller == 0 ? a : b)[r.sample];
+    r.status = r.scenario == 0 ? m.status : RowStatus::kOk;
+    r.failed = r.scenario == 0 && m.failed;
+    if (r.status == RowStatus::kOk) r.metrics[iae] = {r.scenario == 0 ? m.score : 1.0, 0.0, 0.0};
+    return r;
+  };
+  const CampaignSummary summary = Summarize(campaign, row);
+  ASSERT_EQ(summary.pairs.size(), 2u);
+  const CampaignPair& p = summary.pairs[0];
+  ASSERT_EQ(p.scenario, 0u);
+  EXPECT_EQ(p.a_beats_b.n, 4.0);
+  EXPECT_EQ(p.a_beats_b.k, 1.5);
+  EXPECT_EQ(p.a_beats_b_finished.n, 3.0);
+  EXPECT_EQ(p.a_beats_b_finished.k, 2.0);
+  // Scenario 1: every run fine with equal scores: half a win each, both ways of counting.
+  EXPECT_EQ(summary.pairs[1].a_beats_b.k, 2.5);
+  EXPECT_EQ(summary.pairs[1].a_beats_b_finished.k, 2.5);
+}
+
 TEST(CampaignStatistics, WilsonIntervalMatchesTheTextbookValue) {
   // k = 5 of n = 10: p = 0.5, interval 0.5 -+ 0.2634 (z = 1.96): [0.2366, 0.7634].
   const Share s = WilsonShare(5, 10);
@@ -181,10 +230,10 @@ TEST(CampaignStatistics, WilsonIntervalMatchesTheTextbookValue) {
 
 // ---- A campaign run is `eodbench run` on its sampled scenario.
 
-TEST(CampaignRun, EqualsRunOnTheSampledScenario) {
-  const Campaign campaign = ReadCampaign(SmallCampaign());
-  ASSERT_EQ(campaign.Runs(), 5 * 2 * 2);
-  for (long long run : {0LL, 7LL, 19LL}) {
+// Each run of `runs`, computed as a sweep does, against `eodbench run`'s way on the same
+// sampled scenario written to a file: the same metrics, to the last bit.
+void ExpectRowsEqualPlainRuns(const Campaign& campaign, std::initializer_list<long long> runs) {
+  for (long long run : runs) {
     const RunRow row = RunCampaignRow(campaign, run);
     ASSERT_EQ(row.status, RowStatus::kOk) << row.reason;
     // The same scenario, written to a file and run the ordinary way.
@@ -212,6 +261,20 @@ TEST(CampaignRun, EqualsRunOnTheSampledScenario) {
     const RunRow parsed = ParseRunRow(campaign, FormatRunRow(campaign, row));
     EXPECT_EQ(FormatRunRow(campaign, parsed), FormatRunRow(campaign, row));
   }
+}
+
+TEST(CampaignRun, EqualsRunOnTheSampledScenario) {
+  const Campaign campaign = ReadCampaign(SmallCampaign());
+  ASSERT_EQ(campaign.Runs(), 5 * 2 * 2);
+  ExpectRowsEqualPlainRuns(campaign, {0, 7, 19});
+}
+
+// The runs of one thread share a backlash template (each play set per run); each equals a
+// run on a freshly compiled backlash model.
+TEST(CampaignRun, WithBacklashEqualsRunOnAFreshlyCompiledModel) {
+  const Campaign campaign =
+      ReadCampaign(testing::SourceDir() / "tests/bench/data/small_backlash_campaign.json");
+  ExpectRowsEqualPlainRuns(campaign, {0, 1, 2, 3, 4, 5});
 }
 
 TEST(CampaignRun, TheSameSampleIsTheSamePlantForEveryController) {
