@@ -77,8 +77,19 @@ Tables BuildTables(const TablesOptions& options, const PaperTables& paper,
     tables.descriptions.push_back(scenario.description);
   }
   if (scenarios.empty()) throw InputError("command line", "--scenarios", "expected at least one scenario");
+  for (const auto& [name, file] : options.params) {
+    if (std::find(options.controllers.begin(), options.controllers.end(), name) == options.controllers.end()) {
+      throw InputError("command line", "--params " + name + "=" + file.string(),
+                       "'" + name + "' is not one of the tables' controllers; expected one of --controllers");
+    }
+  }
+  auto params_of = [&](const std::string& name) -> std::optional<std::filesystem::path> {
+    const auto it = options.params.find(name);
+    if (it == options.params.end()) return std::nullopt;
+    return it->second;
+  };
   for (const std::string& name : options.controllers) {
-    BuildController(name, scenarios.front().scenario, scenarios.front().Context(), {}, {});
+    BuildController(name, scenarios.front().scenario, scenarios.front().Context(), params_of(name), {});
   }
 
   tables.controllers = options.controllers;
@@ -88,7 +99,7 @@ Tables BuildTables(const TablesOptions& options, const PaperTables& paper,
   RunJobs(count, tables.jobs, [&](size_t k) {
     const PreparedScenario& prepared = scenarios[k / options.controllers.size()];
     const std::string& controller = options.controllers[k % options.controllers.size()];
-    ExperimentRun run = RunExperiment(prepared, controller);
+    ExperimentRun run = RunExperiment(prepared, controller, params_of(controller));
     if (options.traces) {
       WriteFileAtomically(*options.traces / (prepared.scenario.name + "-" + controller + ".csv"),
                           TraceCsv(run.result.trace));

@@ -2,6 +2,7 @@
 #define EODBENCH_BENCH_REPORT_TABLES_H_
 
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -37,6 +38,9 @@ struct TablesOptions {
   std::vector<std::string> controllers;         // in report order
   int jobs = 1;                                 // worker threads; results do not depend on it
   std::optional<std::filesystem::path> traces;  // also write <name>-<controller>.csv here
+  // A --params file per controller (as `eodbench run --params` reads), applied in every scenario
+  // after the scenario's own overrides.
+  std::map<std::string, std::filesystem::path> params;
 };
 
 // The sections `eodbench tables` reports by default: the paper's experiments on the ideal plant
