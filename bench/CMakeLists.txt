@@ -37,6 +37,7 @@ add_library(bench
   scenario/scenario.cc
   sensors/sensor_model.cc
   tuning/nelder_mead.cc
+  tuning/box_overrides.cc
   tuning/tuner.cc
   tuning/tuning_box.cc
 )

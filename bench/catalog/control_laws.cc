@@ -56,6 +56,11 @@ void AppendToCatalog(std::vector<ControlLawEntry> entries) {
     }
     if (!e.law.make) throw std::invalid_argument("law '" + name + "' has no factory (make)");
     if (!e.law.defaults) throw std::invalid_argument("law '" + name + "' has no defaults()");
+    try {
+      ValidateTuningBox(e.tuning, e.law.defaults());
+    } catch (const std::invalid_argument& x) {
+      throw std::invalid_argument("law '" + name + "', tuning box: " + x.what());
+    }
     names.push_back(name);
   }
   for (ControlLawEntry& e : entries) Entries().push_back(std::move(e));

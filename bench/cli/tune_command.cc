@@ -6,10 +6,63 @@
 #include "bench/io/input_error.h"
 #include "bench/io/output_set.h"
 #include "bench/runner/controller_setup.h"
+#include "bench/io/json_reader.h"
 #include "bench/runner/memory_budget.h"
+#include "bench/tuning/box_overrides.h"
 #include "bench/tuning/tuner.h"
 
 namespace eodbench {
+namespace {
+
+// "NAME=VALUE" -> {NAME, VALUE}; InputError naming `flag` and the form expected.
+std::pair<std::string, std::string> SplitAssignment(const std::string& item, const std::string& flag,
+                                                    const std::string& form) {
+  const size_t eq = item.find('=');
+  if (eq == std::string::npos || eq == 0 || eq + 1 == item.size()) {
+    throw InputError("command line", flag, "expected " + form + ", got '" + item + "'");
+  }
+  return {item.substr(0, eq), item.substr(eq + 1)};
+}
+
+nlohmann::json NumberText(const std::string& text, const std::string& flag, const std::string& item) {
+  size_t used = 0;
+  double x = 0;
+  try {
+    x = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != text.size() || text.empty()) {
+    throw InputError("command line", flag, "expected a number in '" + item + "', got '" + text + "'");
+  }
+  return x;
+}
+
+// The box `tune` searches: the law's own, then --box FILE, then each --bound and --start.
+TuningBox SearchBox(const ControlLawEntry& entry, const ParameterList& parameters,
+                    const std::optional<std::filesystem::path>& box_file,
+                    const std::vector<std::string>& bounds, const std::vector<std::string>& starts) {
+  TuningBox box = entry.tuning;
+  if (box_file) box = OverrideTuningBox(box, ReadJsonFile(*box_file), box_file->string(), parameters);
+  nlohmann::json cli = nlohmann::json::object();
+  for (const std::string& item : bounds) {
+    const auto [name, range] = SplitAssignment(item, "--bound", "NAME=LOWER:UPPER");
+    const size_t colon = range.find(':');
+    if (colon == std::string::npos) {
+      throw InputError("command line", "--bound", "expected NAME=LOWER:UPPER, got '" + item + "'");
+    }
+    cli[name]["lower"] = NumberText(range.substr(0, colon), "--bound", item);
+    cli[name]["upper"] = NumberText(range.substr(colon + 1), "--bound", item);
+  }
+  for (const std::string& item : starts) {
+    const auto [name, value] = SplitAssignment(item, "--start", "NAME=VALUE");
+    cli[name]["start"] = NumberText(value, "--start", item);
+  }
+  if (!cli.empty()) box = OverrideTuningBox(box, cli, "command line (--bound, --start)", parameters);
+  return box;
+}
+
+}  // namespace
 
 void AddTuneCommand(CLI::App& app) {
   struct Args {
@@ -18,6 +71,9 @@ void AddTuneCommand(CLI::App& app) {
     TuningOptions options;
     std::optional<std::filesystem::path> params;
     std::optional<std::filesystem::path> out;
+    std::optional<std::filesystem::path> box;
+    std::vector<std::string> bounds;
+    std::vector<std::string> starts;
   };
   auto args = std::make_shared<Args>();
   CLI::App* tune = app.add_subcommand(
@@ -29,6 +85,12 @@ void AddTuneCommand(CLI::App& app) {
   tune->add_option("--params", args->params,
                    "JSON file of parameter overrides to start from (as for run --params)");
   tune->add_option("--out", args->out, "Write the tuned parameters (a --params file) here");
+  tune->add_option("--box", args->box,
+                   "JSON file changing the tuning box: {\"kp\": {\"lower\": 10, \"upper\": 5000, "
+                   "\"start\": 400, \"log\": true}, ...}; a parameter not in the box joins it "
+                   "with lower, upper and start");
+  tune->add_option("--bound", args->bounds, "NAME=LOWER:UPPER: that parameter's box (after --box); repeatable");
+  tune->add_option("--start", args->starts, "NAME=VALUE: where the search of that parameter starts; repeatable");
   tune->callback([args] {
     // Everything is read and checked before the first simulation: the inputs, the output
     // path, the memory of one run (the runs come one after another).
@@ -37,8 +99,9 @@ void AddTuneCommand(CLI::App& app) {
     const ControlLawEntry& entry = CatalogEntryOrThrow(args->controller, "--controller");
     const BuiltController start =
         BuildController(entry.law.name, scenario, prepared.Context(), args->params, {});
+    args->options.box = SearchBox(entry, start.parameters, args->box, args->bounds, args->starts);
     OutputSet outputs;
-    for (const auto& input : {std::optional(args->scenario), std::optional(scenario.model), args->params}) {
+    for (const auto& input : {std::optional(args->scenario), std::optional(scenario.model), args->params, args->box}) {
       if (input) outputs.AddInput(*input);
     }
     std::optional<size_t> out;
@@ -52,9 +115,12 @@ void AddTuneCommand(CLI::App& app) {
                                                    scenario.model.string() + ": " + e.what());
     }
     nlohmann::json tuned = nlohmann::json::object();
-    for (const TunedParameter& t : entry.tuning) {
+    nlohmann::json box = nlohmann::json::array();
+    for (const TunedParameter& t : *args->options.box) {
       tuned[t.name] = FindParameter(r.parameters, t.name)->value[0];
+      box.push_back({{"name", t.name}, {"lower", t.lower}, {"upper", t.upper}, {"log", t.log}, {"start", t.start}});
     }
+    const std::vector<std::string> warnings = TuningWarnings(r, *args->options.box);
     nlohmann::json report = {{"controller", entry.law.name},
                              {"scenario", prepared.scenario.name},
                              {"budget", args->options.budget},
@@ -66,13 +132,16 @@ void AddTuneCommand(CLI::App& app) {
                              {"objective_best", r.best_objective},
                              {"iae", r.best_iae},
                              {"chattering", r.best_chattering},
-                             {"tuned", tuned}};
+                             {"box", box},
+                             {"tuned", tuned},
+                             {"warnings", warnings}};
     if (out) {
       outputs.Put(*out, tuned.dump(2) + "\n");
       outputs.Commit();
     }
     // The report is tune's answer on stdout (checked in main); on stderr if --out is stdout.
     (outputs.WritesToStdout() ? std::cerr : std::cout) << report.dump(2) << "\n";
+    for (const std::string& w : warnings) std::cerr << "tune: warning: " << w << "\n";
   });
 }
 

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "bench/io/format.h"
 #include "bench/io/input_error.h"
 #include "bench/runner/run_report.h"
 #include "bench/tuning/nelder_mead.h"
@@ -18,10 +19,34 @@ double TuningObjective(const RunResult& result, const std::vector<JointMetrics>&
   return std::isfinite(j) ? j : kDivergedObjective;
 }
 
+std::vector<std::string> TuningWarnings(const TuningResult& result, const TuningBox& box) {
+  std::vector<std::string> warnings;
+  for (const TunedParameter& t : box) {
+    const double x = FindParameter(result.parameters, t.name)->value[0];
+    // On the bound to within 1e-6 of the box's width, on its own scale.
+    const auto scaled = [&](double v) { return t.log ? std::log(v) : v; };
+    const double width = scaled(t.upper) - scaled(t.lower);
+    for (const auto& [bound, which] : {std::pair{t.lower, "lower"}, std::pair{t.upper, "upper"}}) {
+      if (std::abs(scaled(x) - scaled(bound)) <= 1e-6 * width) {
+        warnings.push_back(t.name + " = " + FormatSignificant(x, 6) + " is on the " + which +
+                           " bound of its box [" + FormatSignificant(t.lower, 6) + ", " +
+                           FormatSignificant(t.upper, 6) + "]: the best value may lie outside "
+                           "(widen it with --bound " + t.name + "=LOWER:UPPER or --box)");
+      }
+    }
+  }
+  if (result.best_objective > result.default_objective) {
+    warnings.push_back("the tuned J = " + FormatSignificant(result.best_objective, 6) +
+                       " is worse than the defaults' J = " + FormatSignificant(result.default_objective, 6) +
+                       ": keep the defaults, or search from them (--start)");
+  }
+  return warnings;
+}
+
 TuningResult Tune(const PreparedScenario& prepared, const ControlLawEntry& entry,
                   const TuningOptions& options,
                   const std::optional<std::filesystem::path>& params_file) {
-  const TuningBox& box = entry.tuning;
+  const TuningBox& box = options.box ? *options.box : entry.tuning;
   if (box.empty()) {
     throw InputError("--controller", entry.law.name, "has no tuning box: nothing to tune");
   }
@@ -58,7 +83,7 @@ TuningResult Tune(const PreparedScenario& prepared, const ControlLawEntry& entry
   std::vector<double> start;
   std::vector<SearchDimension> dimensions;
   for (const TunedParameter& t : box) {
-    start.push_back(std::clamp(t.start, t.lower, t.upper));
+    start.push_back(t.start);  // within the box: ValidateTuningBox
     dimensions.push_back({t.lower, t.upper, t.log ? SearchScale::kLog : SearchScale::kLinear});
   }
   TuningResult result;

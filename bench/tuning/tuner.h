@@ -21,6 +21,8 @@ struct TuningOptions {
   int budget = 150;                 // simulations per controller
   std::uint64_t seed = 1;
   double chattering_weight = 0.02;  // deg s per (V/s)
+  std::optional<TuningBox> box;     // searched instead of the entry's own (tune --box, --bound,
+                                    // --start); validated by the caller
 };
 
 inline constexpr double kDivergedObjective = 1e9;
@@ -40,10 +42,15 @@ struct TuningResult {
 double TuningObjective(const RunResult& result, const std::vector<JointMetrics>& metrics,
                        double chattering_weight);
 
-// Searches the entry's tuning box from its documented start values. The other parameters are
+// Searches the entry's tuning box (or options.box) from its start values. The other parameters are
 // what `eodbench run` would use on this scenario: the defaults, the scenario's "controllers"
 // overrides, then `params_file` (ResolveParameters). InputError if the controller has nothing
 // to tune or its box names a parameter it does not have.
+// What `eodbench tune` warns about in a result, one line each (empty: nothing): a tuned value
+// on a bound of its box (the optimum may lie outside it), and a result whose J is worse than
+// the defaults' (the search never reached them from its start).
+std::vector<std::string> TuningWarnings(const TuningResult& result, const TuningBox& box);
+
 TuningResult Tune(const PreparedScenario& scenario, const ControlLawEntry& entry,
                   const TuningOptions& options,
                   const std::optional<std::filesystem::path>& params_file = {});

@@ -15,6 +15,11 @@ namespace {
   registry.Add({eodbench::MakeControlLaw<eodbench::PidController>("a second pid"), {}});
 #elif defined(BAD_PLUGIN_empty)
   (void)registry;
+#elif defined(BAD_PLUGIN_bad_start)
+  // What a box written without its start used to become: a search from 0, outside the box.
+  eodbench::ControlLaw law = eodbench::MakeControlLaw<eodbench::PidController>("renamed pid");
+  law.name = "pid_copy";
+  registry.Add({law, {{"kp", 10.0, 3000.0, true, 0.0}}});
 #else
   eodbench::ControlLaw law = eodbench::MakeControlLaw<eodbench::PidController>("renamed pid");
   law.name = "pid_copy";

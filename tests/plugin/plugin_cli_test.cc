@@ -67,6 +67,45 @@ TEST_F(PluginCli, TablesListItsRowAndTuneSearchesItsBox) {
   EXPECT_NE(r.output.find("\"k\""), std::string::npos) << r.output;
 }
 
+// tune --out writes a --params file; tables --params runs the plugin with it in every scenario,
+// with the numbers of the same law compiled in and given the same file.
+TEST_F(PluginCli, TablesRunTheTunedParametersOfTune) {
+  const fs::path tuned = dir_ / "smc.json";
+  testing::Outcome r = Eodbench(WithPlugin("tune --controller smc --budget 6 --scenario " +
+                                           testing::RepoScenario("exp2") + " --out " + tuned.string()));
+  ASSERT_EQ(r.code, 0) << r.output;
+  std::ifstream tuned_in(tuned);
+  const nlohmann::json values = nlohmann::json::parse(tuned_in);
+  r = Eodbench(WithPlugin("tables --controllers pid smc --params smc=" + tuned.string() + " --out " +
+                          (dir_ / "t").string() + " --scenarios " + testing::RepoScenario("exp1") + " " +
+                          testing::RepoScenario("exp2")));
+  ASSERT_EQ(r.code, 0) << r.output;
+  std::ifstream in(dir_ / "t" / "tables.json");
+  const nlohmann::json tables = nlohmann::json::parse(in);
+  for (const char* experiment : {"exp1", "exp2"}) {
+    const nlohmann::json& run = tables["experiments"][experiment]["smc"];
+    for (const auto& [name, value] : values.items()) EXPECT_EQ(run["parameters"][name], value) << name;
+  }
+  if (FindInCatalog("smc") == nullptr) {
+    AppendToCatalog({{MakeControlLaw<my_controller::SlidingModeController>("in-tree copy"), {}}});
+  }
+  const ExperimentRun in_tree = RunExperiment(PrepareScenario(testing::ScenarioPath("exp2")), "smc", tuned);
+  EXPECT_EQ(tables["experiments"]["exp2"]["smc"]["joints"].dump(),
+            in_tree.report["metrics"]["joints"].dump());
+}
+
+// The plugin's box, changed from the command line: the report shows the box searched, and a
+// value that ends on a bound is warned about.
+TEST_F(PluginCli, TuneTakesBoundsAndStartsAndWarnsOnABound) {
+  const testing::Outcome r = Eodbench(WithPlugin(
+      "tune --controller smc --budget 4 --scenario " + testing::RepoScenario("exp2") +
+      " --bound lambda=2:3 --start lambda=3"));
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("\"upper\": 3.0"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("tune: warning: lambda = 3 is on the upper bound of its box [2, 3]"),
+            std::string::npos) << r.output;
+}
+
 TEST_F(PluginCli, ConformPassesAndThePluginPathVariableLoadsItToo) {
   testing::Outcome r = Eodbench(WithPlugin("conform"));
   EXPECT_EQ(r.code, 0) << r.output;
@@ -114,6 +153,8 @@ INSTANTIATE_TEST_SUITE_P(
                       BadPlugin{"DuplicateName", BAD_PLUGIN_duplicate, "a second law called 'pid'"},
                       BadPlugin{"ThrowingRegistration", BAD_PLUGIN_throws, "registration threw"},
                       BadPlugin{"NoLaws", BAD_PLUGIN_empty, "registered no control law"},
+                      BadPlugin{"StartOutsideItsBox", BAD_PLUGIN_bad_start,
+                                "law 'pid_copy', tuning box: 'kp': expected a start in [10, 3000], got 0"},
                       BadPlugin{"NoSuchFile", "/nonexistent/libnothing.so", "no such file"}),
     [](const auto& info) { return info.param.name; });
 
