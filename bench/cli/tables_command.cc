@@ -32,7 +32,28 @@ struct TablesArgs {
   std::vector<std::string> controllers;
   std::optional<fs::path> paper;    // empty: reports/paper.json here or in the data folder
   std::optional<fs::path> traces;
+  std::vector<std::string> params;  // NAME=FILE
 };
+
+// --params NAME=FILE, repeatable: one parameter file per controller, each controller once.
+std::map<std::string, fs::path> ParamsByController(const std::vector<std::string>& given) {
+  std::map<std::string, fs::path> params;
+  for (const std::string& item : given) {
+    const size_t eq = item.find('=');
+    if (eq == std::string::npos || eq == 0 || eq + 1 == item.size()) {
+      throw InputError("command line", "--params",
+                       "expected NAME=FILE (a controller and its parameter file, as run --params "
+                       "reads), got '" + item + "'");
+    }
+    const std::string name = item.substr(0, eq);
+    if (!params.emplace(name, item.substr(eq + 1)).second) {
+      throw InputError("command line", "--params",
+                       "'" + name + "' is given twice; expected one parameter file per controller");
+    }
+  }
+  return params;
+}
+
 
 // `relative` in the current folder if it is there, else in eodbench's data folder (an installed
 // eodbench run from anywhere), else as given, for the error message to name.
@@ -63,6 +84,7 @@ void WriteTables(const TablesArgs& args) {
     for (const ControlLawEntry& entry : Catalog()) options.controllers.push_back(entry.law.name);
   }
   CheckUniqueControllers(options.controllers);
+  options.params = ParamsByController(args.params);
   std::vector<fs::path> scenario_files;
   if (args.scenarios.empty()) {
     options.sections = DefaultSections(HereOrData("scenarios"));
@@ -75,6 +97,7 @@ void WriteTables(const TablesArgs& args) {
 
   OutputSet outputs;
   outputs.AddInput(paper_path);
+  for (const auto& [name, file] : options.params) outputs.AddInput(file);
   const size_t runs = scenario_files.size() * options.controllers.size();
   const int threads = JobThreads(args.jobs, runs);
   RunMemory largest;
@@ -87,7 +110,10 @@ void WriteTables(const TablesArgs& args) {
     outputs.AddInput(path);
     outputs.AddInput(scenario.model);
     for (const std::string& name : options.controllers) {
-      const BuiltController built = BuildController(name, scenario, prepared.back().Context(), {}, {});
+      const auto params = options.params.find(name);
+      const BuiltController built =
+          BuildController(name, scenario, prepared.back().Context(),
+                          params == options.params.end() ? std::nullopt : std::optional(params->second), {});
       const RunMemory m = EstimateRunMemory(scenario, built.controller->SignalNames().size(),
                                             args.traces.has_value());
       if (largest_scenario == nullptr || m.total() > largest.total()) {
@@ -170,44 +196,87 @@ void AddTablesCommand(CLI::App& app) {
   tables->add_option("--controllers", args->controllers, "Controllers (default: every registered control law)");
   tables->add_option("--paper", args->paper, "The paper's values (default: reports/paper.json, here or in the data folder)");
   tables->add_option("--traces", args->traces, "Also write every run's trace CSV into this folder");
+  tables->add_option("--params", args->params,
+                     "NAME=FILE: parameter overrides for controller NAME (a JSON file as run --params "
+                     "reads, e.g. tune --out's), applied in every scenario; repeatable, one per controller");
   tables->callback([args] { WriteTables(*args); });
 
-  auto results = std::make_shared<fs::path>("reports/tables.json");
-  auto out = std::make_shared<fs::path>("reports/thresholds.json");
-  auto rule = std::make_shared<ThresholdRule>();
+  struct ThresholdsArgs {
+    fs::path results = "reports/tables.json";
+    fs::path out = "reports/thresholds.json";
+    ThresholdRule rule;
+    std::vector<std::string> controllers;
+    bool merge = false;
+  };
+  auto th = std::make_shared<ThresholdsArgs>();
   CLI::App* make = app.add_subcommand("thresholds", "Derive regression thresholds from measured tables (reports/README.md)");
-  make->add_option("--results", *results, "tables.json to derive from")->capture_default_str();
-  make->add_option("--out", *out, "thresholds file to write")->capture_default_str();
+  make->add_option("--results", th->results, "tables.json to derive from")->capture_default_str();
+  make->add_option("--out", th->out, "thresholds file to write")->capture_default_str();
   // Checked by MakeThresholds: CLI::Range lets NaN through.
-  make->add_option("--relative", rule->relative, "Relative margin, in [0, 10]")->capture_default_str();
-  make->callback([results, out, rule] {
+  make->add_option("--relative", th->rule.relative, "Relative margin, in [0, 10]")->capture_default_str();
+  make->add_option("--controllers", th->controllers,
+                   "Only these controllers' bounds (default: every controller of the results)");
+  make->add_flag("--merge", th->merge,
+                 "Put the --controllers' bounds into the existing --out file, replacing theirs and "
+                 "leaving every other controller's as it is");
+  make->callback([th] {
+    if (th->merge && th->controllers.empty()) {
+      throw InputError("command line", "--merge",
+                       "expected --controllers too: the controllers whose bounds to put into " + th->out.string());
+    }
+    CheckUniqueControllers(th->controllers);
     OutputSet outputs;
-    outputs.AddInput(*results);
-    const size_t file = outputs.AddFile(*out, "--out");
-    const nlohmann::json thresholds = MakeThresholds(ReadJsonFile(*results), *rule, results->string());
+    outputs.AddInput(th->results);
+    nlohmann::json existing;
+    if (th->merge) existing = ReadJsonFile(th->out);  // read before the output replaces it
+    const size_t file = outputs.AddFile(th->out, "--out");
+    nlohmann::json thresholds = MakeThresholds(ReadJsonFile(th->results), th->rule, th->results.string());
+    if (!th->controllers.empty()) thresholds = SelectControllers(thresholds, th->controllers, "--controllers");
+    if (th->merge) thresholds = MergeThresholds(existing, thresholds, th->controllers, th->out.string());
     outputs.Put(file, thresholds.dump(2) + "\n");
     outputs.Commit();
-    (outputs.WritesToStdout() ? std::cerr : std::cout) << "wrote " << out->string() << "\n";
+    (outputs.WritesToStdout() ? std::cerr : std::cout)
+        << (th->merge ? "merged into " : "wrote ") << th->out.string() << "\n";
   });
 
-  auto thresholds_file = std::make_shared<fs::path>();
-  auto check_results = std::make_shared<fs::path>("reports/tables.json");
-  CLI::App* check = app.add_subcommand("check", "Exit 1 and list every metric over its threshold");
-  check->add_option("--thresholds", *thresholds_file, "Thresholds JSON")->required();
-  check->add_option("--results", *check_results, "tables.json to check")->capture_default_str();
-  check->callback([thresholds_file, check_results] {
+  struct CheckArgs {
+    fs::path thresholds;
+    fs::path results = "reports/tables.json";
+    bool require_all = false;
+  };
+  auto ch = std::make_shared<CheckArgs>();
+  CLI::App* check = app.add_subcommand(
+      "check", "Exit 1 and list every metric over its threshold, and every bound without a result");
+  check->add_option("--thresholds", ch->thresholds, "Thresholds JSON")->required();
+  check->add_option("--results", ch->results, "tables.json to check")->capture_default_str();
+  check->add_flag("--require-all", ch->require_all,
+                  "Also fail (exit 1) when a run of the results has no thresholds (they are listed "
+                  "either way)");
+  check->callback([ch] {
     // No outputs: nothing to check but the inputs.
-    const nlohmann::json thresholds = ReadJsonFile(*thresholds_file);
-    const nlohmann::json tables = ReadJsonFile(*check_results);
+    const nlohmann::json thresholds = ReadJsonFile(ch->thresholds);
+    const nlohmann::json tables = ReadJsonFile(ch->results);
     const std::vector<std::string> failures =
-        CheckThresholds(thresholds, tables, thresholds_file->string(), check_results->string());
+        CheckThresholds(thresholds, tables, ch->thresholds.string(), ch->results.string());
+    const std::vector<std::string> ungated =
+        UngatedRuns(thresholds, tables, ch->thresholds.string(), ch->results.string());
+    std::string report;
+    if (!ungated.empty()) {
+      report = "check: " + std::to_string(ungated.size()) + " run(s) without thresholds, not checked" +
+               (ch->require_all ? " (--require-all: a failure)" : "") + ":";
+      for (const std::string& u : ungated) report += "\n  " + u;
+      report += "\n  (eodbench thresholds --controllers NAME --merge adds a controller's bounds)\n";
+    }
     if (failures.empty()) {
-      std::cout << "check: every metric within its threshold\n";
+      report += ungated.empty() ? "check: every metric within its threshold"
+                                : "check: every thresholded metric within its threshold";
+      if (ch->require_all && !ungated.empty()) throw CheckFailed(report);
+      std::cout << report << "\n";
       return;
     }
-    std::string message = "check: " + std::to_string(failures.size()) + " metric(s) over threshold:";
-    for (const std::string& f : failures) message += "\n  " + f;
-    throw CheckFailed(message);
+    report += "check: " + std::to_string(failures.size()) + " failure(s):";
+    for (const std::string& f : failures) report += "\n  " + f;
+    throw CheckFailed(report);
   });
 }
 

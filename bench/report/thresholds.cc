@@ -98,6 +98,24 @@ void CheckRule(const ThresholdRule& rule) {
 
 std::string Number(double x) { return FormatSignificant(x, 6); }
 
+const std::string kExpectedThresholds =
+    "an object {\"thresholds\": {\"<experiment>\": {\"<controller>\": {\"q1\": {\"rmse\": "
+    "bound, ...}}}}}";
+
+// thresholds.thresholds, checked to be an object of objects.
+const json& Bounds(const json& thresholds, const std::string& file) {
+  if (!thresholds.is_object()) {
+    throw InputError(file, "thresholds", "expected " + kExpectedThresholds + ", got " + Describe(thresholds));
+  }
+  const json* bounds = Find(thresholds, "thresholds");
+  if (bounds == nullptr) throw InputError(file, "thresholds", "is missing; expected " + kExpectedThresholds);
+  Object(*bounds, file, "thresholds", "an object of experiments");
+  for (const auto& [experiment, controllers] : bounds->items()) {
+    Object(controllers, file, "thresholds." + experiment, "an object of controllers");
+  }
+  return *bounds;
+}
+
 }  // namespace
 
 json MakeThresholds(const json& tables, const ThresholdRule& rule, const std::string& tables_file) {
@@ -140,15 +158,7 @@ json MakeThresholds(const json& tables, const ThresholdRule& rule, const std::st
 
 std::vector<std::string> CheckThresholds(const json& thresholds, const json& tables,
                                          const std::string& file, const std::string& tables_file) {
-  const std::string expected_thresholds =
-      "an object {\"thresholds\": {\"<experiment>\": {\"<controller>\": {\"q1\": {\"rmse\": "
-      "bound, ...}}}}}";
-  if (!thresholds.is_object()) {
-    throw InputError(file, "thresholds", "expected " + expected_thresholds + ", got " + Describe(thresholds));
-  }
-  const json* bounds = Find(thresholds, "thresholds");
-  if (bounds == nullptr) throw InputError(file, "thresholds", "is missing; expected " + expected_thresholds);
-  Object(*bounds, file, "thresholds", "an object of experiments");
+  const json* bounds = &Bounds(thresholds, file);
   const json& experiments = Object(TablesMember(tables, "experiments", tables_file, ""),
                                    tables_file, "experiments", "an object of experiments");
   std::vector<std::string> failures;
@@ -161,7 +171,8 @@ std::vector<std::string> CheckThresholds(const json& thresholds, const json& tab
       const std::string who = experiment + " " + controller;
       const json* run = runs != nullptr ? Find(*runs, controller) : nullptr;
       if (run == nullptr) {
-        failures.push_back(who + ": no result");
+        failures.push_back(who + ": no result (the thresholds bound it; " + tables_file +
+                           " has no such run)");
         continue;
       }
       const std::string path = "experiments." + experiment + "." + controller;
@@ -200,6 +211,72 @@ std::vector<std::string> CheckThresholds(const json& thresholds, const json& tab
     }
   }
   return failures;
+}
+
+std::vector<std::string> UngatedRuns(const json& thresholds, const json& tables, const std::string& file,
+                                     const std::string& tables_file) {
+  const json& bounds = Bounds(thresholds, file);
+  const json& experiments = Object(TablesMember(tables, "experiments", tables_file, ""),
+                                   tables_file, "experiments", "an object of experiments");
+  std::vector<std::string> ungated;
+  for (const auto& [experiment, runs] : experiments.items()) {
+    Object(runs, tables_file, "experiments." + experiment, "an object of controllers");
+    const json* gated = Find(bounds, experiment);
+    for (const auto& [controller, run] : runs.items()) {
+      if (gated == nullptr || Find(*gated, controller) == nullptr) {
+        ungated.push_back(experiment + " " + controller);
+      }
+    }
+  }
+  return ungated;
+}
+
+json SelectControllers(const json& made, const std::vector<std::string>& controllers,
+                       const std::string& flag) {
+  json selected = made;
+  json& bounds = selected["thresholds"];
+  for (const std::string& controller : controllers) {
+    bool found = false;
+    for (const auto& [experiment, runs] : bounds.items()) found = found || runs.contains(controller);
+    if (!found) {
+      throw InputError("command line", flag,
+                       "'" + controller + "' has no bound to derive: the results have no run of it "
+                       "that finished ok");
+    }
+  }
+  json kept = json::object();
+  for (const auto& [experiment, runs] : bounds.items()) {
+    for (const std::string& controller : controllers) {
+      if (runs.contains(controller)) kept[experiment][controller] = runs[controller];
+    }
+  }
+  bounds = kept;
+  return selected;
+}
+
+json MergeThresholds(const json& existing, const json& selected, const std::vector<std::string>& controllers,
+                     const std::string& file) {
+  Bounds(existing, file);
+  const json* rule = Find(existing, "rule");
+  if (rule == nullptr || *rule != selected["rule"]) {
+    throw InputError(file, "rule",
+                     "expected the rule of these bounds, \"" + selected["rule"].get<std::string>() +
+                         "\", got " + (rule == nullptr ? std::string("none") : rule->dump()) +
+                         "; merge with the margin the file was made with (--relative)");
+  }
+  json merged = existing;
+  json& bounds = merged["thresholds"];
+  for (auto& [experiment, runs] : bounds.items()) {
+    for (const std::string& controller : controllers) runs.erase(controller);
+  }
+  for (const auto& [experiment, runs] : selected["thresholds"].items()) {
+    for (const auto& [controller, joints] : runs.items()) bounds[experiment][controller] = joints;
+  }
+  // An experiment left without any controller is dropped, as MakeThresholds would write it.
+  for (auto it = bounds.begin(); it != bounds.end();) {
+    it = it->empty() ? bounds.erase(it) : std::next(it);
+  }
+  return merged;
 }
 
 }  // namespace eodbench

@@ -27,13 +27,33 @@ struct ThresholdRule {
 nlohmann::json MakeThresholds(const nlohmann::json& tables, const ThresholdRule& rule,
                               const std::string& tables_file = "--results");
 
-// One line per violated bound ("exp1 pid q2 rmse 1.234 > 1.100"), or a missing or diverged
-// run; empty when everything is within bounds. `file` names the thresholds and `tables_file`
+// One line per violated bound ("exp1 pid q2 rmse 1.234 > 1.100"), per diverged run, and per
+// run that has bounds but no result ("exp1 pid: no result ..."); empty when everything is
+// within bounds. `file` names the thresholds and `tables_file`
 // the tables in messages; either malformed is an InputError naming the file and the field.
 std::vector<std::string> CheckThresholds(const nlohmann::json& thresholds,
                                          const nlohmann::json& tables, const std::string& file,
                                          const std::string& tables_file = "--results");
 
+// The runs of the tables that the thresholds do not gate, "<experiment> <controller>" in the
+// order of the tables file: a controller (a plugin's, say) or an experiment that has results but no
+// bounds. Diverged runs count too: they would get no bound from MakeThresholds either, but
+// their controller still has none. Same errors as CheckThresholds for malformed documents.
+std::vector<std::string> UngatedRuns(const nlohmann::json& thresholds, const nlohmann::json& tables,
+                                     const std::string& file,
+                                     const std::string& tables_file = "--results");
+
+// `made` (MakeThresholds) restricted to `controllers`; each must have a bound somewhere in it,
+// else an InputError naming `flag`.
+nlohmann::json SelectControllers(const nlohmann::json& made, const std::vector<std::string>& controllers,
+                                 const std::string& flag);
+
+// `existing` (a thresholds file, `file` in messages) with the bounds of every controller of
+// `selected` (SelectControllers) replaced by those of `selected`, in every experiment; the other
+// controllers' bounds stay exactly as they were. InputError if `existing` is malformed or its
+// "rule" is not `selected`'s (the two would be derived with different margins).
+nlohmann::json MergeThresholds(const nlohmann::json& existing, const nlohmann::json& selected,
+                               const std::vector<std::string>& controllers, const std::string& file);
 }  // namespace eodbench
 
 #endif  // EODBENCH_BENCH_REPORT_THRESHOLDS_H_
