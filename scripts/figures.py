@@ -35,6 +35,7 @@ The list of files written goes to stdout, one per line.
 """
 
 import argparse
+import colorsys
 import csv
 import dataclasses
 import json
@@ -55,9 +56,12 @@ except ImportError as error:  # pragma: no cover - environment problem, not inpu
         "/usr/bin/python3"
     )
 
-# Report order and one colour per controller, the same in every figure.
+# Report order and one colour per controller, the same in every figure. The paper's controllers
+# and ctpd keep theirs; any other (a plugin's) gets its own from EXTRA_COLOURS, then from evenly
+# spread hues (assign_colours), so that no two controllers of one run share a colour.
 CONTROLLER_ORDER = ["pid", "rcsmc", "abftsmc"]
 COLOURS = {"pid": "#d62728", "rcsmc": "#1f77b4", "abftsmc": "#2ca02c", "ctpd": "#9467bd"}
+EXTRA_COLOURS = ["#ff7f0e", "#8c564b", "#e377c2", "#17becf", "#bcbd22", "#7f7f7f"]
 LABELS = {"pid": "PID", "rcsmc": "RCSMC", "abftsmc": "ABFTSMC (proposed)", "ctpd": "CTPD"}
 JOINTS = (1, 2, 3)
 FORMATS = ("png", "svg")
@@ -129,8 +133,23 @@ def thin(n):
     return np.unique(np.r_[np.arange(0, n, math.ceil(n / MAX_POINTS)), n - 1])
 
 
+def assign_colours(controllers):
+    """Gives every controller without a colour its own, in name order (deterministic)."""
+    others = sorted(set(c for c in controllers if c not in COLOURS))
+    for k, controller in enumerate(others):
+        if k < len(EXTRA_COLOURS):
+            COLOURS[controller] = EXTRA_COLOURS[k]
+        else:
+            # Golden-ratio steps round the hue circle: distinct for any number of controllers.
+            hue = ((k - len(EXTRA_COLOURS)) * 0.618033988749895 + 0.05) % 1.0
+            r, g, b = colorsys.hsv_to_rgb(hue, 0.75, 0.8)
+            COLOURS[controller] = "#%02x%02x%02x" % (round(r * 255), round(g * 255), round(b * 255))
+
+
 def colour(controller):
-    return COLOURS.get(controller, None)
+    if controller not in COLOURS:
+        assign_colours([controller])
+    return COLOURS[controller]
 
 
 def label(controller):
@@ -459,6 +478,10 @@ def main(argv):
         print(f"figures.py: error: {error}", file=sys.stderr)
         return 2
 
+    named = {c for e in experiments for c in loaded[e]}
+    if tables is not None:
+        named |= {c for e in experiments for c in tables["experiments"].get(e, {})}
+    assign_colours(named)
     os.makedirs(arguments.out, exist_ok=True)
     plt.rcParams.update({"figure.dpi": 100, "font.size": 9, "svg.hashsalt": "eodbench"})
     written = []

@@ -21,12 +21,13 @@ struct RunOptions {
   std::optional<std::filesystem::path> voltages;
   std::optional<std::filesystem::path> trace;
   std::optional<std::filesystem::path> out;
+  std::optional<std::filesystem::path> model;
 };
 
 void Run(const RunOptions& options) {
   // Everything is read and checked before anything runs or is written: the inputs, the
   // output paths, the memory the run will need.
-  const PreparedScenario prepared = PrepareScenario(options.scenario);
+  const PreparedScenario prepared = PrepareScenario(options.scenario, options.model);
   const Scenario& scenario = prepared.scenario;
   BuiltController built = BuildController(options.controller, scenario, prepared.Context(),
                                           options.params, options.voltages);
@@ -91,6 +92,7 @@ void AddRunCommand(CLI::App& app) {
   run->add_option("--trace", options->trace,
                   "Write the per-step trace CSV here (a FIFO, /dev/stdout or a device is "
                   "written directly)");
+  run->add_option("--model", options->model, "MJCF to simulate instead of the scenario's \"model\"");
   run->add_option("--out", options->out, "Write DIR/<scenario>-<controller>.json here");
   run->callback([options] { Run(*options); });
 }

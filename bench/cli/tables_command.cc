@@ -33,6 +33,7 @@ struct TablesArgs {
   std::optional<fs::path> paper;    // empty: reports/paper.json here or in the data folder
   std::optional<fs::path> traces;
   std::vector<std::string> params;  // NAME=FILE
+  std::optional<fs::path> model;    // instead of every scenario's own
 };
 
 // --params NAME=FILE, repeatable: one parameter file per controller, each controller once.
@@ -105,7 +106,7 @@ void WriteTables(const TablesArgs& args) {
   std::vector<PreparedScenario> prepared;
   prepared.reserve(scenario_files.size());  // largest_scenario points into it
   for (const fs::path& path : scenario_files) {
-    prepared.push_back(PrepareScenario(path));
+    prepared.push_back(PrepareScenario(path, args.model));
     const Scenario& scenario = prepared.back().scenario;
     outputs.AddInput(path);
     outputs.AddInput(scenario.model);
@@ -196,6 +197,7 @@ void AddTablesCommand(CLI::App& app) {
   tables->add_option("--controllers", args->controllers, "Controllers (default: every registered control law)");
   tables->add_option("--paper", args->paper, "The paper's values (default: reports/paper.json, here or in the data folder)");
   tables->add_option("--traces", args->traces, "Also write every run's trace CSV into this folder");
+  tables->add_option("--model", args->model, "MJCF to simulate in every scenario instead of its \"model\"");
   tables->add_option("--params", args->params,
                      "NAME=FILE: parameter overrides for controller NAME (a JSON file as run --params "
                      "reads, e.g. tune --out's), applied in every scenario; repeatable, one per controller");

@@ -72,6 +72,7 @@ void AddTuneCommand(CLI::App& app) {
     std::optional<std::filesystem::path> params;
     std::optional<std::filesystem::path> out;
     std::optional<std::filesystem::path> box;
+    std::optional<std::filesystem::path> model;
     std::vector<std::string> bounds;
     std::vector<std::string> starts;
   };
@@ -85,6 +86,7 @@ void AddTuneCommand(CLI::App& app) {
   tune->add_option("--params", args->params,
                    "JSON file of parameter overrides to start from (as for run --params)");
   tune->add_option("--out", args->out, "Write the tuned parameters (a --params file) here");
+  tune->add_option("--model", args->model, "MJCF to simulate instead of the scenario's \"model\"");
   tune->add_option("--box", args->box,
                    "JSON file changing the tuning box: {\"kp\": {\"lower\": 10, \"upper\": 5000, "
                    "\"start\": 400, \"log\": true}, ...}; a parameter not in the box joins it "
@@ -94,7 +96,7 @@ void AddTuneCommand(CLI::App& app) {
   tune->callback([args] {
     // Everything is read and checked before the first simulation: the inputs, the output
     // path, the memory of one run (the runs come one after another).
-    const PreparedScenario prepared = PrepareScenario(args->scenario);
+    const PreparedScenario prepared = PrepareScenario(args->scenario, args->model);
     const Scenario& scenario = prepared.scenario;
     const ControlLawEntry& entry = CatalogEntryOrThrow(args->controller, "--controller");
     const BuiltController start =

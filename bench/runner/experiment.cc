@@ -45,6 +45,13 @@ PreparedScenario PrepareScenario(const std::filesystem::path& path) {
   return PrepareScenario(ReadScenario(path));
 }
 
+PreparedScenario PrepareScenario(const std::filesystem::path& path,
+                                 const std::optional<std::filesystem::path>& model) {
+  Scenario scenario = ReadScenario(path);
+  if (model) scenario.model = *model;
+  return PrepareScenario(std::move(scenario));
+}
+
 RunResult SimulateAndScore(const PreparedScenario& prepared, Controller& controller,
                            std::vector<JointMetrics>* metrics) {
   RunResult result = Simulate(prepared.scenario, prepared.PlantModel(), controller);

@@ -42,6 +42,9 @@ struct PreparedScenario {
 
 PreparedScenario PrepareScenario(Scenario scenario);
 PreparedScenario PrepareScenario(const std::filesystem::path& path);
+// The scenario at `path` on the MJCF `model` instead of its own, if given (--model).
+PreparedScenario PrepareScenario(const std::filesystem::path& path,
+                                 const std::optional<std::filesystem::path>& model);
 // The same with the scenario's MJCF already compiled as `model` (copied): for campaigns,
 // which compile each model once per thread rather than once per run.
 PreparedScenario PrepareScenario(Scenario scenario, const mjModel& model);

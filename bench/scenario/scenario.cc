@@ -8,6 +8,7 @@
 #include "bench/io/format.h"
 #include "bench/io/input_error.h"
 #include "bench/io/json_reader.h"
+#include "bench/runner/data_files.h"
 
 namespace eodbench {
 namespace {
@@ -198,6 +199,13 @@ int Scenario::StepsPerSample() const {
   return static_cast<int>(std::llround(control_period / timestep));
 }
 
+std::filesystem::path DefaultModel(const std::filesystem::path& folder) {
+  const std::filesystem::path beside = folder / "../models/eod3.xml";
+  std::error_code ec;
+  if (std::filesystem::is_regular_file(beside, ec)) return beside;
+  return FindDataFile("models/eod3.xml").value_or(beside);
+}
+
 Scenario ParseScenario(const nlohmann::json& json, const std::string& file,
                        const std::filesystem::path& folder) {
   Scenario s;
@@ -219,7 +227,14 @@ Scenario ParseScenario(const nlohmann::json& json, const std::string& file,
     s.name = text;
   }
   s.paper = r.StringOr("paper", s.name);
-  s.model = folder / r.StringOr("model", "../models/eod3.xml");
+  if (const nlohmann::json* model = r.Optional("model")) {
+    if (!model->is_string() || model->get<std::string>().empty()) {
+      r.Fail("model", "expected the path of an MJCF file, got " + Describe(*model));
+    }
+    s.model = folder / model->get<std::string>();
+  } else {
+    s.model = DefaultModel(folder);
+  }
   s.duration = r.Number("duration", 1e-3, kMaxDuration, "s");
   s.timestep = r.NumberOr("timestep", 0.001, kMinTimestep, kMaxTimestep, "s");
   s.control_period = r.NumberOr("control_period", 0.01, s.timestep, kMaxControlPeriod, "s");

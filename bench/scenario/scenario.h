@@ -42,7 +42,8 @@ struct Scenario {
   std::string paper;        // "paper", else the name: the paper's experiment it is set beside
   std::string file;         // as given, for messages
   std::string description;
-  std::filesystem::path model;  // MJCF, resolved against the scenario's folder
+  std::filesystem::path model;  // MJCF, resolved against the scenario's folder; without "model",
+                                // DefaultModel(folder)
   double duration = 0.0;        // s
   double timestep = 0.001;      // s, physics
   double control_period = 0.01; // s, a whole multiple of timestep
@@ -58,6 +59,12 @@ struct Scenario {
   long long PhysicsSteps() const;     // duration / timestep, rounded
   int StepsPerSample() const;         // control_period / timestep, rounded
 };
+
+// The MJCF of a scenario without "model": ../models/eod3.xml beside the scenario's folder (the
+// layout of scenarios/ in the source tree and in an installed data folder), else
+// models/eod3.xml in eodbench's data folder (data_files.h), so that a scenario anywhere finds
+// the arm; else the first path, for the error message to name.
+std::filesystem::path DefaultModel(const std::filesystem::path& folder);
 
 // Reads and validates a scenario file; InputError naming the file, the field and what was
 // expected for anything wrong. Nothing is run before the whole file has been checked.

@@ -164,6 +164,23 @@ TEST_F(FiguresScript, RegeneratingWritesTheSameBytes) {
   }
 }
 
+// A plugin's controllers, as many as there are, each get a colour of their own, never one of
+// the paper's controllers', and the same one whatever order they come in.
+TEST_F(FiguresScript, EveryControllerGetsItsOwnColour) {
+  const std::string check =
+      "import sys; sys.path.insert(0, '" + std::string(EODBENCH_SOURCE_DIR) + "/scripts'); import figures\n"
+      "names = ['law%02d' % i for i in range(40)] + ['pid', 'rcsmc', 'abftsmc', 'ctpd']\n"
+      "figures.assign_colours(reversed(names))\n"
+      "colours = [figures.colour(n) for n in names]\n"
+      "assert len(set(colours)) == len(names), colours\n"
+      "assert figures.colour('pid') == '#d62728' and figures.colour('law00') == '#ff7f0e'\n"
+      "print('distinct')\n";
+  const testing::Outcome r =
+      testing::Shell("/usr/bin/python3 -c \"" + check + "\" 2>&1");
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("distinct"), std::string::npos) << r.output;
+}
+
 TEST_F(FiguresScript, ABadTraceIsExitTwoNamingItAndWritesNothing) {
   WriteFileAtomically(dir_ / "traces" / "short-rcsmc.csv", "t,qd1\n0,1\n1,2\n");
   const testing::Outcome r = Figures("");
