@@ -12,7 +12,7 @@
 
 namespace eodbench {
 
-// The SPEC §3 metrics of a recorded trace (`eodbench metrics`), defined in metrics.h.
+// The metrics of a recorded trace (bench/metrics/README.md) (`eodbench metrics`), defined in metrics.h.
 //
 // Columns are found by header name, in any order; columns not listed here are ignored.
 //   t                 s, strictly increasing, at least 2 rows

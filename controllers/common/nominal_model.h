@@ -12,7 +12,7 @@ namespace eodbench {
 //
 //   M(q) q'' + C(q, q') q' + G(q) = tau            [N m]
 //
-// and, with the motors folded in (SPEC 1.2, paper eq. 11 with D_T = 0):
+// and, with the motors folded in (models/README.md; paper eq. 11 with D_T = 0):
 //
 //   M_T(q) q'' + C_T(q, q') q' + G_T(q) = u        [V]
 //   k_u    = N K_t / R                             [N m / V], per joint

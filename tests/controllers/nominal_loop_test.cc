@@ -85,7 +85,7 @@ TEST_P(NominalStepTest, SettlesWithinAQuarterDegreeAndHolds) {
 INSTANTIATE_TEST_SUITE_P(EveryRegisteredLaw, NominalStepTest, ::testing::ValuesIn(Cases()),
                          CaseName);
 
-// Runs `controller` on the exp1 reference (SPEC 2, eq. 48) for `duration` s, calling
+// Runs `controller` on the exp1 reference (scenarios/exp1.json, paper eq. 48) for `duration` s, calling
 // `check` after every update.
 template <typename Check>
 void RunExp1(Controller& controller, const Vec3& disturbance, double duration, Check check) {
