@@ -72,6 +72,7 @@ void Derive(const nlohmann::json& tables) {
 void Check(const nlohmann::json& thresholds, const nlohmann::json& tables) {
   try {
     (void)CheckThresholds(thresholds, tables, "fuzz-thresholds.json");
+    (void)UngatedRuns(thresholds, tables, "fuzz-thresholds.json");
   } catch (const InputError&) {
     // expected: a refused thresholds or tables file
   }
