@@ -8,6 +8,9 @@ add_library(bench
   campaign/sweep.cc
   catalog/control_laws.cc
   catalog/plugins.cc
+  identify/identify.cc
+  identify/identify_report.cc
+  identify/prediction.cc
   io/csv.cc
   io/files.cc
   io/format.cc
@@ -59,6 +62,7 @@ add_executable(eodbench
   cli/render_command.cc
   cli/sweep_command.cc
   cli/conform_command.cc
+  cli/identify_command.cc
 )
 target_link_libraries(eodbench PRIVATE bench conformance CLI11::CLI11)
 if(TARGET bench_render)

@@ -23,6 +23,7 @@ void AddTuneCommand(CLI::App& app);
 void AddRenderCommand(CLI::App& app);
 void AddSweepCommand(CLI::App& app);  // sweep, merge
 void AddConformCommand(CLI::App& app);
+void AddIdentifyCommand(CLI::App& app);
 
 }  // namespace eodbench
 

@@ -48,6 +48,7 @@ int main(int argc, char** argv) {
   eodbench::AddRenderCommand(app);
   eodbench::AddSweepCommand(app);
   eodbench::AddConformCommand(app);
+  eodbench::AddIdentifyCommand(app);
   try {
     app.parse(argc, argv);
     // What the verb printed must have reached stdout: a full disk, /dev/full or a closed

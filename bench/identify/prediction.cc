@@ -1,0 +1,193 @@
+#include "bench/identify/prediction.h"
+
+#include <cmath>
+
+#include "bench/catalog/control_laws.h"
+#include "bench/io/json_reader.h"
+#include "bench/runner/controller_setup.h"
+#include "bench/runner/experiment.h"
+#include "bench/runner/job_pool.h"
+#include "bench/scenario/scenario.h"
+#include "bench/tuning/tuner.h"
+
+namespace eodbench {
+namespace {
+
+constexpr std::array<const char*, 2> kRetuned = {"pid", "rcsmc"};
+
+void Say(const PredictionOptions& options, const std::string& line) {
+  if (options.progress) options.progress(line);
+}
+
+struct Case {
+  nlohmann::json document;
+  std::string file;
+  std::filesystem::path folder;
+  std::string controller;
+};
+
+RunScore Score(const Case& c) {
+  const Scenario scenario = ParseScenario(c.document, c.file, c.folder);
+  const PreparedScenario prepared = PrepareScenario(scenario);
+  BuiltController built = BuildController(c.controller, prepared.scenario, prepared.Context(), {}, {});
+  std::vector<JointMetrics> metrics;
+  RunScore score;
+  RunResult result;
+  try {
+    result = SimulateAndScore(prepared, *built.controller, &metrics);
+  } catch (const MujocoError&) {
+    return score;
+  }
+  if (result.status != RunStatus::kOk || metrics.size() != kJoints) return score;
+  score.ok = true;
+  for (int j = 0; j < kJoints; ++j) score.joints[j] = JointScoreOf(metrics[j]);
+  return score;
+}
+
+std::vector<CellComparison> Compare(const ScoreTable& ours, const PaperTables& paper,
+                                    const std::vector<std::string>& experiments) {
+  std::vector<CellComparison> cells;
+  for (const std::string& experiment : experiments) {
+    const PaperExperiment* p = paper.Find(experiment);
+    if (p == nullptr) continue;
+    for (const char* controller : kPaperControllers) {
+      const RunScore& run = ours.at(experiment).at(controller);
+      for (const char* metric : {"settling_time", "rmse_10s", "iae_paper"}) {
+        for (int j = 0; j < kJoints; ++j) {
+          CellComparison c;
+          c.experiment = experiment;
+          c.controller = controller;
+          c.metric = metric;
+          c.joint = j + 1;
+          const std::string m = metric;
+          const JointScore& s = run.joints[j];
+          if (m == "settling_time") {
+            c.paper = p->settling_time.at(controller)[j];
+            if (run.ok) c.ours = s.settling_time;
+          } else if (m == "rmse_10s") {
+            c.paper = p->rmse.at(controller)[j];
+            if (run.ok) c.ours = s.rmse_10s;
+          } else {
+            c.paper = p->iae.at(controller)[j];
+            if (run.ok) c.ours = s.iae_paper;
+          }
+          c.in_sample = experiment == "exp1" && std::string(controller) == "abftsmc" &&
+                        m != "iae_paper";
+          if (c.ours && c.paper && *c.ours > 0.0 && *c.paper > 0.0) {
+            c.log_ratio = std::log(*c.ours / *c.paper);
+          }
+          cells.push_back(c);
+        }
+      }
+    }
+  }
+  return cells;
+}
+
+}  // namespace
+
+nlohmann::json FittedScenario(const nlohmann::json& document, const FitPoint& fit,
+                              const std::map<std::string, nlohmann::json>& tuned) {
+  nlohmann::json d = WithPoint(document, fit);
+  d["controllers"] = nlohmann::json::object();
+  for (const auto& [name, gains] : tuned) d["controllers"][name] = gains;
+  return d;
+}
+
+std::string FittedScenarioText(std::string_view text, const std::string& file, const FitPoint& fit,
+                               const std::map<std::string, nlohmann::json>& tuned) {
+  ParseJsonText(text, file);  // the same errors as every other reader
+  nlohmann::ordered_json d = nlohmann::ordered_json::parse(text);
+  for (int k = 0; k < kFitDimensions; ++k) d["plant"][kFitKeys[k]] = fit.x[k];
+  d["sensors"]["latency_samples"] = fit.latency;
+  nlohmann::ordered_json controllers = nlohmann::ordered_json::object();
+  for (const auto& [name, gains] : tuned) controllers[name] = nlohmann::ordered_json::parse(gains.dump());
+  d["controllers"] = controllers;
+  std::string description = d.value("description", std::string());
+  const size_t cut = description.find(" on the real arm");
+  if (cut != std::string::npos) description.resize(cut);
+  d["description"] = description + " on the real arm: the effects identified against the paper's "
+                     "exp1 ABFTSMC row, PID and RCSMC re-tuned on the fitted exp1 (eodbench identify; "
+                     "reports/real-arm.md).";
+  return d.dump(2) + "\n";
+}
+
+nlohmann::json WithPaperSizeSteps(nlohmann::json document) {
+  nlohmann::json& table = document["reference"]["table"];
+  const nlohmann::json pose = document["initial_pose"];
+  for (int j = 0; j < kJoints; ++j) {
+    const double q0 = pose[j].get<double>();
+    const double a = table[0]["q"][j].get<double>();
+    const double b = table[1]["q"][j].get<double>();
+    const double first = q0 + std::copysign(kPaperSizeSteps[j], a - q0);
+    table[0]["q"][j] = first;
+    table[1]["q"][j] = first + std::copysign(kPaperSizeSteps[j], b - a);
+  }
+  return document;
+}
+
+Prediction PredictRealArm(const std::array<std::filesystem::path, 3>& scenarios, const FitPoint& fit,
+                          const PaperTables& paper, const PredictionOptions& options) {
+  Prediction r;
+  std::array<nlohmann::json, 3> documents;
+  for (size_t i = 0; i < scenarios.size(); ++i) documents[i] = ReadJsonFile(scenarios[i]);
+
+  // 1. Re-tune PID and RCSMC on the fitted exp1 from a clean slate (no overrides), one job each.
+  {
+    const Scenario exp1 = ParseScenario(FittedScenario(documents[0], fit, {}), scenarios[0].string(),
+                                        scenarios[0].parent_path());
+    const PreparedScenario prepared = PrepareScenario(exp1);
+    std::array<TuningResult, kRetuned.size()> results;
+    TuningOptions tuning;
+    tuning.budget = options.tune_budget;
+    tuning.seed = options.tune_seed;
+    Say(options, "identify: re-tuning pid and rcsmc on the fitted exp1 (" +
+                     std::to_string(tuning.budget) + " simulations each)");
+    RunJobs(kRetuned.size(), JobThreads(options.jobs, kRetuned.size()), [&](size_t i) {
+      results[i] = Tune(prepared, CatalogEntryOrThrow(kRetuned[i], "--controller"), tuning);
+    });
+    for (size_t i = 0; i < kRetuned.size(); ++i) {
+      const ControlLawEntry& entry = CatalogEntryOrThrow(kRetuned[i], "--controller");
+      nlohmann::json gains = nlohmann::json::object();
+      for (const TunedParameter& t : entry.tuning) {
+        gains[t.name] = FindParameter(results[i].parameters, t.name)->value[0];
+      }
+      r.tuned[kRetuned[i]] = gains;
+      r.tuned_objective[kRetuned[i]] = results[i].best_objective;
+      r.evaluations += results[i].evaluations + 3;  // defaults, start, final score
+    }
+  }
+
+  // 2. Every controller on every experiment, and on exp2/exp3 with paper-size steps.
+  std::vector<Case> cases;
+  std::vector<std::pair<std::string, bool>> keys;  // paper experiment, paper-size steps
+  for (int variant = 0; variant < 2; ++variant) {
+    for (size_t i = 0; i < scenarios.size(); ++i) {
+      if (variant == 1 && i == 0) continue;
+      nlohmann::json d = FittedScenario(documents[i], fit, r.tuned);
+      if (variant == 1) d = WithPaperSizeSteps(d);
+      const std::string experiment = d.value("paper", d.value("name", ""));
+      for (const char* controller : kPaperControllers) {
+        cases.push_back({d, scenarios[i].string(), scenarios[i].parent_path(), controller});
+        keys.emplace_back(experiment, variant == 1);
+      }
+    }
+  }
+  std::vector<RunScore> scores(cases.size());
+  RunJobs(cases.size(), JobThreads(options.jobs, cases.size()), [&](size_t i) { scores[i] = Score(cases[i]); });
+  r.evaluations += static_cast<int>(cases.size());
+  ScoreTable table;
+  ScoreTable table_steps;
+  for (size_t i = 0; i < cases.size(); ++i) {
+    (keys[i].second ? table_steps : table)[keys[i].first][cases[i].controller] = scores[i];
+  }
+  table_steps["exp1"] = table["exp1"];  // the claims on exp1 are judged as they are
+  r.cells = Compare(table, paper, {"exp1", "exp2", "exp3"});
+  r.paper_steps = Compare(table_steps, paper, {"exp2", "exp3"});
+  r.claims = EvaluateClaims(PaperClaims(), table);
+  r.claims_paper_steps = EvaluateClaims(PaperClaims(), table_steps);
+  Say(options, "identify: " + std::to_string(cases.size()) + " out-of-sample runs done");
+  return r;
+}
+
+}  // namespace eodbench

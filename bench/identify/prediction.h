@@ -1,0 +1,81 @@
+#ifndef EODBENCH_BENCH_IDENTIFY_PREDICTION_H_
+#define EODBENCH_BENCH_IDENTIFY_PREDICTION_H_
+
+// What the identified real-arm profile predicts out of sample (bench/identify/README.md):
+// PID and RCSMC re-tuned on the fitted exp1 by the common procedure (bench/tuning/tuner.h,
+// the same box, budget and seed as `eodbench tune`), then every controller on the fitted
+// exp1-exp3, each cell of Tables 4-9 beside the paper's, and the paper's claims judged there.
+
+#include <array>
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "bench/identify/identify.h"
+#include "bench/report/claims.h"
+#include "bench/report/paper.h"
+
+namespace eodbench {
+
+// The step sizes that the paper's own exp2 numbers suggest (q1, q2, q3, deg): the first two
+// steps of exp2 and exp3 set to these sizes, in our directions (a documented sensitivity,
+// never the scenario itself).
+inline constexpr std::array<double, 3> kPaperSizeSteps = {14.0, 10.0, 10.0};
+
+// One cell of Tables 4-9: ours beside the paper's.
+struct CellComparison {
+  std::string experiment;  // "exp1"
+  std::string controller;  // "abftsmc"
+  std::string metric;      // "settling_time", "rmse_10s" (paper's RMSE), "iae_paper" (its IAE)
+  int joint = 1;           // 1-based
+  std::optional<double> ours;   // empty: never settled (or the run diverged)
+  std::optional<double> paper;  // empty: the paper's dash
+  bool in_sample = false;       // one of the six fitted numbers
+  std::optional<double> log_ratio;  // log(ours / paper) when both exist
+};
+
+struct PredictionOptions {
+  int tune_budget = 150;        // as `eodbench tune`
+  std::uint64_t tune_seed = 1;  // as `eodbench tune`
+  int jobs = 0;
+  std::function<void(const std::string&)> progress;
+};
+
+struct Prediction {
+  std::map<std::string, nlohmann::json> tuned;  // "pid", "rcsmc" -> tuned gains (--params form)
+  std::map<std::string, double> tuned_objective;
+  std::vector<CellComparison> cells;        // every cell of Tables 4-9
+  std::vector<CellComparison> paper_steps;  // exp2/exp3 with kPaperSizeSteps
+  std::vector<ClaimVerdict> claims;         // on the fitted profile
+  std::vector<ClaimVerdict> claims_paper_steps;  // the same, exp2/exp3 with paper-size steps
+  int evaluations = 0;
+};
+
+// The scenario document `document` as identification leaves it: the fit's values written in
+// and the re-tuned gains as its "controllers" overrides (only those).
+nlohmann::json FittedScenario(const nlohmann::json& document, const FitPoint& fit,
+                              const std::map<std::string, nlohmann::json>& tuned);
+
+// The text of a scenario file `text` (its key order kept) with FittedScenario's changes and a
+// description saying where the values come from: what `identify --write-scenarios` writes.
+std::string FittedScenarioText(std::string_view text, const std::string& file, const FitPoint& fit,
+                               const std::map<std::string, nlohmann::json>& tuned);
+
+// exp2/exp3's document with its first two steps resized to kPaperSizeSteps.
+nlohmann::json WithPaperSizeSteps(nlohmann::json document);
+
+// `scenarios` = {exp1, exp2, exp3} of the real-arm profile, each with "paper" naming its
+// paper experiment.
+Prediction PredictRealArm(const std::array<std::filesystem::path, 3>& scenarios, const FitPoint& fit,
+                          const PaperTables& paper, const PredictionOptions& options);
+
+}  // namespace eodbench
+
+#endif  // EODBENCH_BENCH_IDENTIFY_PREDICTION_H_

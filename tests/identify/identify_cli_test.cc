@@ -1,0 +1,103 @@
+// eodbench identify end to end: repeatable for any thread count, and bad input refused with
+// nothing written. Small budgets keep it cheap; the procedure is the same.
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+#include "tests/cli/cli_helpers.h"
+
+namespace eodbench::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string Read(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// A copy of the real-arm scenarios whose model path still resolves (../../models).
+fs::path CopyScenarios(const fs::path& root) {
+  fs::create_directories(root / "scenarios" / "real-arm");
+  fs::create_directory_symlink(fs::path(EODBENCH_SOURCE_DIR) / "models", root / "models");
+  for (const char* e : {"exp1.json", "exp2.json", "exp3.json"}) {
+    fs::copy_file(fs::path(EODBENCH_SOURCE_DIR) / "scenarios" / "real-arm" / e,
+                  root / "scenarios" / "real-arm" / e);
+  }
+  return root / "scenarios" / "real-arm";
+}
+
+const std::string kSmall = " --starts 2 --budget 3 --profile-points 2 --tune-budget 2 ";
+
+TEST(IdentifyCli, SameSeedSameReportsAndScenariosForOneOrTwoJobs) {
+  const fs::path dir = ScratchFolder("identify_det");
+  std::ofstream(dir / "bounds.json") << R"({"latency_samples": [1, 2]})";
+  std::string outputs[2];
+  for (int jobs = 1; jobs <= 2; ++jobs) {
+    const fs::path root = dir / ("run" + std::to_string(jobs));
+    const fs::path scenarios = CopyScenarios(root);
+    const Outcome o = Eodbench("identify --scenarios " + scenarios.string() + " --paper " +
+                               std::string(EODBENCH_SOURCE_DIR) + "/reports/paper.json --out " +
+                               (root / "out").string() + " --bounds " + (dir / "bounds.json").string() +
+                               kSmall + "--write-scenarios --jobs " + std::to_string(jobs));
+    ASSERT_EQ(o.code, 0) << o.output;
+    outputs[jobs - 1] = Read(root / "out" / "identification.json") + Read(root / "out" / "real-arm.md");
+    for (const char* e : {"exp1.json", "exp2.json", "exp3.json"}) outputs[jobs - 1] += Read(scenarios / e);
+  }
+  EXPECT_EQ(outputs[0], outputs[1]);
+  const nlohmann::json j = nlohmann::json::parse(Read(dir / "run1" / "out" / "identification.json"));
+  EXPECT_EQ(j["procedure"]["seed"], 1);
+  EXPECT_EQ(j["procedure"]["budget"], 3);
+  EXPECT_EQ(j["fit"]["values"].size(), 6u);
+  EXPECT_EQ(j["out_of_sample"]["cells"].size(), 81u);  // 3 experiments x 3 controllers x 3 metrics x 3 joints
+  // The written scenarios carry the fit and the re-tuned gains.
+  const nlohmann::json s = nlohmann::json::parse(Read(dir / "run1" / "scenarios" / "real-arm" / "exp2.json"));
+  EXPECT_EQ(s["plant"]["worm_efficiency"], j["fit"]["values"]["worm_efficiency"]);
+  EXPECT_EQ(s["sensors"]["latency_samples"], j["fit"]["values"]["latency_samples"]);
+  EXPECT_EQ(s["controllers"]["pid"], j["retuned"]["gains"]["pid"]);
+  EXPECT_FALSE(s["controllers"].contains("abftsmc"));
+  fs::remove_all(dir);
+}
+
+TEST(IdentifyCli, OutOfRangeBoundIsExit2NamingFileKeyAndRangeWritingNothing) {
+  const fs::path dir = ScratchFolder("identify_bad_bound");
+  std::ofstream(dir / "bounds.json") << R"({"backlash_deg": [0.5, 12]})";
+  const Outcome o = Eodbench("identify --out " + (dir / "out").string() + " --bounds " +
+                             (dir / "bounds.json").string());
+  EXPECT_EQ(o.code, 2) << o.output;
+  EXPECT_NE(o.output.find("bounds.json: backlash_deg: expected lower <= upper within [0, 10] deg"),
+            std::string::npos) << o.output;
+  EXPECT_FALSE(fs::exists(dir / "out"));
+  fs::remove_all(dir);
+}
+
+TEST(IdentifyCli, MissingPaperFileIsExit2NamingItWritingNothing) {
+  const fs::path dir = ScratchFolder("identify_no_paper");
+  const Outcome o = Eodbench("identify --out " + (dir / "out").string() + " --paper " +
+                             (dir / "nope.json").string());
+  EXPECT_EQ(o.code, 2) << o.output;
+  EXPECT_NE(o.output.find((dir / "nope.json").string()), std::string::npos) << o.output;
+  EXPECT_EQ(std::count(o.output.begin(), o.output.end(), '\n'), 1) << o.output;
+  EXPECT_FALSE(fs::exists(dir / "out"));
+  fs::remove_all(dir);
+}
+
+TEST(IdentifyCli, PaperWithoutAPositiveTargetIsExit2) {
+  const fs::path dir = ScratchFolder("identify_bad_paper");
+  nlohmann::json paper = nlohmann::json::parse(Read(fs::path(EODBENCH_SOURCE_DIR) / "reports" / "paper.json"));
+  paper["experiments"]["exp1"]["settling_time"]["abftsmc"][1] = nullptr;
+  std::ofstream(dir / "paper.json") << paper.dump();
+  const Outcome o = Eodbench("identify --out " + (dir / "out").string() + " --paper " +
+                             (dir / "paper.json").string());
+  EXPECT_EQ(o.code, 2) << o.output;
+  EXPECT_NE(o.output.find("abftsmc[1]: expected a positive settling time"), std::string::npos) << o.output;
+  EXPECT_FALSE(fs::exists(dir / "out"));
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace eodbench::testing

@@ -1,0 +1,106 @@
+// The identification's building blocks: bounds, the objective, and recovery of known values
+// from synthetic "paper" numbers generated on the simulator.
+#include "bench/identify/identify.h"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "bench/io/input_error.h"
+
+namespace eodbench {
+namespace {
+
+std::filesystem::path RealArmExp1() {
+  return std::filesystem::path(EODBENCH_SOURCE_DIR) / "scenarios" / "real-arm" / "exp1.json";
+}
+
+TEST(FitBounds, DefaultsAreThePlausibleRanges) {
+  const FitBounds b;
+  EXPECT_EQ(b.continuous[0].lower, 0.3);
+  EXPECT_EQ(b.continuous[0].upper, 0.5);
+  EXPECT_EQ(b.continuous[1].lower, 5.0);
+  EXPECT_EQ(b.continuous[1].upper, 30.0);
+  EXPECT_EQ(b.continuous[2].lower, 0.5);
+  EXPECT_EQ(b.continuous[2].upper, 3.0);
+  EXPECT_EQ(b.latency, (std::vector<int>{1, 2, 3}));
+}
+
+TEST(FitBounds, RefusesABoundOutsideTheLegalRangeNamingFileKeyAndRange) {
+  try {
+    ParseFitBounds(nlohmann::json::parse(R"({"worm_efficiency": [0.1, 0.5]})"), "b.json");
+    FAIL() << "accepted an efficiency below the legal 0.2";
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("b.json"), std::string::npos) << m;
+    EXPECT_NE(m.find("worm_efficiency"), std::string::npos) << m;
+    EXPECT_NE(m.find("[0.2, 1]"), std::string::npos) << m;
+  }
+  EXPECT_THROW(ParseFitBounds(nlohmann::json::parse(R"({"drag_nm": [20, 10]})"), "b.json"), InputError);
+  EXPECT_THROW(ParseFitBounds(nlohmann::json::parse(R"({"latency_samples": [1.5]})"), "b.json"), InputError);
+  EXPECT_THROW(ParseFitBounds(nlohmann::json::parse(R"({"latency_samples": []})"), "b.json"), InputError);
+  EXPECT_THROW(ParseFitBounds(nlohmann::json::parse(R"({"mass": [1, 1]})"), "b.json"), InputError);
+  const FitBounds ok = ParseFitBounds(nlohmann::json::parse(R"({"drag_nm": [10, 10], "latency_samples": [3, 1, 3]})"), "b.json");
+  EXPECT_EQ(ok.continuous[1].lower, 10.0);
+  EXPECT_EQ(ok.latency, (std::vector<int>{1, 3}));
+}
+
+TEST(ProfileVerdict, ReadsTheShapeOfTheProfile) {
+  const Profile valley{"x", {0, 1, 2}, {1.0, 0.1, 1.0}, ""};
+  EXPECT_EQ(ProfileVerdict(valley, 1, 0.1), "identified");
+  const Profile flat{"x", {0, 1, 2}, {0.11, 0.1, 0.12}, ""};
+  EXPECT_EQ(ProfileVerdict(flat, 1, 0.1), "flat");
+  const Profile edge{"x", {0, 1, 2}, {0.1, 0.5, 1.0}, ""};
+  EXPECT_EQ(ProfileVerdict(edge, 0, 0.1), "at its lower bound");
+  const Profile one{"x", {0, 1, 2}, {0.1, 0.1, 1.0}, ""};
+  EXPECT_EQ(ProfileVerdict(one, 1, 0.1), "bounded on one side only");
+}
+
+// The objective at the point that generated the target is exactly zero: the same simulation
+// gives the same numbers.
+TEST(Identification, ObjectiveIsZeroAtTheGeneratingPoint) {
+  const FitPoint truth{{0.42, 15.0, 0.0, 1.0, 1.2}, 2};
+  const FitEvaluation generated = EvaluatePoint(RealArmExp1(), FitNumbers{1, 1, 1, 1, 1, 1}, truth);
+  ASSERT_TRUE(generated.ok);
+  const FitEvaluation again = EvaluatePoint(RealArmExp1(), generated.ours, truth);
+  EXPECT_EQ(again.objective, 0.0);
+  const FitEvaluation elsewhere =
+      EvaluatePoint(RealArmExp1(), generated.ours, FitPoint{{0.32, 28.0, 0.0, 1.0, 1.2}, 2});
+  EXPECT_GT(elsewhere.objective, 0.01);
+}
+
+// Synthetic recovery: "paper" numbers generated at known values (latency, backlash and deadband
+// held at the truth to keep it cheap), fitted from the Latin-hypercube starts. Each parameter
+// whose profile says it is identified must come back within 15 % of its range, and at least
+// one must be identified, so that the test can fail.
+TEST(Identification, RecoversKnownValuesFromSyntheticNumbers) {
+  const FitPoint truth{{0.42, 15.0, 0.0, 1.0, 1.2}, 2};
+  const FitEvaluation generated = EvaluatePoint(RealArmExp1(), FitNumbers{1, 1, 1, 1, 1, 1}, truth);
+  ASSERT_TRUE(generated.ok);
+  for (bool s : generated.settled) ASSERT_TRUE(s) << "the synthetic target must settle";
+  FitBounds bounds;
+  bounds.continuous[2] = {0.0, 0.0};
+  bounds.continuous[3] = {1.0, 1.0};
+  bounds.latency = {2};
+  FitOptions options;
+  options.starts = 6;
+  options.budget = 30;
+  options.profile_points = 5;
+  options.jobs = 2;
+  const FitResult fit = FitRealArm(RealArmExp1(), generated.ours, bounds, options);
+  EXPECT_LT(fit.at_best.objective, 0.02);
+  int identified = 0;
+  for (int k : {0, 1, 4}) {
+    const double range = bounds.continuous[k].upper - bounds.continuous[k].lower;
+    if (fit.profiles[k].verdict == "identified") {
+      ++identified;
+      EXPECT_NEAR(fit.best.x[k], truth.x[k], 0.15 * range) << kFitKeys[k];
+    }
+  }
+  EXPECT_GE(identified, 1);
+  EXPECT_EQ(fit.profiles[2].verdict, "held fixed");
+  EXPECT_EQ(fit.best.latency, 2);
+}
+
+}  // namespace
+}  // namespace eodbench
