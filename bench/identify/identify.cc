@@ -203,8 +203,9 @@ std::string ProfileVerdict(const Profile& profile, double best_value, double bes
   if (profile.values.size() <= 1) return "held fixed";
   const bool at_lower = left == -1.0;
   const bool at_upper = right == -1.0;
-  const bool rises_left = left >= kProfileRise;
-  const bool rises_right = right >= kProfileRise;
+  const double rise = std::max(kProfileRise, kProfileRelativeRise * best_objective);
+  const bool rises_left = left >= rise;
+  const bool rises_right = right >= rise;
   if (rises_left && rises_right) return "identified";
   if (at_lower && rises_right) return "at its lower bound";
   if (at_upper && rises_left) return "at its upper bound";

@@ -135,9 +135,11 @@ FitResult FitRealArm(const std::filesystem::path& scenario_file, const FitNumber
 FitEvaluation EvaluatePoint(const std::filesystem::path& scenario_file, const FitNumbers& target,
                             const FitPoint& point);
 
-// The verdict of a profile whose minimum is at `best` (see README.md: a rise of at least
-// kProfileRise on a side counts).
+// The verdict of a profile whose minimum is at `best`: a side counts as rising if J climbs
+// there by at least max(kProfileRise, kProfileRelativeRise * J at the fit) — the relative
+// part keeps the simulator's jitter in a large J from passing for information.
 inline constexpr double kProfileRise = 0.05;
+inline constexpr double kProfileRelativeRise = 0.05;
 std::string ProfileVerdict(const Profile& profile, double best_value, double best_objective);
 
 }  // namespace eodbench

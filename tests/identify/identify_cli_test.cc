@@ -37,8 +37,12 @@ TEST(IdentifyCli, SameSeedSameReportsAndScenariosForOneOrTwoJobs) {
   const fs::path dir = ScratchFolder("identify_det");
   std::ofstream(dir / "bounds.json") << R"({"latency_samples": [1, 2]})";
   std::string outputs[2];
+  nlohmann::json report;
+  nlohmann::json scenario;
+  // Both runs in the same folder (the reports echo the scenario's path), each from a fresh copy.
+  const fs::path root = dir / "run";
   for (int jobs = 1; jobs <= 2; ++jobs) {
-    const fs::path root = dir / ("run" + std::to_string(jobs));
+    fs::remove_all(root);
     const fs::path scenarios = CopyScenarios(root);
     const Outcome o = Eodbench("identify --scenarios " + scenarios.string() + " --paper " +
                                std::string(EODBENCH_SOURCE_DIR) + "/reports/paper.json --out " +
@@ -47,15 +51,17 @@ TEST(IdentifyCli, SameSeedSameReportsAndScenariosForOneOrTwoJobs) {
     ASSERT_EQ(o.code, 0) << o.output;
     outputs[jobs - 1] = Read(root / "out" / "identification.json") + Read(root / "out" / "real-arm.md");
     for (const char* e : {"exp1.json", "exp2.json", "exp3.json"}) outputs[jobs - 1] += Read(scenarios / e);
+    report = nlohmann::json::parse(Read(root / "out" / "identification.json"));
+    scenario = nlohmann::json::parse(Read(scenarios / "exp2.json"));
   }
   EXPECT_EQ(outputs[0], outputs[1]);
-  const nlohmann::json j = nlohmann::json::parse(Read(dir / "run1" / "out" / "identification.json"));
+  const nlohmann::json& j = report;
   EXPECT_EQ(j["procedure"]["seed"], 1);
   EXPECT_EQ(j["procedure"]["budget"], 3);
   EXPECT_EQ(j["fit"]["values"].size(), 6u);
   EXPECT_EQ(j["out_of_sample"]["cells"].size(), 81u);  // 3 experiments x 3 controllers x 3 metrics x 3 joints
   // The written scenarios carry the fit and the re-tuned gains.
-  const nlohmann::json s = nlohmann::json::parse(Read(dir / "run1" / "scenarios" / "real-arm" / "exp2.json"));
+  const nlohmann::json& s = scenario;
   EXPECT_EQ(s["plant"]["worm_efficiency"], j["fit"]["values"]["worm_efficiency"]);
   EXPECT_EQ(s["sensors"]["latency_samples"], j["fit"]["values"]["latency_samples"]);
   EXPECT_EQ(s["controllers"]["pid"], j["retuned"]["gains"]["pid"]);

@@ -54,6 +54,9 @@ TEST(ProfileVerdict, ReadsTheShapeOfTheProfile) {
   EXPECT_EQ(ProfileVerdict(edge, 0, 0.1), "at its lower bound");
   const Profile one{"x", {0, 1, 2}, {0.1, 0.1, 1.0}, ""};
   EXPECT_EQ(ProfileVerdict(one, 1, 0.1), "bounded on one side only");
+  // With a large J, a rise of 0.3 is jitter, not information.
+  const Profile noisy{"x", {0, 1, 2}, {12.3, 12.0, 12.3}, ""};
+  EXPECT_EQ(ProfileVerdict(noisy, 1, 12.0), "flat");
 }
 
 // The objective at the point that generated the target is exactly zero: the same simulation
@@ -70,9 +73,10 @@ TEST(Identification, ObjectiveIsZeroAtTheGeneratingPoint) {
 }
 
 // Synthetic recovery: "paper" numbers generated at known values (latency, backlash and deadband
-// held at the truth to keep it cheap), fitted from the Latin-hypercube starts. Each parameter
-// whose profile says it is identified must come back within 15 % of its range, and at least
-// one must be identified, so that the test can fail.
+// held at the truth to keep it cheap), fitted from the Latin-hypercube starts. Every
+// parameter whose profile is not flat must come back within 15 % of its range of the truth
+// (measured: eta 0.405 for 0.42, drag 13.75 for 15, R 1.235 for 1.2, J 3e-5), and at least two
+// must have an informative profile, so that the test can fail.
 TEST(Identification, RecoversKnownValuesFromSyntheticNumbers) {
   const FitPoint truth{{0.42, 15.0, 0.0, 1.0, 1.2}, 2};
   const FitEvaluation generated = EvaluatePoint(RealArmExp1(), FitNumbers{1, 1, 1, 1, 1, 1}, truth);
@@ -89,15 +93,20 @@ TEST(Identification, RecoversKnownValuesFromSyntheticNumbers) {
   options.jobs = 2;
   const FitResult fit = FitRealArm(RealArmExp1(), generated.ours, bounds, options);
   EXPECT_LT(fit.at_best.objective, 0.02);
-  int identified = 0;
+  int informative = 0;
   for (int k : {0, 1, 4}) {
-    const double range = bounds.continuous[k].upper - bounds.continuous[k].lower;
-    if (fit.profiles[k].verdict == "identified") {
-      ++identified;
-      EXPECT_NEAR(fit.best.x[k], truth.x[k], 0.15 * range) << kFitKeys[k];
+    const Profile& p = fit.profiles[k];
+    std::string profile;
+    for (size_t i = 0; i < p.values.size(); ++i) {
+      profile += " " + std::to_string(p.values[i]) + ":" + std::to_string(p.objective[i]);
     }
+    SCOPED_TRACE(std::string(kFitKeys[k]) + " (" + p.verdict + "):" + profile);
+    if (p.verdict == "flat") continue;  // reported as not identifiable: no claim on the value
+    ++informative;
+    const double range = bounds.continuous[k].upper - bounds.continuous[k].lower;
+    EXPECT_NEAR(fit.best.x[k], truth.x[k], 0.15 * range) << kFitKeys[k];
   }
-  EXPECT_GE(identified, 1);
+  EXPECT_GE(informative, 2) << "J at the fit " << fit.at_best.objective;
   EXPECT_EQ(fit.profiles[2].verdict, "held fixed");
   EXPECT_EQ(fit.best.latency, 2);
 }
