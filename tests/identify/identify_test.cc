@@ -6,7 +6,11 @@
 
 #include <gtest/gtest.h>
 
+#include "bench/identify/prediction.h"
+#include "bench/io/files.h"
 #include "bench/io/input_error.h"
+#include "bench/io/json_reader.h"
+#include "bench/scenario/scenario.h"
 
 namespace eodbench {
 namespace {
@@ -109,6 +113,46 @@ TEST(Identification, RecoversKnownValuesFromSyntheticNumbers) {
   EXPECT_GE(informative, 2) << "J at the fit " << fit.at_best.objective;
   EXPECT_EQ(fit.profiles[2].verdict, "held fixed");
   EXPECT_EQ(fit.best.latency, 2);
+}
+
+}  // namespace
+}  // namespace eodbench
+
+namespace eodbench {
+namespace {
+
+std::filesystem::path RealArm(const char* name) {
+  return std::filesystem::path(EODBENCH_SOURCE_DIR) / "scenarios" / "real-arm" / name;
+}
+
+// exp2 starts at (90, 120, 90) and steps to (100, 130, 100), then (120, 145, 80): the first two
+// steps become 14, 10, 10 degrees in the same directions; the later steps stay.
+TEST(PaperSizeSteps, ResizeTheFirstTwoStepsInOurDirections) {
+  const nlohmann::json exp2 = ReadJsonFile(RealArm("exp2.json"));
+  const nlohmann::json resized = WithPaperSizeSteps(exp2);
+  EXPECT_EQ(resized["reference"]["table"][0]["q"], nlohmann::json({104.0, 130.0, 100.0}));
+  EXPECT_EQ(resized["reference"]["table"][1]["q"], nlohmann::json({118.0, 140.0, 90.0}));
+  EXPECT_EQ(resized["reference"]["table"][2], exp2["reference"]["table"][2]);
+  EXPECT_EQ(resized["reference"]["table"][3], exp2["reference"]["table"][3]);
+}
+
+TEST(FittedScenario, WritesTheFitAndTheGainsKeepingTheFilesOrder) {
+  const std::string text = ReadTextFile(RealArm("exp3.json"));
+  const FitPoint fit{{0.333, 12.5, 0.75, 1.25, 1.111}, 3};
+  const std::map<std::string, nlohmann::json> tuned = {{"pid", {{"kp", 1.5}}}};
+  const std::string out = FittedScenarioText(text, "exp3.json", fit, tuned);
+  const nlohmann::json d = nlohmann::json::parse(out);
+  EXPECT_EQ(d["plant"]["worm_efficiency"], 0.333);
+  EXPECT_EQ(d["plant"]["drag_nm"], 12.5);
+  EXPECT_EQ(d["plant"]["resistance_scale"], 1.111);
+  EXPECT_EQ(d["sensors"]["latency_samples"], 3);
+  EXPECT_EQ(d["controllers"], nlohmann::json({{"pid", {{"kp", 1.5}}}}));
+  EXPECT_EQ(d["payload_mass"], 10);  // untouched
+  // The file's own key order: "$schema" first, "controllers" last.
+  EXPECT_EQ(out.find("\"$schema\""), 4u);
+  EXPECT_GT(out.find("\"controllers\""), out.find("\"reference\""));
+  // And it is still a valid scenario.
+  EXPECT_NO_THROW(ParseScenario(d, "exp3.json", RealArm("exp3.json").parent_path()));
 }
 
 }  // namespace
