@@ -43,6 +43,7 @@ void AddIdentifyCommand(CLI::App& app) {
   cmd->add_option("--seed", args->fit.seed, "Search seed")->capture_default_str();
   cmd->add_option("--profile-points", args->fit.profile_points, "Points per parameter profile")->capture_default_str()->check(CLI::Range(2, 1000));
   cmd->add_option("--tune-budget", args->tune_budget, "Simulations per re-tuned controller (as tune --budget)")->capture_default_str()->check(CLI::Range(1, 100000));
+  cmd->add_option("--tune-seed", args->tune_seed, "Seed of the re-tuning (as tune --seed)")->capture_default_str();
   cmd->add_option("--jobs", args->fit.jobs, "Worker threads (0: one per core); results do not depend on it")->capture_default_str()->check(CLI::Range(0, 1024));
   cmd->add_flag("--fit-only", args->fit_only, "Fit and profile only: no re-tuning, no out-of-sample cells");
   cmd->add_flag("--write-scenarios", args->write_scenarios,
