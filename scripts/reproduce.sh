@@ -9,6 +9,10 @@ cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 B=./build/bench/eodbench
 traces=build/traces   # about 100 MB of CSV: kept out of the repository
+# The real-arm profile against the paper: fit, profiles, out-of-sample cells and claims into
+# reports/identification.json and reports/real-arm.md (a few minutes). It reads the scenarios and
+# never rewrites them: `identify --write-scenarios` did that once, and the fitted values are committed.
+$B identify --out reports
 $B tables --out reports --traces "$traces"
 # The paper's figures for its three experiments, on the ideal plant and on the real-arm profile.
 /usr/bin/python3 scripts/figures.py --traces "$traces" --tables reports/tables.json --out reports/figures \
@@ -42,4 +46,4 @@ $B sweep --campaign campaigns/real-arm.json --out "$campaign"
   fi
 } > reports/robustness.md.tmp
 mv reports/robustness.md.tmp reports/robustness.md
-echo "reproduce: reports/tables.md, sensitivity.md, robustness.md and figures/ are up to date"
+echo "reproduce: reports/tables.md, real-arm.md, sensitivity.md, robustness.md and figures/ are up to date"

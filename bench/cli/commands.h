@@ -24,6 +24,7 @@ void AddRenderCommand(CLI::App& app);
 void AddSweepCommand(CLI::App& app);  // sweep, merge
 void AddConformCommand(CLI::App& app);
 void AddSensitivityCommand(CLI::App& app);
+void AddIdentifyCommand(CLI::App& app);
 
 }  // namespace eodbench
 
