@@ -13,6 +13,8 @@ traces=build/traces   # about 100 MB of CSV: kept out of the repository
 # reports/identification.json and reports/real-arm.md (a few minutes). It reads the scenarios and
 # never rewrites them: `identify --write-scenarios` did that once, and the fitted values are committed.
 $B identify --out reports
+/usr/bin/python3 scripts/identification_figures.py --identification reports/identification.json \
+  --out reports/figures
 $B tables --out reports --traces "$traces"
 # The paper's figures for its three experiments, on the ideal plant and on the real-arm profile.
 /usr/bin/python3 scripts/figures.py --traces "$traces" --tables reports/tables.json --out reports/figures \

@@ -96,3 +96,9 @@ add_test(NAME slurm.array_campaign
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(slurm.array_campaign PROPERTIES
                      LABELS slurm SKIP_RETURN_CODE 77 TIMEOUT 1500 RUN_SERIAL TRUE)
+
+# scripts/identification_figures.py on the committed reports/identification.json.
+add_test(NAME scripts.identification_figures
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/identification_figures_test.sh
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(scripts.identification_figures PROPERTIES TIMEOUT 120)

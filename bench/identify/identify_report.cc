@@ -240,7 +240,9 @@ std::string RealArmMarkdown(const IdentifyProcedure& procedure, const FitResult&
   md << "## Profiles\n\nEach parameter swept over its searched range with the others held at the fit. "
         "A parameter is *identified* when J rises by at least max(" << FormatExact(kProfileRise)
      << ", " << FormatExact(kProfileRelativeRise) << " × J at the fit) on both sides of the fit; *flat* when it rises by less on both sides (the data do not "
-        "determine it); *at its bound* when the fit sits on a bound (the data would go further).\n\n";
+        "determine it); *at its bound* when the fit sits on a bound (the data would go further). "
+        "The same profiles as a figure (`scripts/identification_figures.py`, run by "
+        "`scripts/reproduce.sh`):\n\n![identification profiles](figures/identification-profiles.png)\n\n";
   for (size_t k = 0; k < fit.profiles.size(); ++k) {
     const Profile& p = fit.profiles[k];
     const double at = k < kFitDimensions ? fit.best.x[k] : fit.best.latency;

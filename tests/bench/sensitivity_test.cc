@@ -85,16 +85,17 @@ TEST(SensitivityRanking, TiesWithinTheToleranceAndReversedPairs) {
 }
 
 // The baseline is the ideal plant: a real-arm scenario, stripped, scores exactly what a plain
-// run of the ideal scenario scores.
+// run of the ideal scenario scores. ABFTSMC: the real-arm scenarios carry re-tuned gains for
+// PID and RCSMC (their "controllers" key, which is not a plant effect and is not stripped).
 TEST(SensitivityStudy, StrippedRealArmGivesThePlainIdealRun) {
   StudyOptions options;
   options.scenarios = {{ScenarioPath("real-arm/exp1"), SectionKind::kPaper}};
-  options.controllers = {"pid"};
+  options.controllers = {"abftsmc"};
   const Study study = RunStudy(options);
   ASSERT_EQ(study.plants.size(), 1u);
   const RunScore& stripped = study.Run(0, 0, 0);
   ASSERT_TRUE(stripped.ok);
-  const ExperimentRun plain = RunExperiment(PrepareScenario(ScenarioPath("exp1")), "pid");
+  const ExperimentRun plain = RunExperiment(PrepareScenario(ScenarioPath("exp1")), "abftsmc");
   for (int j = 0; j < kJoints; ++j) {
     const JointScore ideal = JointScoreOf(plain.metrics[j]);
     EXPECT_EQ(stripped.joints[j].rmse_10s, ideal.rmse_10s) << "q" << j + 1;
