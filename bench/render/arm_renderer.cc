@@ -131,6 +131,9 @@ void ArmRenderer::AddPose(const Vec3& q, float alpha, bool ghost) {
       geom.size[0] *= settings_.ghost_radius_scale;
       geom.size[1] *= settings_.ghost_radius_scale;
       geom.size[2] *= round ? settings_.ghost_radius_scale : settings_.ghost_length_scale;
+      // Decoration: MuJoCo leaves it out of the shadow map, so a translucent reference casts
+      // no shadow (it is not there) and costs no shadow pass.
+      geom.category = mjCAT_DECOR;
     } else {
       geom.rgba[3] = alpha * own_alpha;
     }
