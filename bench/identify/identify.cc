@@ -118,7 +118,10 @@ double FromUnit(const FitBound& b, double u) { return b.lower + u * (b.upper - b
 FitBounds ParseFitBounds(const nlohmann::json& json, const std::string& file) {
   FitBounds bounds;
   if (!json.is_object()) throw InputError(file, "", "expected a JSON object of bounds");
-  for (const auto& [key, value] : json.items()) {
+  for (const auto& item : json.items()) {
+    // Not a structured binding: clang (the fuzz build) does not capture one in a lambda.
+    const std::string& key = item.key();
+    const nlohmann::json& value = item.value();
     const auto it = std::find_if(kFitKeys.begin(), kFitKeys.end(),
                                  [&](const char* k) { return key == k; });
     if (it != kFitKeys.end()) {

@@ -15,7 +15,10 @@ TuningBox OverrideTuningBox(TuningBox box, const nlohmann::json& overrides, cons
                      "expected {\"name\": {\"lower\": x, \"upper\": y, \"start\": z, \"log\": true}, ...}, got " +
                          Describe(overrides));
   }
-  for (const auto& [name, fields] : overrides.items()) {
+  for (const auto& item : overrides.items()) {
+    // Not a structured binding: clang (the fuzz build) does not capture one in a lambda.
+    const std::string& name = item.key();
+    const nlohmann::json& fields = item.value();
     const Parameter* p = FindParameter(parameters, name);
     if (p == nullptr) {
       std::string names;
