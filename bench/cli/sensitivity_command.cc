@@ -34,12 +34,6 @@ struct SensitivityArgs {
   std::vector<fs::path> precision_scenarios;
 };
 
-// `relative` in the current folder if it is there, else in eodbench's data folder.
-fs::path HereOrData(const fs::path& relative) {
-  if (fs::exists(relative)) return relative;
-  return FindDataFile(relative).value_or(relative);
-}
-
 double ParseLevelNumber(std::string_view text, const std::string& field, const std::string& option) {
   double v = 0.0;
   const auto r = std::from_chars(text.data(), text.data() + text.size(), v);
@@ -105,7 +99,7 @@ StudyOptions MakeOptions(const SensitivityArgs& args) {
     bool paper_taken = false;
     for (const TablesSection& section : DefaultSections("scenarios")) {
       if (section.kind == SectionKind::kPaper && std::exchange(paper_taken, true)) continue;
-      for (const fs::path& path : section.scenarios) options.scenarios.push_back({HereOrData(path), section.kind});
+      for (const fs::path& path : section.scenarios) options.scenarios.push_back({HereOrDataFile(path), section.kind});
     }
   } else {
     for (const fs::path& p : args.paper_scenarios) options.scenarios.push_back({p, SectionKind::kPaper});

@@ -55,14 +55,6 @@ std::map<std::string, fs::path> ParamsByController(const std::vector<std::string
   return params;
 }
 
-
-// `relative` in the current folder if it is there, else in eodbench's data folder (an installed
-// eodbench run from anywhere), else as given, for the error message to name.
-fs::path HereOrData(const fs::path& relative) {
-  if (fs::exists(relative)) return relative;
-  return FindDataFile(relative).value_or(relative);
-}
-
 // Two controllers of one name would overwrite each other's results.
 void CheckUniqueControllers(const std::vector<std::string>& controllers) {
   for (size_t i = 0; i < controllers.size(); ++i) {
@@ -77,7 +69,7 @@ void CheckUniqueControllers(const std::vector<std::string>& controllers) {
 void WriteTables(const TablesArgs& args) {
   // Everything is read and checked before anything runs: the paper, every scenario with every
   // controller (its overrides included), the output paths, and the memory of the runs.
-  const fs::path paper_path = args.paper.value_or(HereOrData("reports/paper.json"));
+  const fs::path paper_path = args.paper.value_or(HereOrDataFile("reports/paper.json"));
   const PaperTables paper = ReadPaperTables(paper_path);
   TablesOptions options;
   options.controllers = args.controllers;
@@ -88,7 +80,7 @@ void WriteTables(const TablesArgs& args) {
   options.params = ParamsByController(args.params);
   std::vector<fs::path> scenario_files;
   if (args.scenarios.empty()) {
-    options.sections = DefaultSections(HereOrData("scenarios"));
+    options.sections = DefaultSections(HereOrDataFile("scenarios"));
   } else {
     options.sections = {{"Scenarios", SectionKind::kPaper, args.scenarios}};
   }

@@ -38,6 +38,20 @@ void RequireSameSize(std::span<const double> a, const char* a_name, std::span<co
   }
 }
 
+// A joint's recorded trace as the tracking and disturbance metrics take it: t, qd and q of one
+// length, at least 2 samples, finite, t strictly increasing.
+void RequireTrace(std::span<const double> t, std::span<const double> qd, std::span<const double> q) {
+  RequireSameSize(t, "t", qd, "qd");
+  RequireSameSize(t, "t", q, "q");
+  if (t.size() < 2) {
+    throw std::invalid_argument("expected at least 2 samples, got " + std::to_string(t.size()));
+  }
+  RequireFinite(t, "t");
+  RequireFinite(qd, "qd");
+  RequireFinite(q, "q");
+  RequireStrictlyIncreasing(t, "t");
+}
+
 // Squares of large but finite inputs can overflow; a metric must never be reported as inf.
 double RequireFiniteResult(double value, const char* metric) {
   if (!std::isfinite(value)) {
@@ -171,15 +185,7 @@ JointTrackingMetrics ComputeTrackingMetrics(int joint, std::span<const double> t
                                             std::span<const double> q,
                                             const SettlingSettings& settings) {
   Validate(settings);
-  RequireSameSize(t, "t", qd, "qd");
-  RequireSameSize(t, "t", q, "q");
-  if (t.size() < 2) {
-    throw std::invalid_argument("expected at least 2 samples, got " + std::to_string(t.size()));
-  }
-  RequireFinite(t, "t");
-  RequireFinite(qd, "qd");
-  RequireFinite(q, "q");
-  RequireStrictlyIncreasing(t, "t");
+  RequireTrace(t, qd, q);
 
   const std::size_t n = t.size();
   std::vector<double> e(n), abs_e(n);
@@ -247,15 +253,7 @@ std::vector<DisturbanceMetrics> ComputeDisturbanceMetrics(int joint, std::span<c
                                                           std::span<const double> q,
                                                           std::span<const Pulse> pulses,
                                                           const DisturbanceSettings& settings) {
-  RequireSameSize(t, "t", qd, "qd");
-  RequireSameSize(t, "t", q, "q");
-  if (t.size() < 2) {
-    throw std::invalid_argument("expected at least 2 samples, got " + std::to_string(t.size()));
-  }
-  RequireFinite(t, "t");
-  RequireFinite(qd, "qd");
-  RequireFinite(q, "q");
-  RequireStrictlyIncreasing(t, "t");
+  RequireTrace(t, qd, q);
   if (!(settings.recovery_band >= 0.0) || !std::isfinite(settings.recovery_band)) {
     throw std::invalid_argument("recovery_band = " + FormatExact(settings.recovery_band) +
                                 " deg, expected a finite value >= 0");

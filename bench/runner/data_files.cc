@@ -29,4 +29,9 @@ std::optional<std::filesystem::path> FindDataFile(const std::filesystem::path& r
   return std::nullopt;
 }
 
+std::filesystem::path HereOrDataFile(const std::filesystem::path& relative) {
+  if (std::filesystem::exists(relative)) return relative;
+  return FindDataFile(relative).value_or(relative);
+}
+
 }  // namespace eodbench

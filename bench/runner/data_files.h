@@ -15,6 +15,10 @@ std::vector<std::filesystem::path> DataDirectories();
 // `relative` (e.g. "models/eod3.xml") in the first data directory that has it, or nothing.
 std::optional<std::filesystem::path> FindDataFile(const std::filesystem::path& relative);
 
+// `relative` in the current folder if it is there, else in the first data directory that has it
+// (an installed eodbench run from anywhere), else `relative` itself, for an error to name.
+std::filesystem::path HereOrDataFile(const std::filesystem::path& relative);
+
 }  // namespace eodbench
 
 #endif  // EODBENCH_BENCH_RUNNER_DATA_FILES_H_
