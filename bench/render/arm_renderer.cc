@@ -131,8 +131,8 @@ void ArmRenderer::AddPose(const Vec3& q, float alpha, bool ghost) {
       geom.size[0] *= settings_.ghost_radius_scale;
       geom.size[1] *= settings_.ghost_radius_scale;
       geom.size[2] *= round ? settings_.ghost_radius_scale : settings_.ghost_length_scale;
-      // Decoration: MuJoCo leaves it out of the shadow map, so a translucent reference casts
-      // no shadow (it is not there) and costs no shadow pass.
+      // Decoration: not a part of the model. (MuJoCo 2.2's mjr_render ignores categories: it
+      // still draws the ghost into the shadow map, so the ghost casts a shadow like the arm.)
       geom.category = mjCAT_DECOR;
     } else {
       geom.rgba[3] = alpha * own_alpha;

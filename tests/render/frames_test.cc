@@ -1,5 +1,5 @@
 // Frames of a run: valid PNGs of the requested size and count, first at t = 0, last at the end,
-// not blank, and the payload drawn only when the scenario has one.
+// not blank, the payload drawn only when the scenario has one, and the ghost at the reference.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -110,6 +110,35 @@ TEST(RunFrames, ThePayloadIsDrawnOnlyWhenTheScenarioHasOne) {
   EXPECT_GT(red[0], 2 * red[1]) << "expected the red payload";
   EXPECT_GT(red[0], 2 * red[2]);
   EXPECT_LT(bare[0], 2 * bare[1] + 10) << "expected no payload";
+}
+
+
+TEST(RunFrames, TheGhostIsGreenAtTheReferenceAndAHaloWhenTheArmIsOnIt) {
+  const ModelPtr model = LoadModel(testing::ModelPath());
+  const Vec3 q(1.75, 2.27, 1.75);  // exp2's first reference, rad
+  const Vec3 reference = q + Vec3(0.0, -0.5, 0.6);
+  const Caption none;
+  ArmRenderer renderer(*model, RenderSettings{});
+  const Image alone = renderer.RenderFrame(q, std::nullopt, none);
+  const Image on_reference = renderer.RenderFrame(q, q, none);
+  const Image ghosted = renderer.RenderFrame(q, reference, none);
+  // The reference end effector, away from the arm: the ghost's green (with its payload).
+  const auto tip = renderer.Project(renderer.EndEffector(reference));
+  ASSERT_TRUE(tip);
+  const int column = static_cast<int>((*tip)[0]);
+  const int row = static_cast<int>((*tip)[1]);
+  const unsigned char* green = ghosted.At(column, row);
+  const unsigned char* floor = alone.At(column, row);
+  EXPECT_GT(green[1], green[0] + 20) << "expected the ghost's green at the reference tip";
+  EXPECT_GT(green[1], green[2] + 20);
+  EXPECT_GT(testing::ColourDistance(green, floor), 20) << "the same pixel without a ghost";
+  // On its reference the arm looks the same with or without the ghost, but for the halo.
+  EXPECT_NE(on_reference.rgb, alone.rgb);
+  size_t changed = 0;
+  for (size_t i = 0; i < alone.rgb.size(); i += 3) {
+    changed += testing::ColourDistance(&alone.rgb[i], &on_reference.rgb[i]) > 8;
+  }
+  EXPECT_LT(changed, alone.rgb.size() / 3 / 10) << "more than the halo changed";
 }
 
 }  // namespace
