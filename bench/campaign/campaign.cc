@@ -3,6 +3,7 @@
 #include <openssl/evp.h>
 
 #include <cmath>
+#include <memory>
 #include <set>
 #include <stdexcept>
 
@@ -13,6 +14,7 @@
 #include "bench/io/json_reader.h"
 #include "bench/runner/controller_setup.h"
 #include "bench/runner/experiment.h"
+#include "bench/runner/memory_budget.h"
 #include "bench/version.h"
 
 namespace eodbench {
@@ -165,7 +167,12 @@ void CheckScenario(const Campaign& campaign, size_t s, const nlohmann::json& doc
       ParameterList parameters =
           ResolveParameters(*FindInCatalog(c.law), prepared.scenario, std::nullopt);
       ApplyOverrides(parameters, c.parameters, campaign.file, "controllers." + c.label + ".params");
-      FindInCatalog(c.law)->law.make(parameters, prepared.Context());
+      const std::unique_ptr<Controller> controller =
+          FindInCatalog(c.law)->law.make(parameters, prepared.Context());
+      // One run must fit the memory budget (values drawn together past it make invalid rows).
+      CheckMemoryBudget(prepared.scenario,
+                        EstimateRunMemory(prepared.scenario, controller->SignalNames().size(), false),
+                        1);
     }
   } catch (const InputError& e) {
     throw InputError(campaign.file, field, what + ": " + e.what());

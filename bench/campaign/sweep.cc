@@ -33,6 +33,7 @@
 #include "bench/runner/data_files.h"
 #include "bench/runner/experiment.h"
 #include "bench/runner/job_pool.h"
+#include "bench/runner/memory_budget.h"
 #include "bench/version.h"
 
 namespace eodbench {
@@ -458,6 +459,11 @@ RunRow RunCampaignRow(const Campaign& campaign, long long run, std::string* trac
     ParameterList parameters = ResolveParameters(entry, prepared->scenario, std::nullopt);
     ApplyOverrides(parameters, c.parameters, campaign.file, "controllers." + c.label + ".params");
     controller = entry.law.make(parameters, prepared->Context());
+    // A drawn duration or timestep can make one run too big to hold: that row is invalid.
+    CheckMemoryBudget(prepared->scenario,
+                      EstimateRunMemory(prepared->scenario, controller->SignalNames().size(),
+                                        trace_csv != nullptr),
+                      1);
   } catch (const std::exception& e) {
     row.status = RowStatus::kInvalid;
     row.reason = e.what();

@@ -50,7 +50,6 @@ struct SweepReport {
   long long runs = 0;        // in this sweep's share (the campaign, or the shard)
   long long resumed = 0;     // found finished in the journal
   long long computed = 0;    // run now
-  double physics_steps = 0;  // simulated by the runs computed now
   double seconds = 0.0;      // wall time
   int jobs = 1;
   bool figures = false;      // whether the figures were drawn

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <initializer_list>
 #include <numbers>
+#include <optional>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -284,6 +285,23 @@ TEST(CampaignRun, TheSameSampleIsTheSamePlantForEveryController) {
   ASSERT_EQ(pid.scenario, rcsmc.scenario);
   EXPECT_NE(pid.controller, rcsmc.controller);
   EXPECT_EQ(nlohmann::json(pid.values).dump(), nlohmann::json(rcsmc.values).dump());
+}
+
+
+// Each varied value fits the memory budget alone (the campaign is accepted); a sample that
+// draws 600 s at 1e-5 s together is an invalid row saying why, without being simulated.
+TEST(CampaignRun, ADrawTooBigForMemoryIsAnInvalidRow) {
+  const Campaign campaign =
+      ReadCampaign(testing::SourceDir() / "tests/bench/data/memory_campaign.json");
+  std::optional<long long> too_big;
+  for (long long sample = 0; sample < campaign.samples && !too_big; ++sample) {
+    const std::vector<nlohmann::json> values = DrawSample(campaign, sample);
+    if (values[0] == 600 && values[1] == 1e-5) too_big = sample;
+  }
+  ASSERT_TRUE(too_big) << "no sample drew 600 s at 1e-5 s";
+  const RunRow row = RunCampaignRow(campaign, *too_big);  // one scenario, one controller
+  EXPECT_EQ(row.status, RowStatus::kInvalid);
+  EXPECT_NE(row.reason.find("over the memory budget"), std::string::npos) << row.reason;
 }
 
 }  // namespace

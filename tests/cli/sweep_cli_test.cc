@@ -291,6 +291,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadCampaign{"UnknownKey", "\"seed\": 11", "\"seed\": 11, \"seeds\": 3", "seeds: unknown key"},
         BadCampaign{"MissingScenario", "../../../scenarios/exp3.json", "../../../scenarios/exp9.json",
                     "exp9.json"},
+        BadCampaign{"RunTooBigForMemory", "\"/duration\": 3", "\"/duration\": 600, \"/timestep\": 1e-5",
+                    "over the memory budget of 4 GiB"},
         BadCampaign{"BadScore", "\"seed\": 11", "\"seed\": 11, \"score\": \"speed\"", "score"}),
     [](const auto& info) { return info.param.name; });
 
