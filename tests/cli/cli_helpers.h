@@ -2,6 +2,7 @@
 #define EODBENCH_TESTS_CLI_CLI_HELPERS_H_
 
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <array>
 #include <cstdio>
@@ -61,9 +62,10 @@ inline std::string RepoScenario(const std::string& name) {
   return std::string(EODBENCH_SOURCE_DIR) + "/scenarios/" + name + ".json";
 }
 
-// A fresh, empty scratch folder named after the running test; removed by the caller.
-// ctest runs the tests of one binary as separate processes at once, so the folder is named after
-// the test that asks for it too: two tests never share one.
+// A fresh, empty scratch folder named after the running test and process; removed by the
+// caller. ctest runs the tests of one binary as separate processes at once, and two checkouts
+// may run their suites at once, so the folder is named after the test that asks for it and its
+// process too: two tests never share one.
 inline std::filesystem::path ScratchFolder(const std::string& name) {
   // (A short hash of the test's name, so that paths stay short enough for a socket's.)
   std::string test;
@@ -74,7 +76,8 @@ inline std::filesystem::path ScratchFolder(const std::string& name) {
     test = hex;
   }
   const std::filesystem::path dir =
-      std::filesystem::temp_directory_path() / ("eodbench_" + name + test);
+      std::filesystem::temp_directory_path() /
+      ("eodbench_" + name + test + "_" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;
