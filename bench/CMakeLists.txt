@@ -1,6 +1,8 @@
 # The test bench: owns MuJoCo, the scenario runner, metrics and all I/O.
 add_library(bench
   campaign/campaign.cc
+  campaign/journal.cc
+  campaign/results_folder.cc
   campaign/run_row.cc
   campaign/sampler.cc
   campaign/statistics.cc
@@ -16,6 +18,7 @@ add_library(bench
   io/format.cc
   io/json_reader.cc
   io/output_set.cc
+  io/streamed_file.cc
   io/temporaries.cc
   metrics/metrics.cc
   metrics/metrics_json.cc

@@ -1,12 +1,10 @@
 #include "bench/campaign/sweep.h"
 
 #include <fcntl.h>
-#include <sys/file.h>
 #include <sys/prctl.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
-#include <zlib.h>
 
 #include <algorithm>
 #include <atomic>
@@ -22,19 +20,21 @@
 #include <mutex>
 #include <thread>
 
+#include "bench/campaign/journal.h"
+#include "bench/campaign/results_folder.h"
 #include "bench/campaign/sampler.h"
 #include "bench/campaign/summary.h"
 #include "bench/io/files.h"
 #include "bench/io/format.h"
 #include "bench/io/input_error.h"
 #include "bench/io/json_reader.h"
+#include "bench/io/streamed_file.h"
 #include "bench/io/temporaries.h"
 #include "bench/runner/controller_setup.h"
 #include "bench/runner/data_files.h"
 #include "bench/runner/experiment.h"
 #include "bench/runner/job_pool.h"
 #include "bench/runner/memory_budget.h"
-#include "bench/version.h"
 
 namespace eodbench {
 namespace {
@@ -42,7 +42,6 @@ namespace {
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
-constexpr const char* kMetaFile = "campaign.json";
 constexpr const char* kJournalFile = "journal.tsv";
 constexpr const char* kShardRows = "rows.csv";
 constexpr const char* kShardComplete = "complete.json";
@@ -50,227 +49,6 @@ constexpr const char* kShardComplete = "complete.json";
 constexpr std::chrono::milliseconds kClaimWait(60000);
 
 std::string Errno() { return std::strerror(errno); }
-
-std::string Crc(std::string_view text) {
-  const uLong crc = crc32(0L, reinterpret_cast<const Bytef*>(text.data()),
-                          static_cast<uInt>(text.size()));
-  char buffer[16];
-  std::snprintf(buffer, sizeof buffer, "%08lx", static_cast<unsigned long>(crc));
-  return buffer;
-}
-
-// An exclusive advisory lock on DIR/.lock for the life of the object. With `wait`, a lock
-// someone else holds is tried again until then, for locks that are only held briefly.
-class FolderLock {
- public:
-  explicit FolderLock(const fs::path& folder,
-                      std::chrono::milliseconds wait = std::chrono::milliseconds(0)) {
-    const fs::path path = folder / ".lock";
-    fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC | O_NOFOLLOW, 0644);
-    if (fd_ < 0) throw InputError(folder.string(), "", "cannot create its lock file: " + Errno());
-    const auto deadline = Clock::now() + wait;
-    while (::flock(fd_, LOCK_EX | LOCK_NB) != 0 && Clock::now() < deadline) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    }
-    if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
-      ::close(fd_);
-      throw InputError(folder.string(), "", "another eodbench is writing this folder (it holds "
-                                            ".lock); wait for it or use another --out");
-    }
-  }
-  ~FolderLock() { ::close(fd_); }
-  FolderLock(const FolderLock&) = delete;
-  FolderLock& operator=(const FolderLock&) = delete;
-
- private:
-  int fd_ = -1;
-};
-
-// A file written in pieces to one of bench/io's temporaries beside it (a random name, created
-// exclusively, removed on Ctrl-C, cleaned up by the next run if this one is killed), renamed
-// into place by Commit(). For outputs too big to hold in memory (runs.csv).
-class StreamedFile {
- public:
-  explicit StreamedFile(fs::path path) : path_(std::move(path)) {
-    const fs::path folder = path_.has_parent_path() ? path_.parent_path() : fs::path(".");
-    fd_ = CreateTemporaryFile(folder, &temporary_);
-    if (fd_ < 0) throw std::runtime_error(path_.string() + ": cannot create: " + Errno());
-    guard_.Register(temporary_.c_str(), RegisteredTemporary::Kind::kFile);
-    ::fchmod(fd_, NewFileMode());
-  }
-  ~StreamedFile() {
-    if (fd_ >= 0) {
-      ::close(fd_);
-      ::unlink(temporary_.c_str());
-    }
-  }
-  void Write(std::string_view text) {
-    size_t done = 0;
-    while (done < text.size()) {
-      const ssize_t n = ::write(fd_, text.data() + done, text.size() - done);
-      if (n < 0 && errno == EINTR) continue;
-      if (n < 0) throw std::runtime_error(path_.string() + ": cannot write: " + Errno());
-      done += static_cast<size_t>(n);
-    }
-  }
-  void Commit() {
-    const bool ok = ::fsync(fd_) == 0;
-    const bool closed = ::close(fd_) == 0;
-    fd_ = -1;
-    if (!ok || !closed || ::rename(temporary_.c_str(), path_.c_str()) != 0) {
-      const std::string reason = Errno();
-      ::unlink(temporary_.c_str());
-      throw std::runtime_error(path_.string() + ": cannot write: " + reason);
-    }
-  }
-
- private:
-  fs::path path_;
-  std::string temporary_;
-  RegisteredTemporary guard_;
-  int fd_ = -1;
-};
-
-// Where each finished row's text is: a file and a byte range.
-struct RowLocation {
-  int file = -1;
-  off_t offset = 0;
-  size_t length = 0;
-};
-
-// Files opened for reading rows back, and the location of every run.
-class RowIndex {
- public:
-  explicit RowIndex(long long runs) : locations_(static_cast<size_t>(runs)) {}
-  ~RowIndex() {
-    for (int fd : files_) ::close(fd);
-  }
-  RowIndex(const RowIndex&) = delete;
-  RowIndex& operator=(const RowIndex&) = delete;
-
-  int Open(const fs::path& path) {
-    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-    if (fd < 0) throw std::runtime_error(path.string() + ": cannot open: " + Errno());
-    files_.push_back(fd);
-    return static_cast<int>(files_.size() - 1);
-  }
-  bool Has(long long run) const { return locations_[static_cast<size_t>(run)].file >= 0; }
-  void Set(long long run, RowLocation location) { locations_[static_cast<size_t>(run)] = location; }
-  std::string Text(long long run) const {
-    const RowLocation& at = locations_[static_cast<size_t>(run)];
-    std::string text(at.length, '\0');
-    size_t done = 0;
-    while (done < at.length) {
-      const ssize_t n = ::pread(files_[at.file], text.data() + done, at.length - done,
-                                at.offset + static_cast<off_t>(done));
-      if (n <= 0) throw std::runtime_error("cannot read a finished run back: " + Errno());
-      done += static_cast<size_t>(n);
-    }
-    return text;
-  }
-  long long Count() const {
-    return std::count_if(locations_.begin(), locations_.end(),
-                         [](const RowLocation& l) { return l.file >= 0; });
-  }
-
- private:
-  std::vector<RowLocation> locations_;
-  std::vector<int> files_;
-};
-
-// Reads a journal's valid lines into `index` (and their count); returns the byte length of
-// the valid prefix, so that a torn last line can be cut off.
-// Line by line, so that memory does not grow with the campaign.
-off_t ScanJournal(const fs::path& path, const Campaign& campaign, RowIndex& index) {
-  std::error_code ec;
-  if (!fs::exists(path, ec)) return 0;
-  const int file = index.Open(path);
-  std::ifstream in(path, std::ios::binary);
-  std::string line;
-  off_t position = 0, valid = 0;
-  while (std::getline(in, line)) {
-    if (in.eof()) break;  // torn: the last line has no line break yet
-    const size_t tab = line.find('\t');
-    if (tab == std::string::npos) break;
-    const std::string_view row = std::string_view(line).substr(tab + 1);
-    if (std::string_view(line).substr(0, tab) != Crc(row)) break;  // torn or corrupt
-    try {
-      const RunRow parsed = ParseRunRow(campaign, row);
-      if (!index.Has(parsed.run)) {
-        index.Set(parsed.run, {file, position + static_cast<off_t>(tab + 1), row.size()});
-      }
-    } catch (const std::invalid_argument&) {
-      break;
-    }
-    position += static_cast<off_t>(line.size() + 1);
-    valid = position;
-  }
-  return valid;
-}
-
-// The rows of a finished campaign's runs.csv (after its header), as far as they are valid.
-void ScanRunsCsv(const fs::path& path, const Campaign& campaign, RowIndex& index) {
-  std::error_code ec;
-  if (!fs::is_regular_file(path, ec)) return;
-  const int file = index.Open(path);
-  std::ifstream in(path, std::ios::binary);
-  std::string line;
-  if (!std::getline(in, line) || line != RunRowHeader(campaign)) return;
-  off_t position = static_cast<off_t>(line.size() + 1);
-  while (std::getline(in, line) && !in.eof()) {
-    try {
-      const RunRow parsed = ParseRunRow(campaign, line);
-      if (!index.Has(parsed.run)) index.Set(parsed.run, {file, position, line.size()});
-    } catch (const std::invalid_argument&) {
-      return;
-    }
-    position += static_cast<off_t>(line.size() + 1);
-  }
-}
-
-// DIR/campaign.json: whose folder this is. A folder with another campaign's hash, or a
-// non-empty folder that is no campaign's, is refused before anything is touched.
-void ClaimFolder(const fs::path& out, const Campaign& campaign) {
-  std::error_code ec;
-  const fs::path meta = out / kMetaFile;
-  if (fs::exists(meta, ec)) {
-    const nlohmann::json j = ReadJsonFile(meta);
-    const std::string hash = j.is_object() && j.contains("hash") && j["hash"].is_string()
-                                 ? j["hash"].get<std::string>()
-                                 : "";
-    if (hash != campaign.hash) {
-      throw InputError(out.string(), kMetaFile,
-                       "this folder holds another campaign's results (hash " +
-                           hash.substr(0, 12) + "…, this campaign's is " +
-                           campaign.hash.substr(0, 12) + "…); use another --out");
-    }
-    return;
-  }
-  if (fs::exists(out, ec) && !fs::is_directory(out, ec)) {
-    throw InputError(out.string(), "--out", "expected a folder, found a file");
-  }
-  if (fs::exists(out, ec)) {
-    // Shards claim a new DIR at the same moment: besides the lock, another shard's
-    // campaign.json on its way in (a temporary of bench/io's) may be there, or the file
-    // itself and what follows it may have arrived since the check above.
-    for (const auto& entry : fs::directory_iterator(out, ec)) {
-      const std::string name = entry.path().filename().string();
-      if (name != ".lock" && TemporaryOwner(name) < 0) {
-        if (fs::exists(meta, ec)) return ClaimFolder(out, campaign);  // arrived: check it
-        throw InputError(out.string(), "--out", "expected a new or empty folder (or one of this "
-                                                "campaign's), found other files in it");
-      }
-    }
-  }
-}
-
-void WriteMeta(const fs::path& out, const Campaign& campaign) {
-  const nlohmann::json meta = {{"campaign", fs::absolute(campaign.file).lexically_normal().string()},
-                               {"hash", campaign.hash},
-                               {"runs", campaign.Runs()},
-                               {"eodbench", kVersion}};
-  WriteFileAtomically(out / kMetaFile, meta.dump(2) + "\n");
-}
 
 std::optional<fs::path> FigureScript() { return FindDataFile("scripts/campaign_figures.py"); }
 
@@ -334,38 +112,6 @@ bool Finalize(const fs::path& out, const Campaign& campaign, const RowIndex& ind
   WriteFileAtomically(out / "summary.md", SummaryMarkdown(campaign, summary));
   return DrawFigures(out, campaign);
 }
-
-// Appends finished rows to the journal: one write(2) per row, under a mutex.
-class Journal {
- public:
-  Journal(const fs::path& path, off_t valid_length) {
-    fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC | O_NOFOLLOW, 0644);
-    if (fd_ < 0) throw std::runtime_error(path.string() + ": cannot open: " + Errno());
-    if (::ftruncate(fd_, valid_length) != 0) {
-      throw std::runtime_error(path.string() + ": cannot cut its torn last line: " + Errno());
-    }
-  }
-  ~Journal() { ::close(fd_); }
-  Journal(const Journal&) = delete;
-  Journal& operator=(const Journal&) = delete;
-
-  void Append(const std::string& row) {
-    const std::string line = Crc(row) + "\t" + row + "\n";
-    std::lock_guard<std::mutex> lock(mutex_);
-    size_t done = 0;
-    while (done < line.size()) {
-      const ssize_t n = ::write(fd_, line.data() + done, line.size() - done);
-      if (n < 0 && errno == EINTR) continue;
-      if (n < 0) throw std::runtime_error("cannot append to the journal: " + Errno());
-      done += static_cast<size_t>(n);
-    }
-  }
-  void Sync() { ::fsync(fd_); }
-
- private:
-  int fd_ = -1;
-  std::mutex mutex_;
-};
 
 // done / total, runs per second and the time left, on one line of stderr.
 class Progress {
@@ -573,16 +319,16 @@ SweepReport RunSweep(const SweepOptions& options) {
 SweepReport MergeShards(const fs::path& out) {
   const auto start = Clock::now();
   std::error_code ec;
-  if (!fs::is_regular_file(out / kMetaFile, ec)) {
-    throw InputError(out.string(), kMetaFile, "is missing: not a campaign results folder");
+  if (!fs::is_regular_file(out / kCampaignMetaFile, ec)) {
+    throw InputError(out.string(), kCampaignMetaFile, "is missing: not a campaign results folder");
   }
-  const nlohmann::json meta = ReadJsonFile(out / kMetaFile);
+  const nlohmann::json meta = ReadJsonFile(out / kCampaignMetaFile);
   if (!meta.is_object() || !meta.contains("campaign") || !meta["campaign"].is_string()) {
-    throw InputError((out / kMetaFile).string(), "campaign", "expected the campaign file's path");
+    throw InputError((out / kCampaignMetaFile).string(), "campaign", "expected the campaign file's path");
   }
   const Campaign campaign = ReadCampaign(meta["campaign"].get<std::string>());
   if (!meta.contains("hash") || meta["hash"] != campaign.hash) {
-    throw InputError((out / kMetaFile).string(), "hash",
+    throw InputError((out / kCampaignMetaFile).string(), "hash",
                      "the campaign file has changed since this folder was made");
   }
   FolderLock lock(out);

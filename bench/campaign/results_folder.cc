@@ -1,0 +1,89 @@
+#include "bench/campaign/results_folder.h"
+
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <string>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+
+#include "bench/io/files.h"
+#include "bench/io/input_error.h"
+#include "bench/io/json_reader.h"
+#include "bench/io/temporaries.h"
+#include "bench/version.h"
+
+namespace eodbench {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+std::string Errno() { return std::strerror(errno); }
+
+}  // namespace
+
+FolderLock::FolderLock(const fs::path& folder, std::chrono::milliseconds wait) {
+  const fs::path path = folder / ".lock";
+  fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC | O_NOFOLLOW, 0644);
+  if (fd_ < 0) throw InputError(folder.string(), "", "cannot create its lock file: " + Errno());
+  const auto deadline = Clock::now() + wait;
+  while (::flock(fd_, LOCK_EX | LOCK_NB) != 0 && Clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+    ::close(fd_);
+    throw InputError(folder.string(), "", "another eodbench is writing this folder (it holds "
+                                          ".lock); wait for it or use another --out");
+  }
+}
+
+FolderLock::~FolderLock() { ::close(fd_); }
+
+void ClaimFolder(const fs::path& out, const Campaign& campaign) {
+  std::error_code ec;
+  const fs::path meta = out / kCampaignMetaFile;
+  if (fs::exists(meta, ec)) {
+    const nlohmann::json j = ReadJsonFile(meta);
+    const std::string hash = j.is_object() && j.contains("hash") && j["hash"].is_string()
+                                 ? j["hash"].get<std::string>()
+                                 : "";
+    if (hash != campaign.hash) {
+      throw InputError(out.string(), kCampaignMetaFile,
+                       "this folder holds another campaign's results (hash " +
+                           hash.substr(0, 12) + "…, this campaign's is " +
+                           campaign.hash.substr(0, 12) + "…); use another --out");
+    }
+    return;
+  }
+  if (fs::exists(out, ec) && !fs::is_directory(out, ec)) {
+    throw InputError(out.string(), "--out", "expected a folder, found a file");
+  }
+  if (fs::exists(out, ec)) {
+    // Shards claim a new DIR at the same moment: besides the lock, another shard's
+    // campaign.json on its way in (a temporary of bench/io's) may be there, or the file
+    // itself and what follows it may have arrived since the check above.
+    for (const auto& entry : fs::directory_iterator(out, ec)) {
+      const std::string name = entry.path().filename().string();
+      if (name != ".lock" && TemporaryOwner(name) < 0) {
+        if (fs::exists(meta, ec)) return ClaimFolder(out, campaign);  // arrived: check it
+        throw InputError(out.string(), "--out", "expected a new or empty folder (or one of this "
+                                                "campaign's), found other files in it");
+      }
+    }
+  }
+}
+
+void WriteMeta(const fs::path& out, const Campaign& campaign) {
+  const nlohmann::json meta = {{"campaign", fs::absolute(campaign.file).lexically_normal().string()},
+                               {"hash", campaign.hash},
+                               {"runs", campaign.Runs()},
+                               {"eodbench", kVersion}};
+  WriteFileAtomically(out / kCampaignMetaFile, meta.dump(2) + "\n");
+}
+
+}  // namespace eodbench
