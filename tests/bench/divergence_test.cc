@@ -9,28 +9,13 @@
 #include "bench/report/tables_markdown.h"
 #include "bench/runner/experiment.h"
 #include "bench/runner/run_report.h"
+#include "tests/bench/failing_controller.h"
 #include "tests/bench/test_paths.h"
 
 namespace eodbench {
 namespace {
 
-// Behaves until `fail_at`, then returns `bad` volts and a non-finite signal.
-class FailingController final : public Controller {
- public:
-  FailingController(double fail_at, double bad) : fail_at_(fail_at), bad_(bad) {}
-  void Reset(const Measurement&, const Reference&) override {}
-  Vec3 Update(const Measurement& m, const Reference&) noexcept override {
-    signal_ = m.t >= fail_at_ ? std::numeric_limits<double>::infinity() : m.t;
-    return m.t >= fail_at_ ? Vec3(1.0, bad_, 1.0) : Vec3(1.0, 1.0, 1.0);
-  }
-  std::span<const std::string> SignalNames() const override { return names_; }
-  void ReadSignals(std::span<double> out) const noexcept override { out[0] = signal_; }
-
- private:
-  double fail_at_, bad_;
-  double signal_ = 0.0;
-  std::vector<std::string> names_ = {"probe"};
-};
+using testing::FailingController;
 
 TEST(Divergence, NonFiniteCommandStopsTheRunWithTimeAndReason) {
   const PreparedScenario prepared = PrepareScenario(testing::ScenarioPath("exp2"));

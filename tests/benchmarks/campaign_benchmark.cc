@@ -16,7 +16,6 @@
 #include <chrono>
 #include <cstdio>
 #include <fstream>
-#include <map>
 #include <string>
 
 #include <benchmark/benchmark.h>
@@ -28,6 +27,7 @@
 #include "bench/plant/mujoco_model.h"
 #include "bench/runner/job_pool.h"
 #include "bench/scenario/scenario.h"
+#include "tests/benchmarks/counter_reporter.h"
 
 namespace eodbench {
 namespace {
@@ -123,30 +123,13 @@ void BM_CampaignJobsSpeedUp(benchmark::State& state) {
 }
 BENCHMARK(BM_CampaignJobsSpeedUp)->Unit(benchmark::kMillisecond)->Iterations(4);
 
-// The console output as usual, and the counters of both benchmarks kept.
-class RatioReporter : public benchmark::ConsoleReporter {
- public:
-  void ReportRuns(const std::vector<Run>& runs) override {
-    for (const Run& run : runs) {
-      if (run.run_type != Run::RT_Iteration) continue;
-      for (const auto& [name, counter] : run.counters) counters_[name] = counter.value;
-    }
-    ConsoleReporter::ReportRuns(runs);
-  }
-  bool has(const std::string& name) const { return counters_.count(name) > 0; }
-  double counter(const std::string& name) const { return counters_.at(name); }
-
- private:
-  std::map<std::string, double> counters_;
-};
-
 }  // namespace
 }  // namespace eodbench
 
 int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  eodbench::RatioReporter reporter;
+  eodbench::CounterReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
   if (reporter.has("ratio")) {
     std::printf("campaign run / bare mj_step on the same steps, interleaved in one loop: %.3f "

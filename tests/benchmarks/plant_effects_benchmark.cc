@@ -8,7 +8,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <map>
 #include <numbers>
 #include <string>
 
@@ -17,6 +16,7 @@
 #include "bench/plant/plant.h"
 #include "bench/plant/plant_model.h"
 #include "bench/scenario/scenario.h"
+#include "tests/benchmarks/counter_reporter.h"
 
 namespace eodbench {
 namespace {
@@ -113,35 +113,15 @@ void BM_RealArmOverIdeal(benchmark::State& state) {
 }
 BENCHMARK(BM_RealArmOverIdeal);
 
-// The console output as usual, and the interleaved benchmark's counters kept.
-class RatioReporter : public benchmark::ConsoleReporter {
- public:
-  void ReportRuns(const std::vector<Run>& runs) override {
-    for (const Run& run : runs) {
-      if (run.run_type == Run::RT_Iteration && run.benchmark_name() == "BM_RealArmOverIdeal") {
-        for (const char* name : {"ideal_ns", "real_arm_ns", "ratio"}) {
-          counters_[name] = run.counters.at(name).value;
-        }
-      }
-    }
-    ConsoleReporter::ReportRuns(runs);
-  }
-  bool has_ratio() const { return counters_.count("ratio") > 0; }
-  double counter(const std::string& name) const { return counters_.at(name); }
-
- private:
-  std::map<std::string, double> counters_;
-};
-
 }  // namespace
 }  // namespace eodbench
 
 int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  eodbench::RatioReporter reporter;
+  eodbench::CounterReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
-  if (reporter.has_ratio()) {
+  if (reporter.has("ratio")) {
     std::printf("real-arm plant / ideal plant, per step, interleaved in one loop: %.3f "
                 "(%.0f ns / %.0f ns; goal <= 1.5)\n",
                 reporter.counter("ratio"), reporter.counter("real_arm_ns"),

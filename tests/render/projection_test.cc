@@ -34,12 +34,17 @@ const std::vector<Vec3> kExperimentPoses = {
 
 class Projection : public ::testing::TestWithParam<View> {};
 
+RenderSettings SettingsOf(const View& view) {
+  RenderSettings settings;
+  settings.width = view.width;
+  settings.height = view.height;
+  settings.camera = view.camera;
+  return settings;
+}
+
 TEST_P(Projection, LookAtPointIsTheImageCentre) {
   const ModelPtr model = LoadModel(testing::ModelPath());
-  RenderSettings settings;
-  settings.width = GetParam().width;
-  settings.height = GetParam().height;
-  settings.camera = GetParam().camera;
+  const RenderSettings settings = SettingsOf(GetParam());
   ArmRenderer renderer(*model, settings);
   renderer.RenderFrame(Vec3(0, 0, 0), std::nullopt, {});
   const Vec3 lookat(settings.camera.lookat[0], settings.camera.lookat[1],
@@ -52,10 +57,7 @@ TEST_P(Projection, LookAtPointIsTheImageCentre) {
 
 TEST_P(Projection, EndEffectorPixelIsTheArmNotTheBackground) {
   const ModelPtr model = LoadModel(testing::ModelPath());
-  RenderSettings settings;
-  settings.width = GetParam().width;
-  settings.height = GetParam().height;
-  settings.camera = GetParam().camera;
+  const RenderSettings settings = SettingsOf(GetParam());
   ArmRenderer renderer(*model, settings);
   // Everything but the world body's geoms transparent: the background behind the arm.
   ModelPtr hidden = CopyModel(*model);
