@@ -53,7 +53,7 @@ class Evaluator {
     std::vector<JointMetrics> metrics;
     RunResult result;
     try {
-      result = SimulateAndScore(prepared, *built.controller, &metrics);
+      result = SimulateAndScore(prepared, *built.controller, &metrics, TraceDetail::kMetrics);
     } catch (const MujocoError&) {
       return e;
     }

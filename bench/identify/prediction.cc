@@ -34,7 +34,7 @@ RunScore Score(const Case& c) {
   RunScore score;
   RunResult result;
   try {
-    result = SimulateAndScore(prepared, *built.controller, &metrics);
+    result = SimulateAndScore(prepared, *built.controller, &metrics, TraceDetail::kMetrics);
   } catch (const MujocoError&) {
     return score;
   }

@@ -159,7 +159,7 @@ Study RunStudy(const StudyOptions& options) {
     const PreparedScenario& run = prepared[ps];
     BuiltController built = BuildController(options.controllers[c], run.scenario, run.Context(), {}, {});
     std::vector<JointMetrics> metrics;
-    const RunResult result = SimulateAndScore(run, *built.controller, &metrics);
+    const RunResult result = SimulateAndScore(run, *built.controller, &metrics, TraceDetail::kMetrics);
     steps[k] = static_cast<double>(run.scenario.PhysicsSteps());
     RunScore& score = study.runs[k];
     if (result.status != RunStatus::kOk) {

@@ -76,7 +76,7 @@ TuningResult Tune(const PreparedScenario& prepared, const ControlLawEntry& entry
       return {kDivergedObjective, {}};
     }
     std::vector<JointMetrics> metrics;
-    const RunResult result = SimulateAndScore(prepared, *controller, &metrics);
+    const RunResult result = SimulateAndScore(prepared, *controller, &metrics, TraceDetail::kMetrics);
     return {TuningObjective(result, metrics, options.chattering_weight), std::move(metrics)};
   };
 
