@@ -36,6 +36,7 @@ endif()
 
 add_library(bench_render
   arm_renderer.cc
+  ghost_overlay.cc
   frame_schedule.cc
   image.cc
   job_queue.cc

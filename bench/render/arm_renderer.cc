@@ -5,6 +5,8 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "bench/render/ghost_overlay.h"
+
 namespace eodbench {
 namespace {
 
@@ -100,6 +102,7 @@ void ArmRenderer::BeginScene(const Vec3& q) {
   Pose(*data_, q);
   mjv_updateScene(model_.get(), data_.get(), &option_, nullptr, &camera_, mjCAT_ALL, scene_->get());
   solid_geoms_ = scene_->get()->ngeom;
+  overlay_.clear();
 }
 
 void ArmRenderer::AddPose(const Vec3& q, float alpha, bool ghost) {
@@ -112,7 +115,7 @@ void ArmRenderer::AddPose(const Vec3& q, float alpha, bool ghost) {
     mjvGeom geom = scene->geoms[i];
     if (ghost) {
       // A ghost shows where the links should be: no sites, and nothing that would coincide
-      // with the solid arm (each ghost geom costs ~1 ms of software rendering).
+      // with the solid arm.
       if (geom.objtype == mjOBJ_SITE) continue;
       bool hidden = false;
       for (int j = 0; j < solid_geoms_ && !hidden; ++j) {
@@ -131,9 +134,15 @@ void ArmRenderer::AddPose(const Vec3& q, float alpha, bool ghost) {
       geom.size[0] *= settings_.ghost_radius_scale;
       geom.size[1] *= settings_.ghost_radius_scale;
       geom.size[2] *= round ? settings_.ghost_radius_scale : settings_.ghost_length_scale;
-      // Decoration: not a part of the model. (MuJoCo 2.2's mjr_render ignores categories: it
-      // still draws the ghost into the shadow map, so the ghost casts a shadow like the arm.)
       geom.category = mjCAT_DECOR;
+      geom.transparent = geom.rgba[3] < 1.0f;
+      geom.segid = -1;
+      if (geom.rgba[3] <= 0) continue;
+      // Drawn by us after MuJoCo's frame (ghost_overlay.h): one pass, no shadow.
+      if (CanOverlay(geom)) {
+        overlay_.push_back(geom);
+        continue;
+      }
     } else {
       geom.rgba[3] = alpha * own_alpha;
     }
@@ -208,6 +217,7 @@ Image ArmRenderer::Finish(const Caption& caption) {
 
   const mjrRect viewport = {0, 0, settings_.width, settings_.height};
   mjr_render(viewport, scene, context_->get());
+  DrawOverlayGeoms(overlay_, *scene, viewport);
   if (!caption.lines.empty()) {
     std::string labels, values;
     for (const auto& [label, value] : caption.lines) {

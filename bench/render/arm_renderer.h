@@ -26,7 +26,7 @@ struct RenderSettings {
   // The reference pose's "ghost": every moving geom of the arm in this colour, a little fatter
   // than the arm so that, when the arm is on its reference, the ghost is a halo around it
   // rather than a surface fighting the arm's for the same depth.
-  std::array<float, 4> ghost_rgba = {0.25f, 0.85f, 0.35f, 0.3f};
+  std::array<float, 4> ghost_rgba = {0.25f, 0.85f, 0.35f, 0.3f};  // alpha: as if blended twice
   float ghost_radius_scale = 1.25f;  // on radii
   float ghost_length_scale = 1.04f;  // on half-lengths of capsules and cylinders
 };
@@ -88,7 +88,9 @@ class ArmRenderer {
   void Pose(mjData& data, const Vec3& q);
   void BeginScene(const Vec3& q);
   // adds the moving geoms at q; alpha multiplies theirs. A ghost takes ghost_rgba and the
-  // ghost scales, and leaves out sites and geoms that would look the same as the solid arm's.
+  // ghost scales, and leaves out sites and geoms that would look the same as the solid arm's;
+  // its capsules and spheres are drawn after MuJoCo's frame (ghost_overlay.h: one pass, no
+  // shadow), anything else as scene geoms.
   void AddPose(const Vec3& q, float alpha, bool ghost);
   // the end effector's path along joint-space `path` (rad), as thin capsules
   void AddPath(std::span<const Vec3> path, const float rgba[4], bool dashed);
@@ -107,6 +109,7 @@ class ArmRenderer {
   mjvCamera camera_;
   int ee_site_;
   int solid_geoms_ = 0;                // scene geoms of the solid arm (and world), the first ones
+  std::vector<mjvGeom> overlay_;       // the ghost's geoms drawn over MuJoCo's frame
   std::vector<unsigned char> pixels_;  // bottom-up rows from mjr_readPixels
 };
 

@@ -5,9 +5,9 @@
 //   bare:    per frame, pose the arm (mj_forward), mjv_updateScene + mjr_render +
 //            mjr_readPixels, nothing else (MuJoCo's record.cc without its file)
 //   render:  WriteRunFrames, what the verb does per frame: pose two mjData with mj_forward,
-//            the scene plus the reference ghost, caption overlays, read back, flip, then PNG
-//            encode and atomic file write on the PngQueue's workers (at idle priority; the
-//            GL thread helps only when they fall behind)
+//            the scene, the reference ghost over it (ghost_overlay.h), caption overlays, read
+//            back, flip, then PNG encode and atomic file write on the PngQueue's workers (at
+//            idle priority; the GL thread helps only when they fall behind)
 // Both draw the same arm poses at 640x480 through the same RenderModelCopy (same framebuffer
 // size and multisampling, same floor), so the ratio is the cost of what eodbench adds. More,
 // for the why:

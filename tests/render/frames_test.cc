@@ -2,6 +2,7 @@
 // not blank, the payload drawn only when the scenario has one, and the ghost at the reference.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <set>
 #include <string>
@@ -113,7 +114,7 @@ TEST(RunFrames, ThePayloadIsDrawnOnlyWhenTheScenarioHasOne) {
 }
 
 
-TEST(RunFrames, TheGhostIsGreenAtTheReferenceAndAHaloWhenTheArmIsOnIt) {
+TEST(RunFrames, TheGhostIsGreenAtTheReferenceCastsNoShadowAndIsAHaloOnTheArm) {
   const ModelPtr model = LoadModel(testing::ModelPath());
   const Vec3 q(1.75, 2.27, 1.75);  // exp2's first reference, rad
   const Vec3 reference = q + Vec3(0.0, -0.5, 0.6);
@@ -132,6 +133,15 @@ TEST(RunFrames, TheGhostIsGreenAtTheReferenceAndAHaloWhenTheArmIsOnIt) {
   EXPECT_GT(green[1], green[0] + 20) << "expected the ghost's green at the reference tip";
   EXPECT_GT(green[1], green[2] + 20);
   EXPECT_GT(testing::ColourDistance(green, floor), 20) << "the same pixel without a ghost";
+  // The ghost casts no shadow: no pixel gets darker in every channel, as a shadow on the floor
+  // does (blending green over the floor or the arm leaves the green channel within ~50).
+  size_t shadowed = 0;
+  for (size_t i = 0; i < alone.rgb.size(); i += 3) {
+    int drop = 255;
+    for (int c = 0; c < 3; ++c) drop = std::min(drop, alone.rgb[i + c] - ghosted.rgb[i + c]);
+    shadowed += drop > 80;
+  }
+  EXPECT_EQ(shadowed, 0u) << "pixels in the ghost's shadow";
   // On its reference the arm looks the same with or without the ghost, but for the halo.
   EXPECT_NE(on_reference.rgb, alone.rgb);
   size_t changed = 0;
