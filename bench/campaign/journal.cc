@@ -13,13 +13,12 @@
 #include <string_view>
 
 #include "bench/campaign/run_row.h"
+#include "bench/io/files.h"
 
 namespace eodbench {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string Errno() { return std::strerror(errno); }
 
 std::string Crc(std::string_view text) {
   const uLong crc = crc32(0L, reinterpret_cast<const Bytef*>(text.data()),

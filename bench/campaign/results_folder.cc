@@ -23,8 +23,6 @@ namespace {
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
-std::string Errno() { return std::strerror(errno); }
-
 }  // namespace
 
 FolderLock::FolderLock(const fs::path& folder, std::chrono::milliseconds wait) {

@@ -48,8 +48,6 @@ constexpr const char* kShardComplete = "complete.json";
 // How long a shard waits for DIR's lock while another shard claims DIR (milliseconds' work).
 constexpr std::chrono::milliseconds kClaimWait(60000);
 
-std::string Errno() { return std::strerror(errno); }
-
 std::optional<fs::path> FigureScript() { return FindDataFile("scripts/campaign_figures.py"); }
 
 // Runs the figure script on runs.csv into DIR/figures (through a fresh temporary folder).

@@ -6,7 +6,9 @@
 
 #include <sys/types.h>
 
+#include <cerrno>
 #include <cstdint>
+#include <cstring>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -17,6 +19,9 @@ namespace eodbench {
 // The largest input file eodbench reads: scenarios, --params, voltage CSVs, thresholds,
 // tables.json, paper.json, the model and every file it names. A larger one is refused before
 // it is read, so a wrong path (a disk image, a log) cannot exhaust memory.
+// The text of errno now, for messages ("cannot open: No such file or directory").
+inline std::string Errno() { return std::strerror(errno); }
+
 inline constexpr std::uintmax_t kMaxInputBytes = std::uintmax_t{64} << 20;  // 64 MiB
 // Traces (`metrics --trace`) may be larger: a 600 s run at 1 ms is about 200 MB of CSV.
 inline constexpr std::uintmax_t kMaxTraceBytes = std::uintmax_t{512} << 20;  // 512 MiB

@@ -9,12 +9,9 @@
 #include <stdexcept>
 #include <utility>
 
+#include "bench/io/files.h"
+
 namespace eodbench {
-namespace {
-
-std::string Errno() { return std::strerror(errno); }
-
-}  // namespace
 
 StreamedFile::StreamedFile(std::filesystem::path path) : path_(std::move(path)) {
   const std::filesystem::path folder =

@@ -74,8 +74,6 @@ void BlockSigpipe() {
   pthread_sigmask(SIG_BLOCK, &set, nullptr);
 }
 
-std::string Errno() { return std::strerror(errno); }
-
 }  // namespace
 
 std::optional<std::filesystem::path> FindOnPath(std::string_view program) {
