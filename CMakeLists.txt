@@ -11,6 +11,9 @@ endif()
 
 option(EODBENCH_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(EODBENCH_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
+# Compile time (README.md, "Building"): ccache when installed, and precompiled headers for the
+# libraries, the CLI and the tests (-DCMAKE_DISABLE_PRECOMPILE_HEADERS=ON builds without them).
+include(cmake/CompilerCache.cmake)
 option(EODBENCH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
 if(EODBENCH_SANITIZE)
@@ -31,6 +34,8 @@ endif()
 # Every number a test or report depends on must be bit-for-bit repeatable: no -ffast-math,
 # no FMA contraction that could differ between translation units.
 add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off)
+# A precompiled header that cannot be used is otherwise skipped in silence, costing its time.
+add_compile_options(-Winvalid-pch)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   # GCC 12 reports false -Wrestrict overlaps inside std::string's operator+ (GCC bug 105329).
   add_compile_options(-Wno-restrict)

@@ -58,6 +58,10 @@ target_link_libraries(bench PUBLIC controllers mujoco::mujoco nlohmann_json::nlo
 # Random123 (Philox) is header-only: librandom123-dev.
 find_path(RANDOM123_INCLUDE_DIR Random123/philox.h REQUIRED)
 target_include_directories(bench PRIVATE ${RANDOM123_INCLUDE_DIR})
+# The headers most of bench/ includes (json in 77 of its units, Eigen, mujoco.h), compiled once.
+target_precompile_headers(bench PRIVATE
+  <nlohmann/json.hpp> <Eigen/Core> <mujoco/mujoco.h>
+  <algorithm> <cmath> <filesystem> <map> <optional> <stdexcept> <string> <vector>)
 
 add_subdirectory(render)
 
@@ -74,6 +78,8 @@ add_executable(eodbench
   cli/identify_command.cc
 )
 target_link_libraries(eodbench PRIVATE bench conformance CLI11::CLI11)
+target_precompile_headers(eodbench PRIVATE
+  <CLI/CLI.hpp> <nlohmann/json.hpp> <filesystem> <string> <vector>)
 if(TARGET bench_render)
   target_link_libraries(eodbench PRIVATE bench_render)
 endif()

@@ -17,6 +17,8 @@ target_include_directories(controllers PUBLIC
 target_link_libraries(controllers PUBLIC Eigen3::Eigen)
 # Plugins are shared libraries that link this static library.
 set_target_properties(controllers PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_precompile_headers(controllers PRIVATE
+  <Eigen/Core> <array> <cmath> <span> <string> <string_view> <vector>)
 
 # The controller contract as checks (conformance/conformance.h): for the test suite,
 # `eodbench conform` and users' own tests. Eigen only. It replaces the global operator new to
@@ -27,3 +29,4 @@ add_library(conformance
 )
 target_link_libraries(conformance PUBLIC controllers)
 set_target_properties(conformance PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_precompile_headers(conformance REUSE_FROM controllers)

@@ -49,6 +49,10 @@ add_library(bench_render
 target_link_libraries(bench_render PUBLIC bench PRIVATE ${eodbench_osmesa} ${LODEPNG_LIBRARY})
 target_include_directories(bench_render PRIVATE ${LODEPNG_INCLUDE_DIR})
 target_compile_definitions(bench_render PUBLIC EODBENCH_HAVE_RENDER=1)
+# Its own, not bench's: GCC refuses a precompiled header made with macros (bench's private
+# TINYXML2_IMPORT) that the unit using it does not define.
+target_precompile_headers(bench_render PRIVATE
+  <nlohmann/json.hpp> <mujoco/mujoco.h> <algorithm> <cmath> <filesystem> <string> <vector>)
 if(LIBDEFLATE_FOUND)
   target_link_libraries(bench_render PRIVATE PkgConfig::LIBDEFLATE)
   target_compile_definitions(bench_render PRIVATE EODBENCH_PNG_LIBDEFLATE=1)
