@@ -1,6 +1,7 @@
 #include "bench/metrics/metrics_json.h"
 
 #include <cmath>
+#include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
 

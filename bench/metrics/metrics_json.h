@@ -17,7 +17,7 @@
 //   trace:   {"rows", "t_start", "t_end", "voltage_limit", "control_samples",
 //             "control_sample_source": "sample" | "rows" | null, "joints": [joint...]}
 
-#include <nlohmann/json.hpp>
+#include <nlohmann/json_fwd.hpp>
 
 #include "bench/metrics/metrics.h"
 #include "bench/metrics/trace_metrics.h"

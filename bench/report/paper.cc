@@ -1,5 +1,7 @@
 #include "bench/report/paper.h"
 
+#include <nlohmann/json.hpp>
+
 #include "bench/io/input_error.h"
 #include "bench/io/json_reader.h"
 

@@ -1,6 +1,7 @@
 #include "bench/report/thresholds.h"
 
 #include <cmath>
+#include <nlohmann/json.hpp>
 
 #include "bench/io/format.h"
 #include "bench/io/input_error.h"

@@ -1,6 +1,7 @@
 #include "bench/tuning/box_overrides.h"
 
 #include <algorithm>
+#include <nlohmann/json.hpp>
 #include <stdexcept>
 
 #include "bench/io/input_error.h"

@@ -1,6 +1,7 @@
 #include "bench/metrics/metrics.h"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <functional>

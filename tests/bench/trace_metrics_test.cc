@@ -1,6 +1,7 @@
 #include "bench/metrics/trace_metrics.h"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <functional>
 #include <string>
