@@ -1,5 +1,18 @@
 include(GoogleTest)
 
+# The tests' precompiled header (GoogleTest, json, Eigen), made once on a target of its own and
+# reused by every test binary below.
+file(CONFIGURE OUTPUT test_pch.cc CONTENT "// The unit that test_pch's precompiled header is made for.\n")
+add_library(test_pch OBJECT ${CMAKE_CURRENT_BINARY_DIR}/test_pch.cc)
+target_link_libraries(test_pch PRIVATE GTest::gtest nlohmann_json::nlohmann_json Eigen3::Eigen)
+target_precompile_headers(test_pch PRIVATE
+  <gtest/gtest.h> <nlohmann/json.hpp> <Eigen/Core>
+  <cmath> <filesystem> <map> <string> <vector>)
+# Release compiles the tests at -O2, not -O3: a test unit (GoogleTest's and json's templates)
+# compiles in two thirds of the time, and the code under test, in the libraries, is unchanged.
+set(eodbench_test_options $<$<CONFIG:Release>:-O2>)
+target_compile_options(test_pch PRIVATE ${eodbench_test_options})
+
 # One test binary per source folder; a new *_test.cc in a folder is picked up on the next
 # configure. Tests mirror the source tree: tests/controllers/ tests controllers/, and so on.
 function(eodbench_test_folder folder)
@@ -10,6 +23,8 @@ function(eodbench_test_folder folder)
   string(REPLACE "/" "_" target "${folder}_tests")
   add_executable(${target} ${sources})
   target_link_libraries(${target} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
+  target_precompile_headers(${target} REUSE_FROM test_pch)
+  target_compile_options(${target} PRIVATE ${eodbench_test_options})
   target_compile_definitions(${target} PRIVATE
     EODBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     EODBENCH_BINARY="$<TARGET_FILE:eodbench>")
@@ -48,6 +63,8 @@ endforeach()
 add_executable(plugin_tests plugin/plugin_cli_test.cc
                ${PROJECT_SOURCE_DIR}/examples/my_controller/src/sliding_mode.cc)
 target_link_libraries(plugin_tests PRIVATE bench GTest::gtest GTest::gtest_main)
+target_precompile_headers(plugin_tests REUSE_FROM test_pch)
+target_compile_options(plugin_tests PRIVATE ${eodbench_test_options})
 target_include_directories(plugin_tests PRIVATE ${PROJECT_SOURCE_DIR}
                            ${PROJECT_SOURCE_DIR}/examples/my_controller/src)
 target_compile_definitions(plugin_tests PRIVATE
@@ -65,6 +82,7 @@ foreach(suite closed_loop_tests bench_tests)
     ENVIRONMENT "EODBENCH_PLUGIN_PATH=$<TARGET_FILE:my_controller_plugin>"
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endforeach()
+set_tests_properties(FifthLaw.closed_loop_tests PROPERTIES LABELS slow)
 
 if(EODBENCH_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
@@ -95,10 +113,18 @@ add_test(NAME slurm.array_campaign
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_array_test.sh $<TARGET_FILE:eodbench>
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(slurm.array_campaign PROPERTIES
-                     LABELS slurm SKIP_RETURN_CODE 77 TIMEOUT 1500 RUN_SERIAL TRUE)
+                     LABELS "slurm;slow" SKIP_RETURN_CODE 77 TIMEOUT 1500 RUN_SERIAL TRUE)
 
 # scripts/identification_figures.py on the committed reports/identification.json.
 add_test(NAME scripts.identification_figures
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/identification_figures_test.sh
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-set_tests_properties(scripts.identification_figures PROPERTIES TIMEOUT 120)
+set_tests_properties(scripts.identification_figures PROPERTIES LABELS slow TIMEOUT 120)
+
+# The tests labelled slow (tests/slow_tests.cmake, read by ctest after the discovered tests):
+# `ctest -LE slow` is the quick loop. The list must name only tests that exist.
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_SOURCE_DIR}/slow_tests.cmake)
+add_test(NAME ctest.slow_labels_name_tests
+         COMMAND ${CMAKE_COMMAND} -DCTEST=${CMAKE_CTEST_COMMAND} -DBUILD=${PROJECT_BINARY_DIR}
+                 -DLIST=${CMAKE_CURRENT_SOURCE_DIR}/slow_tests.cmake
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/slow_labels_test.cmake)

@@ -1,0 +1,25 @@
+# The tests that take more than about 1.5 s each on the 2-core machine, labelled slow so that
+# `ctest -LE slow` is a quick loop (README.md, "Tests"); the README's test command runs them all.
+# Read by ctest (tests/CMakeLists.txt); ctest.slow_labels_name_tests checks every name exists.
+# Only discovered GoogleTest tests here: ctest reads this file before the add_test() tests of
+# tests/CMakeLists.txt, which carry their label there (FifthLaw.closed_loop_tests,
+# scripts.identification_figures, slurm.array_campaign).
+set(eodbench_slow_tests
+  FiguresScript.RegeneratingWritesTheSameBytes
+  FiguresScript.WithoutTablesOnlyTheBarChartsAreMissing
+  FiguresScript.TheGainsFigureShowsTheProjectionBoundsFromTheTables
+  SweepCli.MergedShardsEqualTheOneMachineRun
+  SweepCli.WritesEveryOutputAndTheSameBytesForAnyJobs
+  SweepCli.ResumesAfterSigkillAtAnyMomentAndEndsByteIdentical
+  SweepCli.ShardsRunAtOnceIntoOneFolder
+  SweepCli.DropsATornJournalLineAndRecomputesOnlyThatRun
+  Identification.RecoversKnownValuesFromSyntheticNumbers
+  IdentifyCli.SameSeedSameReportsAndScenariosForOneOrTwoJobs
+  Interrupt.CtrlCLeavesNoHalfWrittenFile
+  PluginCli.TablesRunTheTunedParametersOfTune
+)
+if(NOT EODBENCH_SLOW_TESTS_ONLY_LIST)
+  foreach(name IN LISTS eodbench_slow_tests)
+    set_tests_properties("${name}" PROPERTIES LABELS slow)
+  endforeach()
+endif()
