@@ -2,12 +2,43 @@
 # Installs what eodbench needs from Debian 12's archive (only what is missing), then
 # configures and builds it into build/ (Release). Safe to run again.
 #
+#   scripts/setup.sh [--tests] [--benchmarks] [--build-dir DIR] [--no-cache] [-- CMAKE_ARG...]
+#
+# By default it builds what the main job runs and what `cmake --install` installs: the
+# eodbench binary and the libraries plugins link (controllers, conformance). --tests also
+# builds every test binary and the test plugins (scripts/test.sh passes it); --benchmarks
+# configures the Google Benchmark targets (tests/benchmarks/) and builds everything. --build-dir (default build, or
+# EODBENCH_BUILD_DIR) chooses the folder; arguments after -- (or EODBENCH_CMAKE_ARGS) go to
+# cmake, and a -DCMAKE_BUILD_TYPE there replaces Release. Debian's ccache is installed and used
+# as the compiler launcher (one cache for every build on the machine); --no-cache builds
+# without it.
+#
 # One line per stage; the full output of apt-get, cmake and the compiler goes to
 # <build dir>/setup-logs/{apt,configure,build}.log, and the end of the failing stage's log is
-# shown only if it fails. Environment: EODBENCH_BUILD_DIR (default build), EODBENCH_CMAKE_ARGS
-# (extra cmake arguments; a -DCMAKE_BUILD_TYPE there replaces Release).
+# shown only if it fails.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+
+tests=0
+benchmarks=0
+cache=1
+build_dir="${EODBENCH_BUILD_DIR:-build}"
+read -r -a extra <<<"${EODBENCH_CMAKE_ARGS:-}"
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --tests) tests=1; shift ;;
+    --benchmarks) benchmarks=1; shift ;;
+    --no-cache) cache=0; shift ;;
+    --build-dir)
+      [ $# -ge 2 ] || { echo "setup: --build-dir needs a folder" >&2; exit 2; }
+      build_dir="$2"; shift 2 ;;
+    --) shift; extra+=("$@"); break ;;
+    *)
+      echo "setup: unknown argument '$1' (expected --tests, --benchmarks, --build-dir DIR," \
+           "--no-cache or -- CMAKE_ARG...)" >&2
+      exit 2 ;;
+  esac
+done
 
 packages=(
   cmake g++ make pkg-config bc
@@ -18,7 +49,7 @@ packages=(
   librandom123-dev libtinyxml2-dev
   python3-matplotlib
 )
-build_dir="${EODBENCH_BUILD_DIR:-build}"
+if [ "$cache" -eq 1 ]; then packages+=(ccache); fi
 logs="$build_dir/setup-logs"
 bash scripts/ensure-packages.sh --name setup --log "$logs/apt.log" "${packages[@]}"
 
@@ -34,13 +65,22 @@ stage() {
   fi
 }
 
-read -r -a extra <<<"${EODBENCH_CMAKE_ARGS:-}"
 build_type=Release
 for argument in "${extra[@]}"; do
   case "$argument" in -DCMAKE_BUILD_TYPE=*) build_type="${argument#-DCMAKE_BUILD_TYPE=}" ;; esac
 done
+on_off() { if [ "$1" -eq 1 ]; then echo ON; else echo OFF; fi; }
+options=(-DEODBENCH_BUILD_BENCHMARKS="$(on_off "$benchmarks")" -DEODBENCH_CCACHE="$(on_off "$cache")")
 echo "setup: configuring ($build_type${extra[*]:+; ${extra[*]}}) into $build_dir/"
-stage configure cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release "${extra[@]}"
-echo "setup: building with $(nproc) jobs…"
-stage build cmake --build "$build_dir" -j"$(nproc)"
-echo "setup: done ($build_dir/bench/eodbench)"
+stage configure cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release "${options[@]}" "${extra[@]}"
+# What to build: the binary and the installed libraries, or (--tests, --benchmarks) everything.
+targets=(--target eodbench controllers conformance)
+what="eodbench"
+if [ "$tests" -eq 1 ] || [ "$benchmarks" -eq 1 ]; then
+  targets=()
+  what="everything (eodbench, the tests$([ "$benchmarks" -eq 0 ] || echo " and the benchmarks"))"
+fi
+echo "setup: building $what with $(nproc) jobs…"
+start=$(date +%s)
+stage build cmake --build "$build_dir" -j"$(nproc)" "${targets[@]}"
+echo "setup: done in $(( $(date +%s) - start )) s ($build_dir/bench/eodbench)"
