@@ -25,11 +25,17 @@ Tables (eodbench tables): {"experiments": {"exp1": {"pid": {"joints": [{"rmse_10
 values]}, "iae": {...}}}}; a missing --tables file
 only drops the bar charts and the gains' bounds (with a note), a malformed one is an error.
 
+--figures (e.g. gains) and --formats (png or svg) restrict a run to some of the figures and
+formats, for a quick look or a test. Each file is then the one a full run writes, but for an SVG
+written without its PNG (--formats svg): its layout is then worked out afresh, and may differ in
+the last digits (its clip-path ids do). Without them every figure is written in both formats.
+
 The time-series figures are rows of the FIGURES table, all drawn by plot(); a new one is a
 new row. Regenerating gives the same bytes: no dates or versions in the files, a fixed SVG
 hash salt.
 
-Runs under Debian's /usr/bin/python3 with python3-matplotlib (numpy comes with it).
+Runs under Debian's /usr/bin/python3 with python3-matplotlib (numpy comes with it); matplotlib
+is imported once the input is read, so that bad input is refused without that wait.
 Exit codes: 0 written, 2 bad input (the message names the file and what was expected).
 The list of files written goes to stdout, one per line.
 """
@@ -44,17 +50,32 @@ import os
 import sys
 from typing import Callable, Optional
 
-try:
-    import matplotlib
 
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+def missing_matplotlib(error):  # pragma: no cover - environment problem, not input
+    sys.exit(f"figures.py: {error}; install Debian's python3-matplotlib and run with "
+             "/usr/bin/python3")
+
+
+try:
     import numpy as np
-except ImportError as error:  # pragma: no cover - environment problem, not input
-    sys.exit(
-        f"figures.py: {error}; install Debian's python3-matplotlib and run with "
-        "/usr/bin/python3"
-    )
+except ImportError as error:  # pragma: no cover
+    missing_matplotlib(error)
+
+plt = None  # matplotlib.pyplot, from load_pyplot()
+
+
+def load_pyplot():
+    """Imports matplotlib.pyplot (Agg) into `plt`: a third of a second, so only once the
+    input has been read and found good."""
+    global plt
+    try:
+        import matplotlib
+
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as pyplot
+    except ImportError as error:  # pragma: no cover
+        missing_matplotlib(error)
+    plt = pyplot
 
 # Report order and one colour per controller, the same in every figure. The paper's controllers
 # and ctpd keep theirs; any other (a plugin's) gets its own from EXTRA_COLOURS, then from evenly
@@ -166,8 +187,8 @@ def reference_rate(trace, j):
     return rate
 
 
-def save(figure, out, stem, written):
-    for extension in FORMATS:
+def save(figure, out, stem, written, formats=FORMATS):
+    for extension in formats:
         path = os.path.join(out, f"{stem}.{extension}")
         # Written beside and renamed, so a reader never sees half a figure.
         partial = os.path.join(out, f".{stem}.partial.{extension}")
@@ -253,7 +274,7 @@ def panels(figure, traces):
             for family, _ in GAIN_FAMILIES if all(f"{family}{j}" in trace for j in JOINTS)]
 
 
-def plot(figure, experiment, traces, bounds, out, written):
+def plot(figure, experiment, traces, bounds, out, written, formats=FORMATS):
     """Draws `figure` of `experiment`; returns whether it had anything to draw.
 
     bounds: {gain family: [(low, high) per joint]}, ABFTSMC's projection bounds, or None.
@@ -301,7 +322,7 @@ def plot(figure, experiment, traces, bounds, out, written):
         axis.grid(True, alpha=0.3)
     axes[0, 0].legend(fontsize="small", **figure.legend)
     axes[-1, 0].set_xlabel("t (s)")
-    save(canvas, out, f"{experiment}-{figure.name}", written)
+    save(canvas, out, f"{experiment}-{figure.name}", written, formats)
     return True
 
 
@@ -397,7 +418,7 @@ BAR_METRICS = (("rmse_10s", "rmse"), ("iae_paper", "iae"))
 BAR_LABELS = {"rmse_10s": "RMSE$_{10}$", "iae_paper": "IAE (paper)"}
 
 
-def plot_bars(experiment, tables, path, out, written):
+def plot_bars(experiment, tables, path, out, written, formats=FORMATS):
     """RMSE and IAE bars (ours solid, the paper's hatched); returns whether it drew."""
     controllers = ordered(tables["experiments"].get(experiment, {}).keys())
     if not controllers:
@@ -432,8 +453,23 @@ def plot_bars(experiment, tables, path, out, written):
         axis.set_ylabel(f"{BAR_LABELS[metric]} ({unit})")
         axis.grid(True, axis="y", alpha=0.3)
     axes[0].legend(loc="best", fontsize="x-small")
-    save(figure, out, f"{experiment}-bars", written)
+    save(figure, out, f"{experiment}-bars", written, formats)
     return True
+
+
+FIGURE_NAMES = tuple(figure.name for figure in FIGURES) + ("bars",)
+
+
+def chosen(listed, known, option):
+    """The names of `known` in the comma list `listed` (all of them if it is None), in
+    `known`'s order, which is the order a full run writes them in."""
+    if listed is None:
+        return known
+    names = [name for name in listed.split(",") if name]
+    unknown = [name for name in names if name not in known]
+    if unknown or not names:
+        raise InputError(f"{option}: expected some of {','.join(known)}, got {listed!r}")
+    return tuple(name for name in known if name in names)
 
 
 def main(argv):
@@ -443,9 +479,15 @@ def main(argv):
     parser.add_argument("--tables", help="tables.json of `eodbench tables` (bar charts)")
     parser.add_argument("--out", required=True, help="folder for the .png and .svg figures")
     parser.add_argument("--experiments", help="comma list, e.g. exp1,exp3 (default: all found)")
+    parser.add_argument("--figures", help="comma list of the figures to write, some of "
+                        f"{','.join(FIGURE_NAMES)} (default: all)")
+    parser.add_argument("--formats", help="comma list, some of "
+                        f"{','.join(FORMATS)} (default: all)")
     arguments = parser.parse_args(argv)
 
     try:
+        selected = chosen(arguments.figures, FIGURE_NAMES, "--figures")
+        formats = chosen(arguments.formats, FORMATS, "--formats")
         found = find_traces(arguments.traces)
         experiments = sorted(found)
         if arguments.experiments:
@@ -458,7 +500,7 @@ def main(argv):
         if arguments.tables:
             if os.path.exists(arguments.tables):
                 tables = read_tables(arguments.tables)
-            else:
+            elif "bars" in selected:
                 print(f"figures.py: {arguments.tables} does not exist: no bar charts",
                       file=sys.stderr)
         # Everything is read before anything is written.
@@ -471,7 +513,7 @@ def main(argv):
                         table_values(tables, arguments.tables, e, c, metric)
                 bounds[e] = gain_bounds(tables, arguments.tables, e)
         for e in experiments:
-            if "abftsmc" in loaded[e] and bounds.get(e) is None:
+            if "gains" in selected and "abftsmc" in loaded[e] and bounds.get(e) is None:
                 print(f"figures.py: no experiments.{e}.abftsmc.parameters in --tables: the gains "
                       "figure has no projection bounds", file=sys.stderr)
     except InputError as error:
@@ -482,15 +524,18 @@ def main(argv):
     if tables is not None:
         named |= {c for e in experiments for c in tables["experiments"].get(e, {})}
     assign_colours(named)
+    load_pyplot()
     os.makedirs(arguments.out, exist_ok=True)
     plt.rcParams.update({"figure.dpi": 100, "font.size": 9, "svg.hashsalt": "eodbench"})
     written = []
     for experiment in experiments:
         traces = loaded[experiment]
         for figure in FIGURES:
-            plot(figure, experiment, traces, bounds.get(experiment), arguments.out, written)
-        if tables is not None:
-            plot_bars(experiment, tables, arguments.tables, arguments.out, written)
+            if figure.name in selected:
+                plot(figure, experiment, traces, bounds.get(experiment), arguments.out, written,
+                     formats)
+        if tables is not None and "bars" in selected:
+            plot_bars(experiment, tables, arguments.tables, arguments.out, written, formats)
     for path in written:
         print(path)
     return 0

@@ -1,5 +1,8 @@
 // scripts/figures.py (the paper's figures from traces and tables) writes every expected file,
-// drops only the bar charts without tables, and refuses a bad trace without writing anything.
+// the same bytes each time, drops only the bar charts without tables, and refuses a bad trace
+// without writing anything. Each run of the script costs seconds (matplotlib), so a test asks
+// only for the figures and formats its check is about (--figures, --formats), and the one full
+// run that is made twice, to compare the bytes, is also the one whose files are counted.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -7,6 +10,7 @@
 #include <map>
 #include <set>
 #include <string>
+#include <vector>
 
 #include "bench/io/files.h"
 #include "tests/cli/cli_helpers.h"
@@ -17,8 +21,14 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// Found, not imported (that would cost a third of a second in every test): a matplotlib that
+// is there but cannot be imported fails the tests, with the script's message.
 bool HaveMatplotlib() {
-  return std::system("/usr/bin/python3 -c 'import matplotlib, numpy' >/dev/null 2>&1") == 0;
+  static const bool have =
+      std::system("/usr/bin/python3 -c 'import importlib.util as u, sys; "
+                  "sys.exit(not (u.find_spec(\"matplotlib\") and u.find_spec(\"numpy\")))' "
+                  ">/dev/null 2>&1") == 0;
+  return have;
 }
 
 std::set<std::string> Files(const fs::path& dir) {
@@ -28,16 +38,46 @@ std::set<std::string> Files(const fs::path& dir) {
   return names;
 }
 
-std::set<std::string> Expected(const std::string& experiment, bool gains, bool bars) {
+// The files of a run in `extensions` (all of figures.py's formats by default).
+std::set<std::string> Expected(const std::string& experiment, bool gains, bool bars,
+                               const std::vector<std::string>& extensions = {".png", ".svg"}) {
   std::set<std::string> names;
   std::vector<std::string> figures = {"positions", "velocities", "errors", "voltages"};
   if (gains) figures.push_back("gains");
   if (bars) figures.push_back("bars");
   for (const std::string& figure : figures) {
-    for (const char* extension : {".png", ".svg"})
+    for (const std::string& extension : extensions)
       names.insert(experiment + "-" + figure + extension);
   }
   return names;
+}
+
+// Two controllers' traces of one short run, made once per test binary; the "abftsmc" one
+// carries adaptive gains.
+struct ShortTraces {
+  std::string pid, abftsmc;
+};
+
+const ShortTraces& Traces() {
+  static const ShortTraces traces = [] {
+    const Scenario scenario = testing::ShortScenario(0.5);
+    const ModelPtr model = LoadModel(scenario.model);
+    Trace trace = testing::RunReplay(scenario, *model).trace;
+    ShortTraces csv;
+    csv.pid = TraceCsv(trace);
+    for (const char* family : {"alpha_hat", "beta_hat", "eta_hat", "k_hat"}) {
+      for (int j = 1; j <= 3; ++j) trace.signal_names.push_back(family + std::to_string(j));
+    }
+    trace.signals.assign(trace.rows() * trace.signal_names.size(), 0.0);
+    for (size_t row = 0; row < trace.rows(); ++row) {
+      for (size_t k = 0; k < trace.signal_names.size(); ++k) {
+        trace.signals[row * trace.signal_names.size() + k] = 1.0 + k + trace.t[row];
+      }
+    }
+    csv.abftsmc = TraceCsv(trace);
+    return csv;
+  }();
+  return traces;
 }
 
 class FiguresScript : public ::testing::Test {
@@ -48,21 +88,8 @@ class FiguresScript : public ::testing::Test {
                       "--no-install-recommends python3-matplotlib";
     }
     dir_ = testing::FreshFolder("figures");
-    // Two controllers' traces of one short run; the "abftsmc" one carries adaptive gains.
-    const Scenario scenario = testing::ShortScenario(0.5);
-    const ModelPtr model = LoadModel(scenario.model);
-    Trace trace = testing::RunReplay(scenario, *model).trace;
-    WriteFileAtomically(dir_ / "traces" / "short-pid.csv", TraceCsv(trace));
-    for (const char* family : {"alpha_hat", "beta_hat", "eta_hat", "k_hat"}) {
-      for (int j = 1; j <= 3; ++j) trace.signal_names.push_back(family + std::to_string(j));
-    }
-    trace.signals.assign(trace.rows() * trace.signal_names.size(), 0.0);
-    for (size_t row = 0; row < trace.rows(); ++row) {
-      for (size_t k = 0; k < trace.signal_names.size(); ++k) {
-        trace.signals[row * trace.signal_names.size() + k] = 1.0 + k + trace.t[row];
-      }
-    }
-    WriteFileAtomically(dir_ / "traces" / "short-abftsmc.csv", TraceCsv(trace));
+    WriteFileAtomically(dir_ / "traces" / "short-pid.csv", Traces().pid);
+    WriteFileAtomically(dir_ / "traces" / "short-abftsmc.csv", Traces().abftsmc);
     WriteFileAtomically(dir_ / "tables.json", Tables(""));
     // What `eodbench tables` records of an ABFTSMC run: its parameters, so its gains' bounds.
     WriteFileAtomically(
@@ -93,24 +120,21 @@ class FiguresScript : public ::testing::Test {
   fs::path dir_;
 };
 
-TEST_F(FiguresScript, WritesEveryExpectedFigure) {
-  const testing::Outcome r = Figures("--tables " + (dir_ / "tables.json").string());
-  ASSERT_EQ(r.code, 0) << r.output;
-  EXPECT_EQ(Files(dir_ / "out"), Expected("short", true, true)) << r.output;
-}
-
+// Which figures are drawn does not depend on the format they are saved in (every figure is
+// saved in each, RegeneratingWritesTheSameBytes counts them): these runs write SVGs only.
 TEST_F(FiguresScript, WithoutTablesOnlyTheBarChartsAreMissing) {
-  const testing::Outcome r = Figures("--tables " + (dir_ / "absent.json").string());
+  const testing::Outcome r =
+      Figures("--tables " + (dir_ / "absent.json").string() + " --formats svg");
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("no bar charts"), std::string::npos) << r.output;
-  EXPECT_EQ(Files(dir_ / "out"), Expected("short", true, false)) << r.output;
+  EXPECT_EQ(Files(dir_ / "out"), Expected("short", true, false, {".svg"})) << r.output;
 }
 
 TEST_F(FiguresScript, WithoutGainColumnsThereIsNoGainsFigure) {
   fs::remove(dir_ / "traces" / "short-abftsmc.csv");
-  const testing::Outcome r = Figures("");
+  const testing::Outcome r = Figures("--formats svg");
   ASSERT_EQ(r.code, 0) << r.output;
-  EXPECT_EQ(Files(dir_ / "out"), Expected("short", false, false)) << r.output;
+  EXPECT_EQ(Files(dir_ / "out"), Expected("short", false, false, {".svg"})) << r.output;
 }
 
 // Each gain's dashed bounds are named in the SVG: projection-bound-<gain>-lower/upper.
@@ -120,9 +144,13 @@ size_t Count(const std::string& text, const std::string& what) {
   return n;
 }
 
+// The gains figure's SVG alone (--figures gains --formats svg) is all these checks read.
 TEST_F(FiguresScript, TheGainsFigureShowsTheProjectionBoundsFromTheTables) {
-  const testing::Outcome r = Figures("--tables " + (dir_ / "tables-with-parameters.json").string());
+  const std::string gains_svg = " --figures gains --formats svg";
+  const testing::Outcome r =
+      Figures("--tables " + (dir_ / "tables-with-parameters.json").string() + gains_svg);
   ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_EQ(Files(dir_ / "out"), std::set<std::string>{"short-gains.svg"}) << r.output;
   const std::string svg = ReadTextFile(dir_ / "out" / "short-gains.svg");
   for (const char* gain : {"alpha_hat", "beta_hat", "k_hat"}) {
     for (const char* side : {"lower", "upper"}) {
@@ -134,7 +162,7 @@ TEST_F(FiguresScript, TheGainsFigureShowsTheProjectionBoundsFromTheTables) {
   EXPECT_EQ(Count(svg, "id=\"projection-bound-eta_hat-upper\""), 2u);
 
   // Tables without the run's parameters: the figure, without bounds, and a word about it.
-  const testing::Outcome plain = Figures("--tables " + (dir_ / "tables.json").string());
+  const testing::Outcome plain = Figures("--tables " + (dir_ / "tables.json").string() + gains_svg);
   ASSERT_EQ(plain.code, 0) << plain.output;
   EXPECT_NE(plain.output.find("no projection bounds"), std::string::npos) << plain.output;
   EXPECT_EQ(Count(ReadTextFile(dir_ / "out" / "short-gains.svg"), "projection-bound"), 0u);
@@ -150,9 +178,14 @@ TEST_F(FiguresScript, MalformedParametersAreExitTwoNamingThem) {
   EXPECT_TRUE(Files(dir_ / "out").empty());
 }
 
+// The only full runs (every figure, both formats): the first is also the one that shows that
+// every expected figure is written (this test was two, WritesEveryExpectedFigure being the
+// other: a third full run for a check these runs make as well).
 TEST_F(FiguresScript, RegeneratingWritesTheSameBytes) {
   const std::string tables = "--tables " + (dir_ / "tables-with-parameters.json").string();
-  ASSERT_EQ(Figures(tables).code, 0);
+  const testing::Outcome r = Figures(tables);
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_EQ(Files(dir_ / "out"), Expected("short", true, true)) << r.output;
   std::map<std::string, std::string> first;
   for (const std::string& name : Files(dir_ / "out"))
     first[name] = ReadTextFile(dir_ / "out" / name);
