@@ -1,9 +1,14 @@
 // The sensitivity study (bench/sensitivity/): stripping gives the ideal plant, an effect moves
 // what it should, the result does not depend on the thread count, rankings as defined.
+#include <unistd.h>
+
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <limits>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "bench/io/input_error.h"
 #include "bench/io/json_reader.h"
@@ -17,6 +22,23 @@ namespace eodbench {
 namespace {
 
 using testing::ScenarioPath;
+namespace fs = std::filesystem;
+
+// scenarios/<name>.json cut to its first `duration` seconds (the steps from then on dropped),
+// written into `dir` under its own file name, its model path made absolute.
+fs::path CutScenario(const char* name, double duration, const fs::path& dir) {
+  nlohmann::json d = ReadJsonFile(ScenarioPath(name));
+  d["duration"] = duration;
+  nlohmann::json steps = nlohmann::json::array();
+  for (const auto& step : d["reference"]["table"]) {
+    if (step["t"].get<double>() < duration) steps.push_back(step);
+  }
+  d["reference"]["table"] = steps;
+  d["model"] = testing::ModelPath().string();
+  const fs::path file = dir / ScenarioPath(name).filename();
+  std::ofstream(file) << d.dump(2);
+  return file;
+}
 
 EffectLevels Levels(std::string_view key) {
   const Effect& e = FindEffect(key, "test", "effect");
@@ -107,10 +129,12 @@ TEST(SensitivityStudy, StrippedRealArmGivesThePlainIdealRun) {
   EXPECT_EQ(study.scenarios[0], "real-arm-exp1");
 }
 
-StudyOptions SmallStudy(int jobs) {
+// exp2's first step and the first two of the small steps (4 s each, as in the whole scenario:
+// the limit cycle is measured over each step's last 2 s), written into `dir`.
+StudyOptions SmallStudy(int jobs, const fs::path& dir) {
   StudyOptions options;
-  options.scenarios = {{ScenarioPath("exp2"), SectionKind::kPaper},
-                       {ScenarioPath("precision/small-steps"), SectionKind::kPrecision}};
+  options.scenarios = {{CutScenario("exp2", 5, dir), SectionKind::kPaper},
+                       {CutScenario("precision/small-steps", 8, dir), SectionKind::kPrecision}};
   options.controllers = {"pid", "abftsmc"};
   options.effects = {Levels("backlash_deg")};
   options.jobs = jobs;
@@ -118,8 +142,11 @@ StudyOptions SmallStudy(int jobs) {
 }
 
 TEST(SensitivityStudy, SameResultsOnOneAndOnTwoThreadsAndBacklashMovesTheLimitCycle) {
-  const Study one = RunStudy(SmallStudy(1));
-  const Study two = RunStudy(SmallStudy(2));
+  const fs::path dir = fs::temp_directory_path() / ("eodbench_sensitivity_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const Study one = RunStudy(SmallStudy(1, dir));
+  const Study two = RunStudy(SmallStudy(2, dir));
+  fs::remove_all(dir);
   EXPECT_EQ(one.jobs, 1);
   EXPECT_EQ(two.jobs, 2);
   ASSERT_EQ(one.runs.size(), 3u * 2u * 2u);

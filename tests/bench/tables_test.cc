@@ -3,12 +3,15 @@
 #include <algorithm>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "bench/catalog/control_laws.h"
 #include "bench/io/input_error.h"
 #include "bench/io/json_reader.h"
 #include "bench/report/tables_markdown.h"
 #include "bench/report/thresholds.h"
+#include "bench/runner/experiment.h"
+#include "bench/scenario/scenario.h"
 #include "tests/bench/test_paths.h"
 
 namespace eodbench {
@@ -28,9 +31,29 @@ TablesOptions PaperOptions(int jobs) {
 
 PaperTables Paper() { return ReadPaperTables(testing::SourceDir() / "reports/paper.json"); }
 
+// PaperOptions' scenarios cut short, prepared for BuildTables: exp1 to 3 s, exp2 and exp3 to 4 s
+// with their steps at a fifth of their times (every step still taken).
+std::vector<PreparedScenario> ShortPaperScenarios() {
+  std::vector<PreparedScenario> prepared;
+  for (const char* name : {"exp1", "exp2", "exp3"}) {
+    const std::filesystem::path path = testing::ScenarioPath(name);
+    json d = ReadJsonFile(path);
+    const bool steps = d["reference"]["type"] == "steps";
+    const double duration = steps ? 4.0 : 3.0;
+    if (steps) {
+      for (json& step : d["reference"]["table"]) {
+        step["t"] = step["t"].get<double>() * duration / d["duration"].get<double>();
+      }
+    }
+    d["duration"] = duration;
+    prepared.push_back(PrepareScenario(ParseScenario(d, path.string(), path.parent_path())));
+  }
+  return prepared;
+}
+
 TEST(Tables, OneAndTwoJobsGiveIdenticalResults) {
-  const Tables one = BuildTables(PaperOptions(1), Paper());
-  const Tables two = BuildTables(PaperOptions(2), Paper());
+  const Tables one = BuildTables(PaperOptions(1), Paper(), ShortPaperScenarios());
+  const Tables two = BuildTables(PaperOptions(2), Paper(), ShortPaperScenarios());
   EXPECT_EQ(TablesJson(one).dump(), TablesJson(two).dump());
   EXPECT_EQ(TablesMarkdown(one), TablesMarkdown(two));
 }

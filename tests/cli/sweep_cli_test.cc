@@ -1,5 +1,7 @@
 // eodbench sweep and merge from the outside: the same files for any --jobs, resumption after
 // SIGKILL at any moment, shards merged into the one-machine result, and bad input refused.
+// A finished sweep spends most of its time in the figure script: a test sweeps the one-machine
+// reference only if it compares with it, and SIGKILLs one folder's sweeps again and again.
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -8,6 +10,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <sstream>
 #include <string>
@@ -24,7 +27,13 @@ namespace {
 namespace fs = std::filesystem;
 using testing::Eodbench;
 
+// The campaign the sweeps run: 20 runs of 3 s, some settling and some failing.
 std::string Campaign() {
+  return std::string(EODBENCH_SOURCE_DIR) + "/tests/cli/data/sweep_campaign.json";
+}
+
+// The campaign whose text the bad-input tests edit.
+std::string SmallCampaign() {
   return std::string(EODBENCH_SOURCE_DIR) + "/tests/bench/data/small_campaign.json";
 }
 
@@ -51,10 +60,29 @@ std::map<std::string, std::string> Outputs(const fs::path& dir) {
   return out;
 }
 
-// Starts `eodbench sweep` and SIGKILLs it `delay` after `wait_for` exists (if given); returns
-// whether it was still running then.
-bool KillSweepAfter(const fs::path& out, std::chrono::milliseconds delay,
-                    const std::string& extra = "", const fs::path& wait_for = {}) {
+// The complete lines of `file` (0 if it does not exist): a journal's finished rows.
+int Lines(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  return static_cast<int>(std::count(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>(), '\n'));
+}
+
+// Whether process `pid` has a staging folder (bench/io/temporaries.h) in `dir`: its figure
+// script is running.
+bool HasStagingFolder(const fs::path& dir, pid_t pid) {
+  const std::string prefix = ".eodbench-tmp-" + std::to_string(pid) + "-";
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(dir, ec)) {
+    if (entry.path().filename().string().rfind(prefix, 0) == 0 && entry.is_directory(ec)) return true;
+  }
+  return false;
+}
+
+// Starts `eodbench sweep` (on 2 threads unless `extra` says otherwise), waits until
+// `ready(pid)` holds (polled every millisecond while the sweep runs; at once if there is no
+// `ready`), then `delay`, and SIGKILLs it. Returns whether the kill found it still running.
+bool KillSweepWhen(const fs::path& out, const std::function<bool(pid_t)>& ready,
+                   std::chrono::milliseconds delay = std::chrono::milliseconds(0),
+                   const std::string& extra = "") {
   const pid_t child = ::fork();
   if (child == 0) {
     const std::string command = std::string(EODBENCH_BINARY) + " sweep --campaign " + Campaign() +
@@ -65,17 +93,22 @@ bool KillSweepAfter(const fs::path& out, std::chrono::milliseconds delay,
     ::execl("/bin/sh", "sh", "-c", ("exec " + command).c_str(), static_cast<char*>(nullptr));
     std::_Exit(127);
   }
-  if (!wait_for.empty()) {  // until it holds a first row
-    std::error_code ec;
-    for (int k = 0; k < 6000 && !(fs::exists(wait_for) && fs::file_size(wait_for, ec) > 0); ++k) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(2));
-    }
+  int status = 0;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (ready && !ready(child)) {
+    if (::waitpid(child, &status, WNOHANG) == child) return false;  // ended first
+    if (std::chrono::steady_clock::now() > deadline) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
   }
   std::this_thread::sleep_for(delay);
   const bool running = ::kill(child, SIGKILL) == 0;
-  int status = 0;
   ::waitpid(child, &status, 0);
   return running && WIFSIGNALED(status);
+}
+
+// A `ready` for KillSweepWhen: `file` holds at least `lines` complete lines.
+std::function<bool(pid_t)> HasLines(const fs::path& file, int lines) {
+  return [file, lines](pid_t) { return Lines(file) >= lines; };
 }
 
 class SweepCli : public ::testing::Test {
@@ -85,15 +118,19 @@ class SweepCli : public ::testing::Test {
     dir_ = testing::ScratchFolder(std::string("sweep_cli_") +
                                   ::testing::UnitTest::GetInstance()->current_test_info()->name());
     reference_ = dir_ / "reference";
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  // The one-machine run on one thread into reference_, for the tests that need it.
+  void SweepReference() {
     const testing::Outcome r = Eodbench("sweep --campaign " + Campaign() + " --out " +
                                         reference_.string() + " --jobs 1");
     ASSERT_EQ(r.code, 0) << r.output;
   }
-  void TearDown() override { fs::remove_all(dir_); }
   fs::path dir_, reference_;
 };
 
 TEST_F(SweepCli, WritesEveryOutputAndTheSameBytesForAnyJobs) {
+  ASSERT_NO_FATAL_FAILURE(SweepReference());
   const auto reference = Outputs(reference_);
   for (const char* name : {"runs.csv", "summary.json", "summary.md"}) {
     EXPECT_TRUE(reference.count(name)) << name;
@@ -117,28 +154,63 @@ TEST_F(SweepCli, WritesEveryOutputAndTheSameBytesForAnyJobs) {
   EXPECT_EQ(Outputs(two), reference);
 }
 
+// One folder, one sweep after another, each SIGKILLed at a later moment of the campaign's life
+// than the one before, so that every kill but the first interrupts a resumption: before and
+// after it claims the folder, after a row (with two runs in flight), between the last row and
+// runs.csv, before the summary, and in the figure script. Then a sweep left to finish must end
+// byte-identical.
 TEST_F(SweepCli, ResumesAfterSigkillAtAnyMomentAndEndsByteIdentical) {
-  const auto reference = Outputs(reference_);
+  ASSERT_NO_FATAL_FAILURE(SweepReference());
+  const fs::path out = dir_ / "killed";
+  const fs::path journal = out / "journal.tsv";
+  using std::chrono::milliseconds;
+  struct Moment {
+    const char* what;
+    std::function<bool(pid_t)> ready;
+    milliseconds delay;
+  };
+  const auto figures = [&](pid_t sweep) { return HasStagingFolder(out, sweep); };
+  const std::vector<Moment> moments = {
+      {"at once", nullptr, milliseconds(0)},
+      {"10 ms in", nullptr, milliseconds(10)},
+      {"once it has claimed the folder", [&](pid_t) { return fs::exists(out / "campaign.json"); },
+       milliseconds(0)},
+      {"after 1 row", HasLines(journal, 1), milliseconds(0)},
+      {"after 3 rows + 1 ms", HasLines(journal, 3), milliseconds(1)},
+      {"after 6 rows + 2 ms", HasLines(journal, 6), milliseconds(2)},
+      {"after 10 rows", HasLines(journal, 10), milliseconds(0)},
+      {"after 14 rows + 1 ms", HasLines(journal, 14), milliseconds(1)},
+      {"after 18 rows", HasLines(journal, 18), milliseconds(0)},
+      {"after the last row", HasLines(journal, 20), milliseconds(0)},
+      {"once runs.csv is in", [&](pid_t) { return fs::exists(out / "runs.csv"); }, milliseconds(0)},
+      {"as the figure script starts", figures, milliseconds(0)},
+      {"100 ms into the figure script", figures, milliseconds(100)},
+      {"300 ms into the figure script", figures, milliseconds(300)},
+  };
   int killed = 0;
-  for (int delay_ms : {5, 150, 400, 900, 1500}) {
-    const fs::path out = dir_ / ("killed_" + std::to_string(delay_ms));
-    killed += KillSweepAfter(out, std::chrono::milliseconds(delay_ms)) ? 1 : 0;
-    // A second kill of the resumed sweep, so that resumption itself is interrupted too.
-    KillSweepAfter(out, std::chrono::milliseconds(delay_ms / 2));
-    const testing::Outcome r =
-        Eodbench("sweep --campaign " + Campaign() + " --out " + out.string() + " --jobs 2");
-    ASSERT_EQ(r.code, 0) << r.output;
-    EXPECT_EQ(Outputs(out), reference) << "after a kill at " << delay_ms << " ms";
-    // No run was computed twice: the report counts the resumed ones.
-    EXPECT_NE(r.output.find(" run now on "), std::string::npos) << r.output;
+  std::string missed;
+  for (const Moment& m : moments) {
+    if (KillSweepWhen(out, m.ready, m.delay)) {
+      ++killed;
+    } else {
+      missed += std::string(" '") + m.what + "'";
+    }
   }
-  EXPECT_GE(killed, 3) << "the sweep finished before most kills: the test did not test";
+  const testing::Outcome r =
+      Eodbench("sweep --campaign " + Campaign() + " --out " + out.string() + " --jobs 2");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_EQ(Outputs(out), Outputs(reference_)) << "after " << moments.size() << " kills";
+  // No run was computed twice: the report counts the resumed ones.
+  EXPECT_NE(r.output.find(" run now on "), std::string::npos) << r.output;
+  EXPECT_GE(killed, static_cast<int>(moments.size()) - 1)
+      << "the sweep had ended before the kills" << missed << ": the test did not test";
 }
 
 TEST_F(SweepCli, DropsATornJournalLineAndRecomputesOnlyThatRun) {
+  ASSERT_NO_FATAL_FAILURE(SweepReference());
   const fs::path out = dir_ / "torn";
-  ASSERT_TRUE(KillSweepAfter(out, std::chrono::milliseconds(0), "--jobs 1", out / "journal.tsv"));
   const fs::path journal = out / "journal.tsv";
+  ASSERT_TRUE(KillSweepWhen(out, HasLines(journal, 1), std::chrono::milliseconds(0), "--jobs 1"));
   ASSERT_TRUE(fs::exists(journal));
   {
     std::ofstream(journal, std::ios::app) << "deadbeef\t3,1,exp2,pid,1.5";  // a torn write
@@ -150,6 +222,7 @@ TEST_F(SweepCli, DropsATornJournalLineAndRecomputesOnlyThatRun) {
 }
 
 TEST_F(SweepCli, RefusesAFolderOfAnotherCampaignAndTouchesNothing) {
+  ASSERT_NO_FATAL_FAILURE(SweepReference());
   const fs::path other = dir_ / "other.json";
   std::ifstream in(Campaign());
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -167,6 +240,7 @@ TEST_F(SweepCli, RefusesAFolderOfAnotherCampaignAndTouchesNothing) {
 }
 
 TEST_F(SweepCli, MergedShardsEqualTheOneMachineRun) {
+  ASSERT_NO_FATAL_FAILURE(SweepReference());
   const auto reference = Outputs(reference_);
   for (int n : {1, 3, 4}) {
     const fs::path out = dir_ / ("sharded_" + std::to_string(n));
@@ -186,6 +260,7 @@ TEST_F(SweepCli, MergedShardsEqualTheOneMachineRun) {
 // The shards of one split started together into one DIR (as a Slurm job array does): each
 // holds DIR's lock only while claiming it, so none is refused and the merge is the same.
 TEST_F(SweepCli, ShardsRunAtOnceIntoOneFolder) {
+  ASSERT_NO_FATAL_FAILURE(SweepReference());
   const fs::path out = dir_ / "together";
   const std::string script =
       "pids=''; for k in 0 1 2 3; do " + std::string(EODBENCH_BINARY) + " sweep --campaign " +
@@ -212,8 +287,8 @@ TEST_F(SweepCli, MergeRefusesAMissingPartialOrForeignShardAndWritesNothing) {
   EXPECT_FALSE(fs::exists(out / "runs.csv"));
 
   // One thread: once its first row is in, the shard has 6 more runs to go.
-  ASSERT_TRUE(KillSweepAfter(out, std::chrono::milliseconds(0), "--shard 1/3 --jobs 1",
-                             out / "shards" / "1-of-3" / "journal.tsv"));
+  ASSERT_TRUE(KillSweepWhen(out, HasLines(out / "shards" / "1-of-3" / "journal.tsv", 1),
+                            std::chrono::milliseconds(0), "--shard 1/3 --jobs 1"));
   r = Eodbench("merge --out " + out.string());
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find("partial"), std::string::npos) << r.output;
@@ -248,12 +323,12 @@ class BadCampaignTest : public ::testing::TestWithParam<BadCampaign> {};
 
 TEST_P(BadCampaignTest, ExitsTwoNamingTheFieldAndWritesNothing) {
   const BadCampaign& c = GetParam();
-  std::ifstream in(Campaign());
+  std::ifstream in(SmallCampaign());
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   const size_t at = text.find(c.replace);
   ASSERT_NE(at, std::string::npos) << c.replace;
   text.replace(at, c.replace.size(), c.with);
-  const fs::path file = fs::path(Campaign()).parent_path() / ("bad_campaign_" + c.name + ".json");
+  const fs::path file = fs::path(SmallCampaign()).parent_path() / ("bad_campaign_" + c.name + ".json");
   std::ofstream(file) << text;
   const fs::path out = testing::ScratchFolder("bad_campaign_" + c.name) / "out";
   const testing::Outcome r = Eodbench("sweep --campaign " + file.string() + " --out " + out.string());

@@ -1,5 +1,6 @@
 // eodbench identify end to end: repeatable for any thread count, and bad input refused with
-// nothing written. Small budgets keep it cheap; the procedure is the same.
+// nothing written. Small budgets and short copies of the scenarios keep it cheap; the procedure
+// is the same.
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -20,18 +21,30 @@ std::string Read(const fs::path& p) {
   return s.str();
 }
 
-// A copy of the real-arm scenarios whose model path still resolves (../../models).
+// A copy of the real-arm scenarios whose model path still resolves (../../models), each cut
+// short to keep the test cheap: exp1 to 3 s (its joints settle within about 1 s), exp2 and exp3
+// to 4 s with their steps at a fifth of their times (every step still taken). Every key keeps
+// its place, as --write-scenarios keeps it.
 fs::path CopyScenarios(const fs::path& root) {
   fs::create_directories(root / "scenarios" / "real-arm");
   fs::create_directory_symlink(fs::path(EODBENCH_SOURCE_DIR) / "models", root / "models");
   for (const char* e : {"exp1.json", "exp2.json", "exp3.json"}) {
-    fs::copy_file(fs::path(EODBENCH_SOURCE_DIR) / "scenarios" / "real-arm" / e,
-                  root / "scenarios" / "real-arm" / e);
+    auto scenario = nlohmann::ordered_json::parse(Read(fs::path(EODBENCH_SOURCE_DIR) / "scenarios" / "real-arm" / e));
+    const double duration = scenario["reference"]["type"] == "steps" ? 4.0 : 3.0;
+    if (scenario["reference"]["type"] == "steps") {
+      for (auto& step : scenario["reference"]["table"]) {
+        step["t"] = step["t"].get<double>() * duration / scenario["duration"].get<double>();
+      }
+    }
+    scenario["duration"] = duration;
+    std::ofstream(root / "scenarios" / "real-arm" / e) << scenario.dump(2) << "\n";
   }
   return root / "scenarios" / "real-arm";
 }
 
-const std::string kSmall = " --starts 2 --budget 3 --profile-points 2 --tune-budget 2 ";
+// The smallest budgets that still search: two Latin-hypercube starts per latency, Nelder-Mead
+// and the re-tuning each one step beyond their start, the two ends of every profile.
+const std::string kSmall = " --starts 2 --budget 2 --profile-points 2 --tune-budget 2 ";
 
 TEST(IdentifyCli, SameSeedSameReportsAndScenariosForOneOrTwoJobs) {
   const fs::path dir = ScratchFolder("identify_det");
@@ -57,7 +70,7 @@ TEST(IdentifyCli, SameSeedSameReportsAndScenariosForOneOrTwoJobs) {
   EXPECT_EQ(outputs[0], outputs[1]);
   const nlohmann::json& j = report;
   EXPECT_EQ(j["procedure"]["seed"], 1);
-  EXPECT_EQ(j["procedure"]["budget"], 3);
+  EXPECT_EQ(j["procedure"]["budget"], 2);
   EXPECT_EQ(j["fit"]["values"].size(), 6u);
   EXPECT_EQ(j["out_of_sample"]["cells"].size(), 81u);  // 3 experiments x 3 controllers x 3 metrics x 3 joints
   // The written scenarios carry the fit and the re-tuned gains.

@@ -3,20 +3,35 @@
 #include "bench/identify/identify.h"
 
 #include <cmath>
+#include <fstream>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "bench/identify/prediction.h"
 #include "bench/io/files.h"
 #include "bench/io/input_error.h"
 #include "bench/io/json_reader.h"
 #include "bench/scenario/scenario.h"
+#include "tests/cli/cli_helpers.h"
 
 namespace eodbench {
 namespace {
 
 std::filesystem::path RealArmExp1() {
   return std::filesystem::path(EODBENCH_SOURCE_DIR) / "scenarios" / "real-arm" / "exp1.json";
+}
+
+// The real-arm exp1 cut to its first 10 s, written into `dir`: the six fitted numbers only look
+// at those (the paper's RMSE window is the first 10 s, and the joints settle within about 1 s),
+// for a third of the simulation. ObjectiveIsZeroAtTheGeneratingPoint checks that the cut gives
+// the whole run's six numbers.
+std::filesystem::path RealArmExp1FirstTenSeconds(const std::filesystem::path& dir) {
+  nlohmann::json exp1 = ReadJsonFile(RealArmExp1());
+  exp1["duration"] = 10;
+  exp1["model"] = (std::filesystem::path(EODBENCH_SOURCE_DIR) / "models" / "eod3.xml").string();
+  std::ofstream(dir / "exp1.json") << exp1.dump(2);
+  return dir / "exp1.json";
 }
 
 TEST(FitBounds, DefaultsAreThePlausibleRanges) {
@@ -74,16 +89,23 @@ TEST(Identification, ObjectiveIsZeroAtTheGeneratingPoint) {
   const FitEvaluation elsewhere =
       EvaluatePoint(RealArmExp1(), generated.ours, FitPoint{{0.32, 28.0, 0.0, 1.0, 1.2}, 2});
   EXPECT_GT(elsewhere.objective, 0.01);
+  // The first 10 s alone give the same six numbers, bit for bit.
+  const std::filesystem::path dir = testing::ScratchFolder("identify_cut");
+  EXPECT_EQ(EvaluatePoint(RealArmExp1FirstTenSeconds(dir), generated.ours, truth).objective, 0.0);
+  std::filesystem::remove_all(dir);
 }
 
 // Synthetic recovery: "paper" numbers generated at known values (latency, backlash and deadband
-// held at the truth to keep it cheap), fitted from the Latin-hypercube starts. Every
+// held at the truth, and exp1 cut to the 10 s its six numbers look at, to keep it cheap),
+// fitted from the Latin-hypercube starts. Every
 // parameter whose profile is not flat must come back within 15 % of its range of the truth
 // (measured: eta 0.405 for 0.42, drag 13.75 for 15, R 1.235 for 1.2, J 3e-5), and at least two
 // must have an informative profile, so that the test can fail.
 TEST(Identification, RecoversKnownValuesFromSyntheticNumbers) {
+  const std::filesystem::path dir = testing::ScratchFolder("identify_recovery");
+  const std::filesystem::path exp1 = RealArmExp1FirstTenSeconds(dir);
   const FitPoint truth{{0.42, 15.0, 0.0, 1.0, 1.2}, 2};
-  const FitEvaluation generated = EvaluatePoint(RealArmExp1(), FitNumbers{1, 1, 1, 1, 1, 1}, truth);
+  const FitEvaluation generated = EvaluatePoint(exp1, FitNumbers{1, 1, 1, 1, 1, 1}, truth);
   ASSERT_TRUE(generated.ok);
   for (bool s : generated.settled) ASSERT_TRUE(s) << "the synthetic target must settle";
   FitBounds bounds;
@@ -95,7 +117,8 @@ TEST(Identification, RecoversKnownValuesFromSyntheticNumbers) {
   options.budget = 30;
   options.profile_points = 5;
   options.jobs = 2;
-  const FitResult fit = FitRealArm(RealArmExp1(), generated.ours, bounds, options);
+  const FitResult fit = FitRealArm(exp1, generated.ours, bounds, options);
+  std::filesystem::remove_all(dir);
   EXPECT_LT(fit.at_best.objective, 0.02);
   int informative = 0;
   for (int k : {0, 1, 4}) {

@@ -192,6 +192,9 @@ SwitchType=switch/none
 JobRequeue=1
 ReturnToService=2
 MinJobAge=3600
+# Schedule on every 1 s tick of slurmctld after an event (a job ending frees its CPU, satisfies a
+# dependency), not at most every 3 s (the default): the tests' jobs take seconds.
+SchedulerParameters=batch_sched_delay=0
 MailProg=/bin/true
 NodeName=$node NodeAddr=127.0.0.1 CPUs=$cpus State=UNKNOWN
 PartitionName=debug Nodes=$node Default=YES MaxTime=INFINITE State=UP
@@ -212,10 +215,10 @@ EOF
   local_slurm_spawn LOCAL_SLURM_SLURMD_PID slurmd -D -f "$SLURM_CONF" -N "$node"
 
   local state=""
-  for k in $(seq 120); do
+  for k in $(seq 600); do
     state=$(sinfo --noheader --nodes="$node" --format=%T 2>/dev/null | head -n 1)
     [ "$state" = idle ] && return 0
-    sleep 0.5
+    sleep 0.1
   done
   local_slurm_log "the node is not idle after 60 s (sinfo: '${state:-no answer}')"
   local_slurm_dump_logs

@@ -56,7 +56,7 @@ fail() {
 now() { date +%s.%N; }
 seconds() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.2f", b - a }'; }
 
-# wait_for SECONDS WHAT COMMAND...: runs COMMAND every 0.2 s until it succeeds; fails the test
+# wait_for SECONDS WHAT COMMAND...: runs COMMAND every 0.1 s until it succeeds; fails the test
 # naming WHAT after SECONDS.
 wait_for() {
   local limit=$1 what=$2
@@ -65,7 +65,7 @@ wait_for() {
   deadline=$(awk -v t="$(now)" -v l="$limit" 'BEGIN { printf "%.0f", t + l }')
   until "$@"; do
     [ "$(date +%s)" -lt "$deadline" ] || fail "waited ${limit} s for $what"
-    sleep 0.2
+    sleep 0.1
   done
 }
 
