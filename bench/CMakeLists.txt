@@ -78,6 +78,9 @@ add_executable(eodbench
   cli/identify_command.cc
 )
 target_link_libraries(eodbench PRIVATE bench conformance CLI11::CLI11)
+# The CLI's own units parse arguments and call the library, which does the work: -O1 in Release
+# (CLI11's inline code is most of their compile time; 61 -> 46 s for the 11 units here).
+target_compile_options(eodbench PRIVATE $<$<CONFIG:Release>:-O1>)
 target_precompile_headers(eodbench PRIVATE
   <CLI/CLI.hpp> <nlohmann/json.hpp> <filesystem> <string> <vector>)
 if(TARGET bench_render)
