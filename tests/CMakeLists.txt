@@ -13,6 +13,22 @@ target_precompile_headers(test_pch PRIVATE
 set(eodbench_test_options $<$<CONFIG:Release>:-O2>)
 target_compile_options(test_pch PRIVATE ${eodbench_test_options})
 
+# This build's paths (tests/build_paths.h), in one generated unit rather than in every test unit
+# as -D macros, so that test units compile alike in any clone and ccache shares them.
+file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/build_paths.cc CONTENT
+"// Written by tests/CMakeLists.txt for this build.
+#include \"tests/build_paths.h\"
+
+namespace eodbench::build_paths {
+
+const char* SourceDir() { return \"${PROJECT_SOURCE_DIR}\"; }
+const char* EodbenchBinary() { return \"$<TARGET_FILE:eodbench>\"; }
+
+}  // namespace eodbench::build_paths
+")
+add_library(test_build_paths STATIC ${CMAKE_CURRENT_BINARY_DIR}/build_paths.cc)
+target_include_directories(test_build_paths PRIVATE ${PROJECT_SOURCE_DIR})
+
 # One test binary per source folder; a new *_test.cc in a folder is picked up on the next
 # configure. Tests mirror the source tree: tests/controllers/ tests controllers/, and so on.
 function(eodbench_test_folder folder)
@@ -22,12 +38,9 @@ function(eodbench_test_folder folder)
   endif()
   string(REPLACE "/" "_" target "${folder}_tests")
   add_executable(${target} ${sources})
-  target_link_libraries(${target} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
+  target_link_libraries(${target} PRIVATE ${ARGN} test_build_paths GTest::gtest GTest::gtest_main)
   target_precompile_headers(${target} REUSE_FROM test_pch)
   target_compile_options(${target} PRIVATE ${eodbench_test_options})
-  target_compile_definitions(${target} PRIVATE
-    EODBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    EODBENCH_BINARY="$<TARGET_FILE:eodbench>")
   target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR})
   gtest_discover_tests(${target} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
 endfunction()
@@ -62,13 +75,12 @@ foreach(fault abi missing_symbol duplicate throws empty bad_start)
 endforeach()
 add_executable(plugin_tests plugin/plugin_cli_test.cc
                ${PROJECT_SOURCE_DIR}/examples/my_controller/src/sliding_mode.cc)
-target_link_libraries(plugin_tests PRIVATE bench GTest::gtest GTest::gtest_main)
+target_link_libraries(plugin_tests PRIVATE bench test_build_paths GTest::gtest GTest::gtest_main)
 target_precompile_headers(plugin_tests REUSE_FROM test_pch)
 target_compile_options(plugin_tests PRIVATE ${eodbench_test_options})
 target_include_directories(plugin_tests PRIVATE ${PROJECT_SOURCE_DIR}
                            ${PROJECT_SOURCE_DIR}/examples/my_controller/src)
 target_compile_definitions(plugin_tests PRIVATE
-  EODBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}" EODBENCH_BINARY="$<TARGET_FILE:eodbench>"
   EODBENCH_EXAMPLE_PLUGIN="$<TARGET_FILE:my_controller_plugin>" ${bad_plugin_definitions})
 add_dependencies(plugin_tests my_controller_plugin eodbench)
 gtest_discover_tests(plugin_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)

@@ -3,9 +3,11 @@
 
 #include <filesystem>
 
+#include "tests/build_paths.h"
+
 namespace eodbench::testing {
 
-inline std::filesystem::path SourceDir() { return EODBENCH_SOURCE_DIR; }
+inline std::filesystem::path SourceDir() { return build_paths::SourceDir(); }
 inline std::filesystem::path ModelPath() { return SourceDir() / "models" / "eod3.xml"; }
 inline std::filesystem::path ScenarioPath(const char* name) {
   return SourceDir() / "scenarios" / (std::string(name) + ".json");

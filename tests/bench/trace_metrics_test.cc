@@ -10,6 +10,7 @@
 #include "bench/io/csv.h"
 #include "bench/io/input_error.h"
 #include "bench/metrics/metrics_json.h"
+#include "tests/build_paths.h"
 
 namespace eodbench {
 namespace {
@@ -164,7 +165,7 @@ TEST(TraceMetricsTest, OneRowIsNotARun) {
 }
 
 TEST(TraceMetricsTest, ReadsAFileAndWritesJson) {
-  const std::string path = std::string(EODBENCH_SOURCE_DIR) + "/tests/bench/data/metrics_trace.csv";
+  const std::string path = std::string(build_paths::SourceDir()) + "/tests/bench/data/metrics_trace.csv";
   const TraceMetrics m = ReadTraceMetrics(path);
   const nlohmann::json j = m;
   EXPECT_EQ(j.at("rows"), 4);

@@ -16,6 +16,7 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/build_paths.h"
 #include "tests/cli/cli_helpers.h"
 
 namespace eodbench {
@@ -52,9 +53,9 @@ const std::string kReplay =
     testing::RepoScenario("exp2") + " --voltages {file}";
 const std::string kParams =
     "run --controller pid --out {out} --scenario " + testing::RepoScenario("exp2") + " --params {file}";
-const std::string kRepoTables = std::string(EODBENCH_SOURCE_DIR) + "/reports/tables.json";
-const std::string kRepoThresholds = std::string(EODBENCH_SOURCE_DIR) + "/reports/thresholds.json";
-const std::string kRepoPaper = std::string(EODBENCH_SOURCE_DIR) + "/reports/paper.json";
+const std::string kRepoTables = std::string(build_paths::SourceDir()) + "/reports/tables.json";
+const std::string kRepoThresholds = std::string(build_paths::SourceDir()) + "/reports/thresholds.json";
+const std::string kRepoPaper = std::string(build_paths::SourceDir()) + "/reports/paper.json";
 // One short run (1 s of pid): what `tables` needs to get past its inputs.
 const std::string kTables = "tables --controllers pid --scenarios {dir}/short.json";
 
@@ -81,7 +82,7 @@ void ShortScenario(const fs::path& dir) { testing::WriteText(dir / "short.json",
 
 // The repository's model with `extra` added inside <mujoco>, beside a scenario that uses it.
 void ModelWith(const fs::path& dir, const std::string& extra) {
-  std::string model = ReadFile(fs::path(EODBENCH_SOURCE_DIR) / "models/eod3.xml");
+  std::string model = ReadFile(fs::path(build_paths::SourceDir()) / "models/eod3.xml");
   model.replace(model.find("<worldbody>"), 0, extra + "\n  ");
   testing::WriteText(dir / "arm.xml", model);
   testing::WriteText(dir / "arm.json", testing::ScenarioWith("\"model\": \"arm.xml\""));
@@ -166,10 +167,10 @@ std::vector<BadInput> Cases() {
       {"TraceTimeGoesBack", "t.csv", "t,qd1,qd2,qd3,q1,q2,q3\n0,1,1,1,1,1,1\n0,1,1,1,1,1,1\n", "metrics --trace {file}", {"t.csv"}},
       // Thresholds for `check`.
       {"ThresholdsMissing", "", "", "check --thresholds {out}/../absent.json", {"absent.json", "no such file"}},
-      {"ThresholdsNotObject", "th.json", "[]", "check --thresholds {file} --results " + std::string(EODBENCH_SOURCE_DIR) + "/reports/tables.json", {"th.json: thresholds"}},
-      {"ThresholdNegative", "th.json", "{\"thresholds\": {\"exp1\": {\"pid\": {\"q1\": {\"rmse\": -1}}}}}", "check --thresholds {file} --results " + std::string(EODBENCH_SOURCE_DIR) + "/reports/tables.json", {"th.json: thresholds.exp1.pid.q1.rmse", "got -1"}},
-      {"ThresholdUnknownMetric", "th.json", "{\"thresholds\": {\"exp1\": {\"pid\": {\"q1\": {\"speed\": 1}}}}}", "check --thresholds {file} --results " + std::string(EODBENCH_SOURCE_DIR) + "/reports/tables.json", {"th.json: thresholds.exp1.pid.q1.speed", "unknown metric"}},
-      {"ThresholdBadJoint", "th.json", "{\"thresholds\": {\"exp1\": {\"pid\": {\"q7\": {\"rmse\": 1}}}}}", "check --thresholds {file} --results " + std::string(EODBENCH_SOURCE_DIR) + "/reports/tables.json", {"th.json: thresholds.exp1.pid.q7", "q1, q2 or q3"}},
+      {"ThresholdsNotObject", "th.json", "[]", "check --thresholds {file} --results " + std::string(build_paths::SourceDir()) + "/reports/tables.json", {"th.json: thresholds"}},
+      {"ThresholdNegative", "th.json", "{\"thresholds\": {\"exp1\": {\"pid\": {\"q1\": {\"rmse\": -1}}}}}", "check --thresholds {file} --results " + std::string(build_paths::SourceDir()) + "/reports/tables.json", {"th.json: thresholds.exp1.pid.q1.rmse", "got -1"}},
+      {"ThresholdUnknownMetric", "th.json", "{\"thresholds\": {\"exp1\": {\"pid\": {\"q1\": {\"speed\": 1}}}}}", "check --thresholds {file} --results " + std::string(build_paths::SourceDir()) + "/reports/tables.json", {"th.json: thresholds.exp1.pid.q1.speed", "unknown metric"}},
+      {"ThresholdBadJoint", "th.json", "{\"thresholds\": {\"exp1\": {\"pid\": {\"q7\": {\"rmse\": 1}}}}}", "check --thresholds {file} --results " + std::string(build_paths::SourceDir()) + "/reports/tables.json", {"th.json: thresholds.exp1.pid.q7", "q1, q2 or q3"}},
       // paper.json for `tables --paper` (once read unchecked: a heap-use-after-free under ASan).
       {"PaperMissingKeys", "p.json", "{\"experiments\": {\"exp1\": {}}}", kTables + " --out {out} --paper {file}", {"p.json: experiments.exp1.table_settling", "missing"}, ShortScenario},
       {"PaperNotAnObject", "p.json", "[]", kTables + " --out {out} --paper {file}", {"p.json: top level", "expected a JSON object"}, ShortScenario},

@@ -13,6 +13,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "tests/build_paths.h"
+
 namespace eodbench::testing {
 
 struct Outcome {
@@ -40,14 +42,14 @@ inline Outcome Eodbench(const std::string& arguments, const std::string& environ
   // The redirections come first, so that `arguments` may redirect stdout on its own
   // ("> /dev/full", ">&-") while stderr still reaches us.
   return Shell("/usr/bin/timeout -k 5 120 " + (environment.empty() ? "" : "env " + environment + " ") +
-               std::string(EODBENCH_BINARY) + " 2>&1 < /dev/null " + arguments);
+               std::string(build_paths::EodbenchBinary()) + " 2>&1 < /dev/null " + arguments);
 }
 
 // A valid scenario with the members of `key_value` ("\"duration\": 0, ...", JSON object members)
 // added, replacing the base's members of the same name: duplicate keys are refused.
 inline std::string ScenarioWith(const std::string& key_value) {
   nlohmann::json scenario = {
-      {"model", std::string(EODBENCH_SOURCE_DIR) + "/models/eod3.xml"},
+      {"model", std::string(build_paths::SourceDir()) + "/models/eod3.xml"},
       {"duration", 1},
       {"initial_pose", {90, 120, 90}},
       {"reference", {{"type", "steps"}, {"table", {{{"t", 0}, {"q", {100, 130, 100}}}}}}}};
@@ -59,7 +61,7 @@ inline std::string ScenarioWith(const std::string& key_value) {
 }
 
 inline std::string RepoScenario(const std::string& name) {
-  return std::string(EODBENCH_SOURCE_DIR) + "/scenarios/" + name + ".json";
+  return std::string(build_paths::SourceDir()) + "/scenarios/" + name + ".json";
 }
 
 // A fresh, empty scratch folder named after the running test and process; removed by the

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include "tests/build_paths.h"
 #include "tests/cli/cli_helpers.h"
 
 namespace eodbench {
@@ -32,7 +33,7 @@ class Cli : public ::testing::Test {
     return dir_ / name;
   }
   std::string Scenario(const std::string& name) const {
-    return std::string(EODBENCH_SOURCE_DIR) + "/scenarios/" + name + ".json";
+    return std::string(build_paths::SourceDir()) + "/scenarios/" + name + ".json";
   }
   // Nothing written: the output folder is absent or empty.
   bool Empty() const { return !fs::exists(dir_ / "out") || fs::is_empty(dir_ / "out"); }
@@ -157,7 +158,7 @@ TEST(Interrupt, CtrlCLeavesNoHalfWrittenFile) {
   for (const char* delay : {"0.3", "0.6", "0.9", "1.2"}) {
     const fs::path trace = dir / "out" / "trace.csv";
     fs::remove_all(dir / "out");
-    const std::string command = "timeout -s INT " + std::string(delay) + " " + EODBENCH_BINARY +
+    const std::string command = "timeout -s INT " + std::string(delay) + " " + build_paths::EodbenchBinary() +
                                 " run --scenario " + scenario.string() +
                                 " --controller replay --voltages " + voltages.string() +
                                 " --trace " + trace.string() + " > /dev/null 2>&1";
@@ -198,14 +199,14 @@ class MujocoRuntimeError : public ::testing::Test {
   void SetUp() override {
     dir_ = testing::ScratchFolder("mujoco_runtime_error");
     testing::WriteText(dir_ / "fails.json",
-                       testing::ScenarioWith("\"model\": \"" + std::string(EODBENCH_SOURCE_DIR) +
+                       testing::ScenarioWith("\"model\": \"" + std::string(build_paths::SourceDir()) +
                                              "/tests/cli/data/stack_overflow.xml\", "
                                              "\"initial_pose\": [0, -60, 0]"));
   }
   void TearDown() override { fs::remove_all(dir_); }
   // Runs in the scratch folder, where MuJoCo would put its log.
   Outcome InScratch(const std::string& arguments) const {
-    return testing::Shell("cd " + dir_.string() + " && timeout -k 5 120 " + EODBENCH_BINARY +
+    return testing::Shell("cd " + dir_.string() + " && timeout -k 5 120 " + build_paths::EodbenchBinary() +
                           " " + arguments + " 2>&1 < /dev/null");
   }
   void ExpectRefused(const Outcome& r) const {
@@ -227,13 +228,13 @@ TEST_F(MujocoRuntimeError, RunIsExitTwoWithMujocosMessage) {
 }
 
 TEST_F(MujocoRuntimeError, TablesIsExitTwoWithMujocosMessage) {
-  ExpectRefused(InScratch("tables --controllers pid --paper " + std::string(EODBENCH_SOURCE_DIR) +
+  ExpectRefused(InScratch("tables --controllers pid --paper " + std::string(build_paths::SourceDir()) +
                           "/reports/paper.json --scenarios fails.json --out out"));
 }
 
 TEST_F(MujocoRuntimeError, TheSameModelRunsWhereItHasNoContact) {
   testing::WriteText(dir_ / "level.json",
-                     testing::ScenarioWith("\"model\": \"" + std::string(EODBENCH_SOURCE_DIR) +
+                     testing::ScenarioWith("\"model\": \"" + std::string(build_paths::SourceDir()) +
                                            "/tests/cli/data/stack_overflow.xml\", "
                                            "\"initial_pose\": [0, 0, 0], \"reference\": {\"type\": "
                                            "\"steps\", \"table\": [{\"t\": 0, \"q\": [0, 0, 0]}]}"));
@@ -263,7 +264,7 @@ TEST(MemoryBudget, RunTooLargeForTheBudgetIsRefusedUpFront) {
   const fs::path dir = testing::ScratchFolder("memory_budget_run");
   const fs::path scenario = testing::WriteText(
       dir / "huge.json", testing::ScenarioWith("\"duration\": 600, \"timestep\": 1e-5"));
-  const Outcome r = testing::Shell(AddressSpaceLimit() + "timeout 60 " + EODBENCH_BINARY +
+  const Outcome r = testing::Shell(AddressSpaceLimit() + "timeout 60 " + build_paths::EodbenchBinary() +
                                    " run --controller pid --scenario " + scenario.string() +
                                    " 2>&1 < /dev/null");
   EXPECT_EQ(r.code, 2) << r.output;
@@ -280,7 +281,7 @@ TEST(MemoryBudget, TablesCountsTheJobsRunningAtOnce) {
   // 2 scenarios x 4 controllers of 600 s at 1 ms with their traces: 8 runs of about 0.9 GiB.
   const fs::path one = testing::WriteText(dir / "long1.json", testing::ScenarioWith("\"duration\": 600"));
   const fs::path two = testing::WriteText(dir / "long2.json", testing::ScenarioWith("\"duration\": 600"));
-  const Outcome r = Eodbench("tables --jobs 8 --paper " + std::string(EODBENCH_SOURCE_DIR) +
+  const Outcome r = Eodbench("tables --jobs 8 --paper " + std::string(build_paths::SourceDir()) +
                              "/reports/paper.json --scenarios " + one.string() + " " + two.string() +
                              " --out " + (dir / "out").string() + " --traces " +
                              (dir / "traces").string());
@@ -307,7 +308,7 @@ TEST(Jobs, MoreJobsThanRunsSaysHowManyThreadsItUses) {
   const fs::path dir = testing::ScratchFolder("jobs");
   const fs::path scenario = testing::WriteText(dir / "s.json", testing::ScenarioWith(""));
   const Outcome r = Eodbench("tables --jobs 64 --controllers pid --paper " +
-                             std::string(EODBENCH_SOURCE_DIR) + "/reports/paper.json --scenarios " +
+                             std::string(build_paths::SourceDir()) + "/reports/paper.json --scenarios " +
                              scenario.string() + " --out " + (dir / "out").string());
   EXPECT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("on 1 thread (--jobs 64 asks for more than the 1 run)"), std::string::npos)

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "tests/build_paths.h"
 #include "tests/cli/cli_helpers.h"
 
 namespace eodbench {
@@ -26,7 +27,7 @@ TEST(ModelLookup, AScenarioWithoutModelFindsTheArmInTheDataFolder) {
   // The data folder named explicitly, as an installed eodbench finds its share/eodbench.
   const testing::Outcome r = Eodbench("run --controller pid --scenario " + scenario.string() +
                                           " --out " + (dir / "out").string(),
-                                      "EODBENCH_DATA_DIR=" + std::string(EODBENCH_SOURCE_DIR));
+                                      "EODBENCH_DATA_DIR=" + std::string(build_paths::SourceDir()));
   EXPECT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("mine-pid: ok"), std::string::npos) << r.output;
   fs::remove_all(dir);
@@ -40,7 +41,7 @@ TEST(ModelLookup, ModelFlagReplacesTheScenariosModel) {
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find("no/such.xml"), std::string::npos) << r.output;
   r = Eodbench("run --controller pid --scenario " + scenario.string() + " --model " +
-               std::string(EODBENCH_SOURCE_DIR) + "/models/eod3.xml");
+               std::string(build_paths::SourceDir()) + "/models/eod3.xml");
   EXPECT_EQ(r.code, 0) << r.output;
   r = Eodbench("tables --controllers pid --scenarios " + scenario.string() + " --out " +
                (dir / "out").string() + " --model " + (dir / "missing.xml").string());

@@ -17,6 +17,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "tests/build_paths.h"
 #include "tests/cli/cli_helpers.h"
 
 namespace eodbench {
@@ -26,8 +27,8 @@ namespace fs = std::filesystem;
 using testing::Eodbench;
 using testing::Outcome;
 
-const std::string kPaper = std::string(EODBENCH_SOURCE_DIR) + "/reports/paper.json";
-const std::string kTables = std::string(EODBENCH_SOURCE_DIR) + "/reports/tables.json";
+const std::string kPaper = std::string(build_paths::SourceDir()) + "/reports/paper.json";
+const std::string kTables = std::string(build_paths::SourceDir()) + "/reports/tables.json";
 
 class Outputs : public ::testing::Test {
  protected:
@@ -188,7 +189,7 @@ TEST_F(Outputs, SecondWriterWaitsForTheFolderLock) {
   ASSERT_GE(lock, 0);
   ASSERT_EQ(::flock(lock, LOCK_EX), 0);
   const fs::path log = dir_ / "log.txt";
-  const std::string command = "timeout -k 5 120 " + std::string(EODBENCH_BINARY) +
+  const std::string command = "timeout -k 5 120 " + std::string(build_paths::EodbenchBinary()) +
                               " tables --controllers pid --paper " + kPaper + " --scenarios " +
                               scenario_.string() + " --out " + out.string() + " > " +
                               log.string() + " 2>&1 < /dev/null";
@@ -220,7 +221,7 @@ TEST_F(Outputs, SecondWriterWaitsForTheFolderLock) {
 TEST_F(Outputs, ConcurrentWritersLeaveOneWholeSet) {
   const fs::path out = dir_ / "out";
   auto command = [&](const std::string& controller) {
-    return "timeout -k 5 120 " + std::string(EODBENCH_BINARY) + " tables --controllers " +
+    return "timeout -k 5 120 " + std::string(build_paths::EodbenchBinary()) + " tables --controllers " +
            controller + " --paper " + kPaper + " --scenarios " + scenario_.string() + " --out " +
            out.string() + " > /dev/null 2>&1 < /dev/null";
   };
@@ -244,7 +245,7 @@ TEST_F(Outputs, CtrlCDuringTablesLeavesNoStagingBehind) {
   const fs::path longer = testing::WriteText(dir_ / "longer.json", testing::ScenarioWith("\"duration\": 60"));
   const fs::path out = dir_ / "out";
   fs::create_directories(out / "traces");
-  const std::string command = "timeout -s INT 1.5 " + std::string(EODBENCH_BINARY) +
+  const std::string command = "timeout -s INT 1.5 " + std::string(build_paths::EodbenchBinary()) +
                               " tables --jobs 2 --controllers pid abftsmc --paper " + kPaper +
                               " --scenarios " + longer.string() + " --out " + out.string() +
                               " --traces " + (out / "traces").string() + " > /dev/null 2>&1";

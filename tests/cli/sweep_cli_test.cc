@@ -19,6 +19,7 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/build_paths.h"
 #include "tests/cli/cli_helpers.h"
 
 namespace eodbench {
@@ -29,12 +30,12 @@ using testing::Eodbench;
 
 // The campaign the sweeps run: 20 runs of 3 s, some settling and some failing.
 std::string Campaign() {
-  return std::string(EODBENCH_SOURCE_DIR) + "/tests/cli/data/sweep_campaign.json";
+  return std::string(build_paths::SourceDir()) + "/tests/cli/data/sweep_campaign.json";
 }
 
 // The campaign whose text the bad-input tests edit.
 std::string SmallCampaign() {
-  return std::string(EODBENCH_SOURCE_DIR) + "/tests/bench/data/small_campaign.json";
+  return std::string(build_paths::SourceDir()) + "/tests/bench/data/small_campaign.json";
 }
 
 // Every file under `dir` (relative path -> bytes), the lock file aside.
@@ -85,7 +86,7 @@ bool KillSweepWhen(const fs::path& out, const std::function<bool(pid_t)>& ready,
                    const std::string& extra = "") {
   const pid_t child = ::fork();
   if (child == 0) {
-    const std::string command = std::string(EODBENCH_BINARY) + " sweep --campaign " + Campaign() +
+    const std::string command = std::string(build_paths::EodbenchBinary()) + " sweep --campaign " + Campaign() +
                                 " --out " + out.string() +
                                 (extra.find("--jobs") == std::string::npos ? " --jobs 2 " : " ") +
                                 extra +
@@ -263,7 +264,7 @@ TEST_F(SweepCli, ShardsRunAtOnceIntoOneFolder) {
   ASSERT_NO_FATAL_FAILURE(SweepReference());
   const fs::path out = dir_ / "together";
   const std::string script =
-      "pids=''; for k in 0 1 2 3; do " + std::string(EODBENCH_BINARY) + " sweep --campaign " +
+      "pids=''; for k in 0 1 2 3; do " + std::string(build_paths::EodbenchBinary()) + " sweep --campaign " +
       Campaign() + " --out " + out.string() + " --shard $k/4 --jobs 1 & pids=\"$pids $!\"; "
       "done; rc=0; for p in $pids; do wait $p || rc=1; done; exit $rc";
   const int status = std::system(script.c_str());

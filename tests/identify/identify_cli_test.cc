@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/build_paths.h"
 #include "tests/cli/cli_helpers.h"
 
 namespace eodbench::testing {
@@ -27,9 +28,9 @@ std::string Read(const fs::path& p) {
 // its place, as --write-scenarios keeps it.
 fs::path CopyScenarios(const fs::path& root) {
   fs::create_directories(root / "scenarios" / "real-arm");
-  fs::create_directory_symlink(fs::path(EODBENCH_SOURCE_DIR) / "models", root / "models");
+  fs::create_directory_symlink(fs::path(build_paths::SourceDir()) / "models", root / "models");
   for (const char* e : {"exp1.json", "exp2.json", "exp3.json"}) {
-    auto scenario = nlohmann::ordered_json::parse(Read(fs::path(EODBENCH_SOURCE_DIR) / "scenarios" / "real-arm" / e));
+    auto scenario = nlohmann::ordered_json::parse(Read(fs::path(build_paths::SourceDir()) / "scenarios" / "real-arm" / e));
     const double duration = scenario["reference"]["type"] == "steps" ? 4.0 : 3.0;
     if (scenario["reference"]["type"] == "steps") {
       for (auto& step : scenario["reference"]["table"]) {
@@ -58,7 +59,7 @@ TEST(IdentifyCli, SameSeedSameReportsAndScenariosForOneOrTwoJobs) {
     fs::remove_all(root);
     const fs::path scenarios = CopyScenarios(root);
     const Outcome o = Eodbench("identify --scenarios " + scenarios.string() + " --paper " +
-                               std::string(EODBENCH_SOURCE_DIR) + "/reports/paper.json --out " +
+                               std::string(build_paths::SourceDir()) + "/reports/paper.json --out " +
                                (root / "out").string() + " --bounds " + (dir / "bounds.json").string() +
                                kSmall + "--write-scenarios --jobs " + std::to_string(jobs));
     ASSERT_EQ(o.code, 0) << o.output;
@@ -107,7 +108,7 @@ TEST(IdentifyCli, MissingPaperFileIsExit2NamingItWritingNothing) {
 
 TEST(IdentifyCli, PaperWithoutAPositiveTargetIsExit2) {
   const fs::path dir = ScratchFolder("identify_bad_paper");
-  nlohmann::json paper = nlohmann::json::parse(Read(fs::path(EODBENCH_SOURCE_DIR) / "reports" / "paper.json"));
+  nlohmann::json paper = nlohmann::json::parse(Read(fs::path(build_paths::SourceDir()) / "reports" / "paper.json"));
   paper["experiments"]["exp1"]["settling_time"]["abftsmc"][1] = nullptr;
   std::ofstream(dir / "paper.json") << paper.dump();
   const Outcome o = Eodbench("identify --out " + (dir / "out").string() + " --paper " +

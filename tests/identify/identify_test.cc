@@ -13,13 +13,14 @@
 #include "bench/io/input_error.h"
 #include "bench/io/json_reader.h"
 #include "bench/scenario/scenario.h"
+#include "tests/build_paths.h"
 #include "tests/cli/cli_helpers.h"
 
 namespace eodbench {
 namespace {
 
 std::filesystem::path RealArmExp1() {
-  return std::filesystem::path(EODBENCH_SOURCE_DIR) / "scenarios" / "real-arm" / "exp1.json";
+  return std::filesystem::path(build_paths::SourceDir()) / "scenarios" / "real-arm" / "exp1.json";
 }
 
 // The real-arm exp1 cut to its first 10 s, written into `dir`: the six fitted numbers only look
@@ -29,7 +30,7 @@ std::filesystem::path RealArmExp1() {
 std::filesystem::path RealArmExp1FirstTenSeconds(const std::filesystem::path& dir) {
   nlohmann::json exp1 = ReadJsonFile(RealArmExp1());
   exp1["duration"] = 10;
-  exp1["model"] = (std::filesystem::path(EODBENCH_SOURCE_DIR) / "models" / "eod3.xml").string();
+  exp1["model"] = (std::filesystem::path(build_paths::SourceDir()) / "models" / "eod3.xml").string();
   std::ofstream(dir / "exp1.json") << exp1.dump(2);
   return dir / "exp1.json";
 }
@@ -145,7 +146,7 @@ namespace eodbench {
 namespace {
 
 std::filesystem::path RealArm(const char* name) {
-  return std::filesystem::path(EODBENCH_SOURCE_DIR) / "scenarios" / "real-arm" / name;
+  return std::filesystem::path(build_paths::SourceDir()) / "scenarios" / "real-arm" / name;
 }
 
 // exp2 starts at (90, 120, 90) and steps to (100, 130, 100), then (120, 145, 80): the first two

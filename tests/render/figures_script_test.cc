@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "bench/io/files.h"
+#include "tests/build_paths.h"
 #include "tests/cli/cli_helpers.h"
 #include "tests/render/render_test_support.h"
 
@@ -107,7 +108,7 @@ class FiguresScript : public ::testing::Test {
   void TearDown() override { fs::remove_all(dir_); }
 
   testing::Outcome Figures(const std::string& arguments) {
-    const std::string command = "/usr/bin/python3 " + std::string(EODBENCH_SOURCE_DIR) +
+    const std::string command = "/usr/bin/python3 " + std::string(build_paths::SourceDir()) +
                                 "/scripts/figures.py --traces " + (dir_ / "traces").string() +
                                 " --out " + (dir_ / "out").string() + " " + arguments + " 2>&1";
     FILE* pipe = popen(command.c_str(), "r");
@@ -201,7 +202,7 @@ TEST_F(FiguresScript, RegeneratingWritesTheSameBytes) {
 // the paper's controllers', and the same one whatever order they come in.
 TEST_F(FiguresScript, EveryControllerGetsItsOwnColour) {
   const std::string check =
-      "import sys; sys.path.insert(0, '" + std::string(EODBENCH_SOURCE_DIR) + "/scripts'); import figures\n"
+      "import sys; sys.path.insert(0, '" + std::string(build_paths::SourceDir()) + "/scripts'); import figures\n"
       "names = ['law%02d' % i for i in range(40)] + ['pid', 'rcsmc', 'abftsmc', 'ctpd']\n"
       "figures.assign_colours(reversed(names))\n"
       "colours = [figures.colour(n) for n in names]\n"

@@ -14,6 +14,7 @@
 #include "bench/render/frame_schedule.h"
 #include "bench/render/image.h"
 #include "bench/render/video.h"
+#include "tests/build_paths.h"
 #include "tests/cli/cli_helpers.h"
 #include "tests/render/process_support.h"
 
@@ -236,7 +237,7 @@ TEST_F(RenderCli, CtrlCDuringAVideoLeavesNoPartialFile) {
                            "exec sleep 60\n");
   const testing::PathPrepended path(bin);
   fs::create_directories(dir_ / "videos");
-  testing::Process render({EODBENCH_BINARY, "render", "--scenario", scenario_, "--controller",
+  testing::Process render({build_paths::EodbenchBinary(), "render", "--scenario", scenario_, "--controller",
                            "replay", "--fps", "30", "--width", "64", "--height", "48", "--video",
                            (dir_ / "videos" / "run.mp4").string()});
   ASSERT_TRUE(testing::WaitFor(started)) << "the stand-in ffmpeg never started";
