@@ -8,7 +8,10 @@
 #include <initializer_list>
 #include <numbers>
 #include <optional>
+#include <string>
 #include <vector>
+
+#include <unistd.h>
 
 #include <gtest/gtest.h>
 
@@ -237,15 +240,19 @@ void ExpectRowsEqualPlainRuns(const Campaign& campaign, std::initializer_list<lo
   for (long long run : runs) {
     const RunRow row = RunCampaignRow(campaign, run);
     ASSERT_EQ(row.status, RowStatus::kOk) << row.reason;
-    // The same scenario, written to a file and run the ordinary way.
+    // The same scenario, written to a file and run the ordinary way. The files sit in the
+    // checkout (the scenario's relative model path must resolve), so their names carry the
+    // process id: ctest runs the tests that call this at once, each in its own process.
+    const std::string tag = std::to_string(getpid()) + "_" + std::to_string(run);
     const nlohmann::json document = SampleScenario(campaign, row.scenario, row.values);
     const std::filesystem::path file = campaign.scenarios[row.scenario].path.parent_path() /
-                                       ("campaign_test_sample_" + std::to_string(run) + ".json");
+                                       ("campaign_test_sample_" + tag + ".json");
     std::ofstream(file) << document.dump(2);
     const PreparedScenario prepared = PrepareScenario(file);
     std::filesystem::remove(file);
     const std::string law = campaign.controllers[row.controller].law;
-    const std::filesystem::path params = testing::SourceDir() / ("campaign_test_params.json");
+    const std::filesystem::path params =
+        testing::SourceDir() / ("campaign_test_params_" + tag + ".json");
     std::ofstream(params) << campaign.controllers[row.controller].parameters.dump();
     const ExperimentRun expected = RunExperiment(prepared, law, params);
     std::filesystem::remove(params);
