@@ -76,13 +76,14 @@ install(DIRECTORY controllers/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/eodbench/
         FILES_MATCHING PATTERN "*.h")
 install(FILES bench/plugin/plugin_api.h
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/eodbench/bench/plugin)
-install(FILES bench/tuning/tuning_box.h
-        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/eodbench/bench/tuning)
+install(FILES bench/catalog/law_entry.h bench/catalog/tuning_box.h
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/eodbench/bench/catalog)
 install(DIRECTORY models scenarios campaigns DESTINATION ${EODBENCH_DATA_SUBDIR}
         PATTERN "README.md" EXCLUDE)
 install(FILES reports/paper.json reports/thresholds.json DESTINATION ${EODBENCH_DATA_SUBDIR}/reports)
 install(PROGRAMS scripts/campaign_figures.py scripts/figures.py scripts/settling_readings.py
         DESTINATION ${EODBENCH_DATA_SUBDIR}/scripts)
+install(FILES scripts/eodbench_laws.py DESTINATION ${EODBENCH_DATA_SUBDIR}/scripts)
 install(EXPORT eodbenchTargets NAMESPACE eodbench::
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/eodbench)
 include(CMakePackageConfigHelpers)

@@ -1,3 +1,16 @@
+# The catalog of control laws (catalog/) with the number formatting its messages use: no
+# MuJoCo, so that controllers/'s tests can go over every law without it.
+add_library(catalog
+  catalog/control_laws.cc
+  catalog/plugins.cc
+  catalog/tuning_box.cc
+  io/format.cc
+)
+target_include_directories(catalog PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(catalog PUBLIC controllers ${CMAKE_DL_LIBS})
+set_target_properties(catalog PROPERTIES POSITION_INDEPENDENT_CODE ON)  # as controllers, whose PCH it reuses
+target_precompile_headers(catalog REUSE_FROM controllers)
+
 # The test bench: owns MuJoCo, the scenario runner, metrics and all I/O.
 add_library(bench
   campaign/campaign.cc
@@ -8,14 +21,11 @@ add_library(bench
   campaign/statistics.cc
   campaign/summary.cc
   campaign/sweep.cc
-  catalog/control_laws.cc
-  catalog/plugins.cc
   identify/identify.cc
   identify/identify_report.cc
   identify/prediction.cc
   io/csv.cc
   io/files.cc
-  io/format.cc
   io/json_reader.cc
   io/output_set.cc
   io/streamed_file.cc
@@ -38,6 +48,8 @@ add_library(bench
   runner/job_pool.cc
   runner/memory_budget.cc
   runner/model_cache.cc
+  runner/prepared_scenario.cc
+  runner/run_plan.cc
   runner/run_report.cc
   runner/simulation.cc
   scenario/reference.cc
@@ -49,10 +61,9 @@ add_library(bench
   tuning/nelder_mead.cc
   tuning/box_overrides.cc
   tuning/tuner.cc
-  tuning/tuning_box.cc
 )
 target_include_directories(bench PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/generated)
-target_link_libraries(bench PUBLIC controllers mujoco::mujoco nlohmann_json::nlohmann_json
+target_link_libraries(bench PUBLIC catalog controllers mujoco::mujoco nlohmann_json::nlohmann_json
                                    Threads::Threads ${CMAKE_DL_LIBS}
                             PRIVATE OpenSSL::Crypto ZLIB::ZLIB tinyxml2::tinyxml2)
 # Random123 (Philox) is header-only: librandom123-dev.
@@ -67,6 +78,7 @@ add_subdirectory(render)
 
 add_executable(eodbench
   cli/main.cc
+  cli/list_laws.cc
   cli/run_command.cc
   cli/metrics_command.cc
   cli/tables_command.cc

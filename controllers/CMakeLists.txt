@@ -1,16 +1,9 @@
 # The control laws. Eigen only: this is the code that could run on the arm's ESP32.
-# A new controller is one folder here, its .cc below, and one line in registry.cc.
-add_library(controllers
-  common/nominal_model.cc
-  common/guards.cc
-  common/parameters.cc
-  replay/replay.cc
-  pid/pid.cc
-  rcsmc/rcsmc.cc
-  abftsmc/abftsmc.cc
-  computed_torque/computed_torque.cc
-  registry.cc
-)
+# A new controller is one folder here (its .cc files are found on the next configure) and one
+# entry in the bench's catalog, bench/catalog/control_laws.cc. conformance/ is not a law.
+file(GLOB controller_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/*.cc)
+list(FILTER controller_sources EXCLUDE REGEX "/conformance/")
+add_library(controllers ${controller_sources})
 target_include_directories(controllers PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/eodbench>)

@@ -3,9 +3,7 @@
 
 #include <functional>
 #include <memory>
-#include <span>
 #include <string>
-#include <string_view>
 
 #include "controllers/common/controller.h"
 #include "controllers/common/parameters.h"
@@ -14,7 +12,8 @@ namespace eodbench {
 
 // A control law as generic code sees it: its name, its parameters as a list, and a factory.
 // This is what the bench (CLI, tables, tuner, conformance tests) and plugins share; the laws'
-// own headers do not include this file.
+// own headers do not include this file. The list of laws is the bench's catalog
+// (bench/catalog/control_laws.cc), which adds what the bench needs to know of each.
 struct ControlLaw {
   std::string name;     // CLI name, e.g. "pid"
   std::string summary;  // one line for --help and the reports
@@ -42,13 +41,6 @@ ControlLaw MakeControlLaw(std::string summary) {
   };
   return law;
 }
-
-// The built-in control laws, in the order the reports list them. Adding one = a folder + one
-// line in ControlLaws() (controllers/registry.cc).
-std::span<const ControlLaw> ControlLaws();
-
-// The built-in law called `name`, or nullptr.
-const ControlLaw* FindControlLaw(std::string_view name);
 
 }  // namespace eodbench
 

@@ -50,6 +50,8 @@ import os
 import sys
 from typing import Callable, Optional
 
+import eodbench_laws  # beside this script
+
 
 def missing_matplotlib(error):  # pragma: no cover - environment problem, not input
     sys.exit(f"figures.py: {error}; install Debian's python3-matplotlib and run with "
@@ -77,13 +79,15 @@ def load_pyplot():
         missing_matplotlib(error)
     plt = pyplot
 
-# Report order and one colour per controller, the same in every figure. The paper's controllers
-# and ctpd keep theirs; any other (a plugin's) gets its own from EXTRA_COLOURS, then from evenly
-# spread hues (assign_colours), so that no two controllers of one run share a colour.
-CONTROLLER_ORDER = ["pid", "rcsmc", "abftsmc"]
-COLOURS = {"pid": "#d62728", "rcsmc": "#1f77b4", "abftsmc": "#2ca02c", "ctpd": "#9467bd"}
+# Report order and one colour per controller, the same in every figure, from eodbench's catalog
+# (use_laws): the paper's controllers in its order, each law's label (the paper's proposed one
+# marked) and colour. A law without a colour (a plugin's may have none) gets one from
+# EXTRA_COLOURS, then from evenly spread hues (assign_colours), so that no two controllers of one
+# run share a colour.
+CONTROLLER_ORDER = []
+COLOURS = {}
 EXTRA_COLOURS = ["#ff7f0e", "#8c564b", "#e377c2", "#17becf", "#bcbd22", "#7f7f7f"]
-LABELS = {"pid": "PID", "rcsmc": "RCSMC", "abftsmc": "ABFTSMC (proposed)", "ctpd": "CTPD"}
+LABELS = {}
 JOINTS = (1, 2, 3)
 FORMATS = ("png", "svg")
 MAX_POINTS = 4000  # per drawn line: keeps SVGs small, invisible at figure resolution
@@ -152,6 +156,16 @@ def thin(n):
     if n <= MAX_POINTS:
         return slice(None)
     return np.unique(np.r_[np.arange(0, n, math.ceil(n / MAX_POINTS)), n - 1])
+
+
+def use_laws(laws):
+    """Takes the labels, colours and paper order of `laws` (eodbench_laws.read_laws)."""
+    CONTROLLER_ORDER[:] = [law["name"] for law in laws if law["paper"] != "none"]
+    for law in laws:
+        proposed = " (proposed)" if law["paper"] == "proposed" else ""
+        LABELS[law["name"]] = law["label"] + proposed
+        if law["colour"] is not None:
+            COLOURS[law["name"]] = law["colour"]
 
 
 def assign_colours(controllers):
@@ -483,9 +497,16 @@ def main(argv):
                         f"{','.join(FIGURE_NAMES)} (default: all)")
     parser.add_argument("--formats", help="comma list, some of "
                         f"{','.join(FORMATS)} (default: all)")
+    parser.add_argument("--laws", help="the laws' labels and colours as `eodbench --list-laws "
+                        "--json` writes them (default: run eodbench: $EODBENCH, the build beside "
+                        "this script, or PATH)")
     arguments = parser.parse_args(argv)
 
     try:
+        try:
+            use_laws(eodbench_laws.read_laws(arguments.laws))
+        except eodbench_laws.LawsError as error:
+            raise InputError(str(error)) from error
         selected = chosen(arguments.figures, FIGURE_NAMES, "--figures")
         formats = chosen(arguments.formats, FORMATS, "--formats")
         found = find_traces(arguments.traces)

@@ -20,8 +20,11 @@ import os
 import sys
 import tempfile
 
-CONTROLLERS = ("pid", "rcsmc", "abftsmc")
-LABELS = {"pid": "PID", "rcsmc": "RCSMC", "abftsmc": "ABFTSMC"}
+import eodbench_laws  # beside this script
+
+# The paper's controllers and their labels, from eodbench's catalog (main).
+CONTROLLERS = ()
+LABELS = {}
 
 
 def load(path):
@@ -71,7 +74,15 @@ def main():
     parser.add_argument("--traces", required=True, help="folder of exp1-<controller>.csv")
     parser.add_argument("--paper", required=True, help="reports/paper.json")
     parser.add_argument("--out", required=True, help="Markdown file to write")
+    parser.add_argument("--laws", help="`eodbench --list-laws --json` output (default: run eodbench)")
     args = parser.parse_args()
+    global CONTROLLERS
+    try:
+        laws = [law for law in eodbench_laws.read_laws(args.laws) if law["paper"] != "none"]
+    except eodbench_laws.LawsError as error:
+        sys.exit(f"settling_readings: {error}")
+    CONTROLLERS = tuple(law["name"] for law in laws)
+    LABELS.update({law["name"]: law["label"] for law in laws})
     with open(args.paper) as f:
         paper = json.load(f)["experiments"]["exp1"]["settling_time"]
     results = {}

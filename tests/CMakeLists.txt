@@ -29,6 +29,11 @@ const char* EodbenchBinary() { return \"$<TARGET_FILE:eodbench>\"; }
 add_library(test_build_paths STATIC ${CMAKE_CURRENT_BINARY_DIR}/build_paths.cc)
 target_include_directories(test_build_paths PRIVATE ${PROJECT_SOURCE_DIR})
 
+# Every test binary's main() (test_main.cc): loads EODBENCH_PLUGIN_PATH's plugins first.
+add_library(test_main STATIC test_main.cc)
+target_link_libraries(test_main PUBLIC catalog GTest::gtest)
+target_compile_options(test_main PRIVATE ${eodbench_test_options})
+
 # One test binary per source folder; a new *_test.cc in a folder is picked up on the next
 # configure. Tests mirror the source tree: tests/controllers/ tests controllers/, and so on.
 function(eodbench_test_folder folder)
@@ -38,7 +43,7 @@ function(eodbench_test_folder folder)
   endif()
   string(REPLACE "/" "_" target "${folder}_tests")
   add_executable(${target} ${sources})
-  target_link_libraries(${target} PRIVATE ${ARGN} test_build_paths GTest::gtest GTest::gtest_main)
+  target_link_libraries(${target} PRIVATE ${ARGN} test_build_paths test_main)
   target_precompile_headers(${target} REUSE_FROM test_pch)
   target_compile_options(${target} PRIVATE ${eodbench_test_options})
   target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR})
@@ -46,7 +51,7 @@ function(eodbench_test_folder folder)
 endfunction()
 
 # controllers/ has no MuJoCo in it; its tests must not need it either.
-eodbench_test_folder(controllers controllers conformance)
+eodbench_test_folder(controllers controllers conformance catalog)
 eodbench_test_folder(bench bench)
 eodbench_test_folder(closed_loop bench)
 eodbench_test_folder(cli bench)
@@ -75,7 +80,7 @@ foreach(fault abi missing_symbol duplicate throws empty bad_start)
 endforeach()
 add_executable(plugin_tests plugin/plugin_cli_test.cc
                ${PROJECT_SOURCE_DIR}/examples/my_controller/src/sliding_mode.cc)
-target_link_libraries(plugin_tests PRIVATE bench test_build_paths GTest::gtest GTest::gtest_main)
+target_link_libraries(plugin_tests PRIVATE bench test_build_paths test_main)
 target_precompile_headers(plugin_tests REUSE_FROM test_pch)
 target_compile_options(plugin_tests PRIVATE ${eodbench_test_options})
 target_include_directories(plugin_tests PRIVATE ${PROJECT_SOURCE_DIR}
@@ -86,12 +91,13 @@ add_dependencies(plugin_tests my_controller_plugin eodbench)
 gtest_discover_tests(plugin_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
 
 # A fifth law breaks no test: the suites that iterate over the catalog run again with the
-# example plugin loaded (EODBENCH_PLUGIN_PATH), so that they see five laws.
+# example plugin loaded (EODBENCH_PLUGIN_PATH); test_main.cc fails the run unless the catalog
+# then has five closed-loop laws, and fails a filter that selects nothing.
 foreach(suite closed_loop_tests bench_tests)
   add_test(NAME FifthLaw.${suite} COMMAND ${suite}
-           --gtest_filter=ClosedLoop*:Registry/*:TuningBox*:EveryLaw/*:Tables.*:Abftsmc.*)
+           --gtest_filter=ClosedLoop*:Catalog*:TuningBox*:EveryLaw/*:Tables.*:Abftsmc.*)
   set_tests_properties(FifthLaw.${suite} PROPERTIES
-    ENVIRONMENT "EODBENCH_PLUGIN_PATH=$<TARGET_FILE:my_controller_plugin>"
+    ENVIRONMENT "EODBENCH_PLUGIN_PATH=$<TARGET_FILE:my_controller_plugin>;EODBENCH_EXPECT_LAWS=5"
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endforeach()
 set_tests_properties(FifthLaw.closed_loop_tests PROPERTIES LABELS slow)

@@ -163,25 +163,21 @@ void CheckScenario(const Campaign& campaign, size_t s, const nlohmann::json& doc
   try {
     const PreparedScenario prepared = PrepareScenario(
         ParseScenario(document, scenario.path.string(), scenario.path.parent_path()));
-    for (const CampaignController& c : campaign.controllers) {
-      ParameterList parameters =
-          ResolveParameters(*FindInCatalog(c.law), prepared.scenario, std::nullopt);
-      ApplyOverrides(parameters, c.parameters, campaign.file, "controllers." + c.label + ".params");
-      const std::unique_ptr<Controller> controller =
-          FindInCatalog(c.law)->law.make(parameters, prepared.Context());
-      // One run must fit the memory budget (values drawn together past it make invalid rows).
-      CheckMemoryBudget(prepared.scenario,
-                        EstimateRunMemory(prepared.scenario, controller->SignalNames().size(), false),
-                        1);
-    }
+    // One run must fit the memory budget (values drawn together past it make invalid rows).
+    for (const CampaignController& c : campaign.controllers) MakeRunPlan(prepared, CampaignRequest(campaign, c));
   } catch (const InputError& e) {
-    throw InputError(campaign.file, field, what + ": " + e.what());
-  } catch (const std::invalid_argument& e) {
     throw InputError(campaign.file, field, what + ": " + e.what());
   }
 }
 
 }  // namespace
+
+ControllerRequest CampaignRequest(const Campaign& campaign, const CampaignController& controller) {
+  return {.law = controller.law,
+          .overrides = &controller.parameters,
+          .overrides_file = campaign.file,
+          .overrides_field = "controllers." + controller.label + ".params"};
+}
 
 long long Campaign::Runs() const {
   return samples * static_cast<long long>(scenarios.size()) *

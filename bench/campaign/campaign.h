@@ -9,6 +9,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "bench/runner/run_plan.h"
+
 namespace eodbench {
 
 // A robustness campaign (campaigns/README.md): base scenarios, controllers, a number of
@@ -66,6 +68,10 @@ struct Campaign {
   // runs in the campaign: samples x scenarios x controllers.
   long long Runs() const;
 };
+
+// How a run of `controller` is built (MakeRunPlan): its law, with the campaign entry's
+// "params" applied last. Points into `campaign`, which must outlive it.
+ControllerRequest CampaignRequest(const Campaign& campaign, const CampaignController& controller);
 
 // Documented bounds.
 inline constexpr long long kMaxSamples = 10'000'000;

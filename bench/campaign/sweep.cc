@@ -198,16 +198,11 @@ RunRow RunCampaignRow(const Campaign& campaign, long long run, std::string* trac
   try {
     Scenario scenario = ParseScenario(SampleScenario(campaign, row.scenario, row.values),
                                       base.path.string(), base.path.parent_path());
-    prepared.emplace(PrepareScenario(std::move(scenario), WorkerModels()));
-    const ControlLawEntry& entry = *FindInCatalog(c.law);
-    ParameterList parameters = ResolveParameters(entry, prepared->scenario, std::nullopt);
-    ApplyOverrides(parameters, c.parameters, campaign.file, "controllers." + c.label + ".params");
-    controller = entry.law.make(parameters, prepared->Context());
+    prepared.emplace(PrepareScenario(std::move(scenario), &WorkerModels()));
     // A drawn duration or timestep can make one run too big to hold: that row is invalid.
-    CheckMemoryBudget(prepared->scenario,
-                      EstimateRunMemory(prepared->scenario, controller->SignalNames().size(),
-                                        trace_csv != nullptr),
-                      1);
+    ControllerRequest request = CampaignRequest(campaign, c);
+    request.csv_trace = trace_csv != nullptr;
+    controller = MakeRunPlan(*prepared, request).controller;
   } catch (const std::exception& e) {
     row.status = RowStatus::kInvalid;
     row.reason = e.what();

@@ -6,33 +6,34 @@
 #include <string_view>
 #include <vector>
 
-#include "bench/tuning/tuning_box.h"
-#include "controllers/registry.h"
+#include "bench/catalog/law_entry.h"
 
 namespace eodbench {
 
-// A control law as the bench knows it: the law (controllers/registry.h) and what the common
-// tuning procedure may search for it.
-struct ControlLawEntry {
-  ControlLaw law;
-  TuningBox tuning;
-};
-
 // Every control law the CLI, the tables, the tuner and the tests can use, in report order:
-// the built-ins of ControlLaws() with their tuning boxes, then the laws of the plugins loaded
-// (plugins.h). The one list the CLI's choices come from.
-std::span<const ControlLawEntry> Catalog();
+// the built-ins (control_laws.cc, one entry each), then the laws of the plugins loaded so far
+// (plugins.h). The one list the CLI's choices, the tables' labels and the figures' colours
+// come from. Reading it loads nothing: main() and the tests' main load plugins explicitly.
+std::span<const LawEntry> Catalog();
 
 // Appends laws to the catalog (plugins.cc, and tests that add a law). Throws
-// std::invalid_argument, adding none, if a name is empty, taken, or "replay", or a law has no
-// factory or no defaults. Not thread-safe: call before any command runs.
-void AppendToCatalog(std::vector<ControlLawEntry> entries);
+// std::invalid_argument, adding none, if a name is empty or taken, a law has no factory or
+// no defaults, its tuning box does not fit its parameters (ValidateTuningBox), or its colour
+// is not "#rrggbb". Not thread-safe: call before any command runs.
+void AppendToCatalog(std::vector<LawEntry> entries);
 
 // The entry called `name`, or nullptr.
-const ControlLawEntry* FindInCatalog(std::string_view name);
+const LawEntry* FindInCatalog(std::string_view name);
 
 // The names of the catalog, in order, joined by ", " (for messages and --help).
 std::string CatalogNames();
+
+// The names of the closed-loop laws (every entry but those that need a schedule), in order:
+// what tables, tune, conform and sensitivity compare by default.
+std::vector<std::string> ClosedLoopLawNames();
+
+// `names` joined by ", ", for messages.
+std::string JoinNames(std::span<const std::string> names);
 
 }  // namespace eodbench
 

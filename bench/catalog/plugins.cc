@@ -20,8 +20,8 @@ std::vector<LoadedPlugin>& Loaded() {
 
 class Collector final : public PluginRegistry {
  public:
-  void Add(PluginLaw law) override { laws.push_back({std::move(law.law), std::move(law.tuning)}); }
-  std::vector<ControlLawEntry> laws;
+  void Add(LawEntry law) override { laws.push_back(std::move(law)); }
+  std::vector<LawEntry> laws;
 };
 
 }  // namespace
@@ -53,7 +53,7 @@ std::vector<std::string> LoadPlugin(const std::filesystem::path& library) {
                          std::to_string(EODBENCH_PLUGIN_ABI_VERSION) +
                          "; rebuild it against this version's package");
   }
-  if (record->law_size != sizeof(PluginLaw) || record->registry_size != sizeof(PluginRegistry)) {
+  if (record->law_size != sizeof(LawEntry) || record->registry_size != sizeof(PluginRegistry)) {
     throw InputError(file, "--plugin", "built against other eodbench headers (type sizes "
                                        "differ); rebuild it against this version's package");
   }
@@ -69,7 +69,7 @@ std::vector<std::string> LoadPlugin(const std::filesystem::path& library) {
   }
   if (collector.laws.empty()) throw InputError(file, "--plugin", "it registered no control law");
   std::vector<std::string> names;
-  for (const ControlLawEntry& e : collector.laws) {
+  for (const LawEntry& e : collector.laws) {
     try {
       if (e.law.defaults) e.law.defaults();
     } catch (const std::exception& x) {
@@ -84,6 +84,10 @@ std::vector<std::string> LoadPlugin(const std::filesystem::path& library) {
   }
   Loaded().push_back({library, name, names});
   return names;
+}
+
+void LoadPlugins(const std::vector<std::filesystem::path>& libraries) {
+  for (const auto& library : libraries) LoadPlugin(library);
 }
 
 std::vector<std::filesystem::path> PluginPathLibraries() {

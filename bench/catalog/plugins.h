@@ -15,11 +15,14 @@ namespace eodbench {
 // defaults() that throws. Nothing is added when it fails. Call before any command runs.
 std::vector<std::string> LoadPlugin(const std::filesystem::path& library);
 
+// LoadPlugin() of each, in order: what main() does with PluginPathLibraries() and then
+// PluginsToLoad(), before any command runs, and the tests' main with PluginPathLibraries().
+void LoadPlugins(const std::vector<std::filesystem::path>& libraries);
+
 // The libraries named by --plugin options in argv (--plugin X or --plugin=X), in order.
 std::vector<std::filesystem::path> PluginsToLoad(int argc, const char* const* argv);
 
-// The libraries of EODBENCH_PLUGIN_PATH (colon-separated). The catalog loads them itself the
-// first time it is read, before any --plugin.
+// The libraries of EODBENCH_PLUGIN_PATH (colon-separated), loaded before any --plugin.
 std::vector<std::filesystem::path> PluginPathLibraries();
 
 // The plugins loaded so far and the laws each added, for --help and the reports.

@@ -33,7 +33,7 @@ void AddConformCommand(CLI::App& app) {
       for (const LoadedPlugin& p : LoadedPlugins()) names.insert(names.end(), p.laws.begin(), p.laws.end());
     }
     if (names.empty()) {
-      for (const ControlLawEntry& e : Catalog()) names.push_back(e.law.name);
+      names = ClosedLoopLawNames();
     }
     const std::optional<std::filesystem::path> model_file =
         args->model ? args->model : FindDataFile("models/eod3.xml");
@@ -46,7 +46,11 @@ void AddConformCommand(CLI::App& app) {
               << ConformanceChecks().size() << " checks each\n\n| law | check | result | detail |\n"
               << "|---|---|---|---|\n";
     for (const std::string& name : names) {
-      const ControlLawEntry& entry = CatalogEntryOrThrow(name, "--controller");
+      const LawEntry& entry = CatalogEntryOrThrow(name, "--controller");
+      if (entry.needs_schedule) {
+        throw InputError("--controller", name, "plays a voltage schedule; conform checks closed-loop "
+                                               "laws (" + JoinNames(ClosedLoopLawNames()) + ")");
+      }
       for (const ConformanceResult& r : CheckConformance(entry.law, context)) {
         failures += r.passed ? 0 : 1;
         std::cout << "| " << name << " | " << r.check << " | " << (r.passed ? "pass" : "FAIL")

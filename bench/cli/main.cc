@@ -9,6 +9,7 @@
 #include "bench/catalog/control_laws.h"
 #include "bench/catalog/plugins.h"
 #include "bench/cli/commands.h"
+#include "bench/cli/list_laws.h"
 #include "bench/io/files.h"
 #include "bench/io/input_error.h"
 #include "bench/plant/mujoco_model.h"
@@ -29,18 +30,24 @@ int main(int argc, char** argv) {
   eodbench::InstallMujocoHandlers();
   // Plugins first, so that every verb (and --help) sees their laws like the built-ins.
   try {
-    eodbench::Catalog();  // EODBENCH_PLUGIN_PATH's plugins
-    for (const auto& library : eodbench::PluginsToLoad(argc, argv)) eodbench::LoadPlugin(library);
+    eodbench::LoadPlugins(eodbench::PluginPathLibraries());
+    eodbench::LoadPlugins(eodbench::PluginsToLoad(argc, argv));
   } catch (const eodbench::InputError& e) {
     return Fail(std::string("eodbench: error: ") + e.what(), 2);
   }
   CLI::App app{"eodbench: benchmark robust trajectory-tracking controllers on the EOD-3 arm"};
-  app.require_subcommand(1);
+  app.require_subcommand(0, 1);  // one verb, or --list-laws
   app.fallthrough();  // --plugin may come after the verb too
   std::vector<std::string> plugins;  // loaded above; declared so that CLI11 accepts and documents it
   app.add_option("--plugin", plugins,
                  "Load a controller plugin (a shared library, bench/plugin/plugin_api.h) before "
                  "anything else; repeatable. EODBENCH_PLUGIN_PATH=a.so:b.so does the same");
+  bool list_laws = false;
+  bool list_json = false;
+  app.add_flag("--list-laws", list_laws,
+               "List the control laws (built-ins, then plugins) and exit; with --json as JSON");
+  app.add_flag("--json", list_json, "With --list-laws: JSON (name, label, colour, paper role, "
+                                    "needs_schedule, summary, tuning box)");
   eodbench::AddRunCommand(app);
   eodbench::AddMetricsCommand(app);
   eodbench::AddTablesCommand(app);
@@ -52,6 +59,11 @@ int main(int argc, char** argv) {
   eodbench::AddIdentifyCommand(app);
   try {
     app.parse(argc, argv);
+    if (list_laws) {
+      eodbench::PrintLaws(list_json);
+    } else if (app.get_subcommands().empty()) {
+      throw CLI::RequiredError("A subcommand");
+    }
     // What the verb printed must have reached stdout: a full disk, /dev/full or a closed
     // stdout is a failure, not exit 0.
     eodbench::FlushStdout();

@@ -163,10 +163,11 @@ void Render(const RenderOptions& options) {
                            "] s, got " + FormatExact(t));
     }
   }
-  std::vector<BuiltController> built;
+  std::vector<RunPlan> built;
   for (const std::string& name : options.controllers) {
-    built.push_back(
-        BuildController(name, scenario, prepared.Context(), options.params, options.voltages));
+    built.push_back(MakeRunPlan(prepared, {.law = name,
+                                           .params_file = options.params,
+                                           .voltages_file = options.voltages}));
   }
   std::optional<fs::path> ffmpeg;
   if (options.video) {
@@ -191,7 +192,7 @@ void Render(const RenderOptions& options) {
   if (options.out) fs::create_directories(*options.out);
 
   std::vector<Image> panels;
-  for (BuiltController& controller : built) {
+  for (RunPlan& controller : built) {
     const RunResult result = Simulate(scenario, prepared.PlantModel(), *controller.controller);
     if (result.status != RunStatus::kOk) {
       std::cerr << "eodbench render: " << scenario.name << " / " << controller.name << " "

@@ -29,8 +29,10 @@ void Run(const RunOptions& options) {
   // output paths, the memory the run will need.
   const PreparedScenario prepared = PrepareScenario(options.scenario, options.model);
   const Scenario& scenario = prepared.scenario;
-  BuiltController built = BuildController(options.controller, scenario, prepared.Context(),
-                                          options.params, options.voltages);
+  const RunPlan built = MakeRunPlan(prepared, {.law = options.controller,
+                                               .params_file = options.params,
+                                               .voltages_file = options.voltages,
+                                               .csv_trace = options.trace.has_value()});
   const std::string stem = scenario.name + "-" + built.name;
 
   OutputSet outputs;
@@ -44,10 +46,6 @@ void Run(const RunOptions& options) {
     outputs.AddFolder(*options.out, "--out");
     report = outputs.AddFile(*options.out / (stem + ".json"), "--out");
   }
-  CheckMemoryBudget(scenario,
-                    EstimateRunMemory(scenario, built.controller->SignalNames().size(),
-                                      options.trace.has_value()),
-                    1);
 
   std::vector<JointMetrics> metrics;
   RunResult result;
@@ -81,9 +79,7 @@ void AddRunCommand(CLI::App& app) {
   CLI::App* run = app.add_subcommand("run", "Simulate one scenario with one controller");
   run->add_option("--scenario", options->scenario, "Scenario JSON (scenarios/exp1.json, ...)")
       ->required();
-  std::string names;
-  for (const std::string& n : ControllerNames()) names += (names.empty() ? "" : ", ") + n;
-  run->add_option("--controller", options->controller, "Controller: one of " + names)
+  run->add_option("--controller", options->controller, "Controller: one of " + CatalogNames())
       ->required();
   run->add_option("--params", options->params,
                   "JSON file of parameter overrides for the controller: {\"name\": value, ...}");

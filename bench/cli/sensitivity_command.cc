@@ -48,7 +48,7 @@ StudyOptions MakeOptions(const SensitivityArgs& args) {
   options.jobs = args.jobs;
   options.controllers = args.controllers;
   if (options.controllers.empty()) {
-    for (const ControlLawEntry& entry : Catalog()) options.controllers.push_back(entry.law.name);
+    options.controllers = ClosedLoopLawNames();
   }
   for (size_t i = 0; i < options.controllers.size(); ++i) {
     CatalogEntryOrThrow(options.controllers[i], "--controllers");

@@ -74,7 +74,7 @@ void WriteTables(const TablesArgs& args) {
   TablesOptions options;
   options.controllers = args.controllers;
   if (options.controllers.empty()) {
-    for (const ControlLawEntry& entry : Catalog()) options.controllers.push_back(entry.law.name);
+    options.controllers = ClosedLoopLawNames();
   }
   CheckUniqueControllers(options.controllers);
   options.params = ParamsByController(args.params);
@@ -93,27 +93,11 @@ void WriteTables(const TablesArgs& args) {
   for (const auto& [name, file] : options.params) outputs.AddInput(file);
   const size_t runs = scenario_files.size() * options.controllers.size();
   const int threads = JobThreads(args.jobs, runs);
-  RunMemory largest;
-  const Scenario* largest_scenario = nullptr;
   std::vector<PreparedScenario> prepared;
-  prepared.reserve(scenario_files.size());  // largest_scenario points into it
   for (const fs::path& path : scenario_files) {
     prepared.push_back(PrepareScenario(path, args.model));
-    const Scenario& scenario = prepared.back().scenario;
     outputs.AddInput(path);
-    outputs.AddInput(scenario.model);
-    for (const std::string& name : options.controllers) {
-      const auto params = options.params.find(name);
-      const BuiltController built =
-          BuildController(name, scenario, prepared.back().Context(),
-                          params == options.params.end() ? std::nullopt : std::optional(params->second), {});
-      const RunMemory m = EstimateRunMemory(scenario, built.controller->SignalNames().size(),
-                                            args.traces.has_value());
-      if (largest_scenario == nullptr || m.total() > largest.total()) {
-        largest = m;
-        largest_scenario = &prepared.back().scenario;
-      }
-    }
+    outputs.AddInput(prepared.back().scenario.model);
   }
   // Given scenarios make a paper section when each stands for one of the paper's experiments,
   // else a precision section.
@@ -135,8 +119,19 @@ void WriteTables(const TablesArgs& args) {
       }
     }
   }
-  // The runs of `threads` jobs are in memory at once (a finished run keeps only its metrics).
-  CheckMemoryBudget(*largest_scenario, largest, std::min<int>(threads, static_cast<int>(runs)), "--jobs");
+  // Every controller builds on every scenario, and the runs of `threads` jobs fit in memory at
+  // once (a finished run keeps only its metrics).
+  for (const PreparedScenario& p : prepared) {
+    for (const std::string& name : options.controllers) {
+      const auto params = options.params.find(name);
+      MakeRunPlan(p, {.law = name,
+                      .params_file = params == options.params.end() ? std::nullopt
+                                                                    : std::optional(params->second),
+                      .csv_trace = args.traces.has_value(),
+                      .runs_at_once = std::min<int>(threads, static_cast<int>(runs)),
+                      .budget_flag = "--jobs"});
+    }
+  }
 
   options.jobs = args.jobs;
   // BuildTables writes each trace as its run ends: into a staging folder, moved into place

@@ -39,7 +39,7 @@ nlohmann::json NumberText(const std::string& text, const std::string& flag, cons
 }
 
 // The box `tune` searches: the law's own, then --box FILE, then each --bound and --start.
-TuningBox SearchBox(const ControlLawEntry& entry, const ParameterList& parameters,
+TuningBox SearchBox(const LawEntry& entry, const ParameterList& parameters,
                     const std::optional<std::filesystem::path>& box_file,
                     const std::vector<std::string>& bounds, const std::vector<std::string>& starts) {
   TuningBox box = entry.tuning;
@@ -98,9 +98,8 @@ void AddTuneCommand(CLI::App& app) {
     // path, the memory of one run (the runs come one after another).
     const PreparedScenario prepared = PrepareScenario(args->scenario, args->model);
     const Scenario& scenario = prepared.scenario;
-    const ControlLawEntry& entry = CatalogEntryOrThrow(args->controller, "--controller");
-    const BuiltController start =
-        BuildController(entry.law.name, scenario, prepared.Context(), args->params, {});
+    const LawEntry& entry = CatalogEntryOrThrow(args->controller, "--controller");
+    const RunPlan start = MakeRunPlan(prepared, {.law = entry.law.name, .params_file = args->params});
     args->options.box = SearchBox(entry, start.parameters, args->box, args->bounds, args->starts);
     OutputSet outputs;
     for (const auto& input : {std::optional(args->scenario), std::optional(scenario.model), args->params, args->box}) {
@@ -108,10 +107,9 @@ void AddTuneCommand(CLI::App& app) {
     }
     std::optional<size_t> out;
     if (args->out) out = outputs.AddFile(*args->out, "--out");
-    CheckMemoryBudget(scenario, EstimateRunMemory(scenario, start.controller->SignalNames().size(), false), 1);
     TuningResult r;
     try {
-      r = Tune(prepared, entry, args->options, args->params);
+      r = Tune(prepared, start, args->options);
     } catch (const MujocoError& e) {
       throw InputError(scenario.file, "model", "MuJoCo stopped the simulation of " +
                                                    scenario.model.string() + ": " + e.what());

@@ -48,8 +48,8 @@ class Evaluator {
   FitEvaluation operator()(const FitPoint& point) const {
     FitEvaluation e;
     const Scenario scenario = ParseScenario(WithPoint(document_, point), file_, folder_);
-    const PreparedScenario prepared = PrepareScenario(scenario, *base_.model);
-    BuiltController built = BuildController("abftsmc", prepared.scenario, prepared.Context(), {}, {});
+    const PreparedScenario prepared = PrepareScenario(scenario);
+    const RunPlan built = MakeRunPlan(prepared, {.law = "abftsmc"});
     std::vector<JointMetrics> metrics;
     RunResult result;
     try {

@@ -29,7 +29,7 @@ struct Case {
 RunScore Score(const Case& c) {
   const Scenario scenario = ParseScenario(c.document, c.file, c.folder);
   const PreparedScenario prepared = PrepareScenario(scenario);
-  BuiltController built = BuildController(c.controller, prepared.scenario, prepared.Context(), {}, {});
+  const RunPlan built = MakeRunPlan(prepared, {.law = c.controller});
   std::vector<JointMetrics> metrics;
   RunScore score;
   RunResult result;
@@ -144,10 +144,10 @@ Prediction PredictRealArm(const std::array<std::filesystem::path, 3>& scenarios,
     Say(options, "identify: re-tuning pid and rcsmc on the fitted exp1 (" +
                      std::to_string(tuning.budget) + " simulations each)");
     RunJobs(kRetuned.size(), JobThreads(options.jobs, kRetuned.size()), [&](size_t i) {
-      results[i] = Tune(prepared, CatalogEntryOrThrow(kRetuned[i], "--controller"), tuning);
+      results[i] = Tune(prepared, MakeRunPlan(prepared, {.law = kRetuned[i]}), tuning);
     });
     for (size_t i = 0; i < kRetuned.size(); ++i) {
-      const ControlLawEntry& entry = CatalogEntryOrThrow(kRetuned[i], "--controller");
+      const LawEntry& entry = CatalogEntryOrThrow(kRetuned[i], "--controller");
       nlohmann::json gains = nlohmann::json::object();
       for (const TunedParameter& t : entry.tuning) {
         gains[t.name] = FindParameter(results[i].parameters, t.name)->value[0];

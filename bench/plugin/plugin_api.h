@@ -7,8 +7,9 @@
 //
 //   #include "bench/plugin/plugin_api.h"
 //   void RegisterLaws(eodbench::PluginRegistry& registry) {
-//     registry.Add({eodbench::MakeControlLaw<MyController>("my law, one line"),
-//                   {{"kp", 10.0, 5000.0, true, 400.0}}});   // its tuning box
+//     registry.Add({.law = eodbench::MakeControlLaw<MyController>("my law, one line"),
+//                   .tuning = {{"kp", 10.0, 5000.0, true, 400.0}},   // its tuning box
+//                   .label = "My law", .colour = "#ff7f0e"});       // optional
 //   }
 //   EODBENCH_PLUGIN("my_plugin", RegisterLaws)
 //
@@ -16,7 +17,8 @@
 // EodbenchPlugin record. eodbench refuses (exit 2, one line naming the library) a library
 // without that symbol, one built for another ABI version or against other headers (the
 // record's sizes), one whose RegisterLaws throws, and a law whose name is empty or already
-// taken (by a built-in or another plugin). The types that cross the boundary are C++
+// taken (by a built-in or another plugin). A plugin's law is a LawEntry like a built-in's
+// (bench/catalog/law_entry.h), so it has the same fields and is checked the same way. The types that cross the boundary are C++
 // (ControlLaw holds std::function and std::string), so a plugin must be built with the same
 // compiler and standard library as eodbench, against the headers of the same eodbench
 // version: find_package(eodbench <version> EXACT) gives both. A loaded library stays loaded
@@ -25,25 +27,20 @@
 #include <cstddef>
 #include <vector>
 
-#include "bench/tuning/tuning_box.h"
-#include "controllers/registry.h"
+#include "bench/catalog/law_entry.h"
 
-// Bumped whenever ControlLaw, TuningBox, PluginRegistry or EodbenchPlugin change.
-#define EODBENCH_PLUGIN_ABI_VERSION 1
+// Bumped whenever ControlLaw, ControllerContext, LawEntry, TuningBox, PluginRegistry or
+// EodbenchPlugin change. 2: LawEntry (label, colour, role, needs_schedule) replaced PluginLaw,
+// and ControllerContext has a schedule.
+#define EODBENCH_PLUGIN_ABI_VERSION 2
 
 namespace eodbench {
-
-// One control law of a plugin, with what `eodbench tune` may search (may be empty).
-struct PluginLaw {
-  ControlLaw law;
-  TuningBox tuning;
-};
 
 // What a plugin's registration function is given: it adds its laws here.
 class PluginRegistry {
  public:
   virtual ~PluginRegistry() = default;
-  virtual void Add(PluginLaw law) = 0;
+  virtual void Add(LawEntry law) = 0;
 };
 
 }  // namespace eodbench
@@ -53,7 +50,7 @@ extern "C" {
 // The record a plugin's eodbench_plugin_v1() returns (static storage).
 struct EodbenchPlugin {
   int abi_version;            // EODBENCH_PLUGIN_ABI_VERSION when the plugin was built
-  std::size_t law_size;       // sizeof(eodbench::PluginLaw) then
+  std::size_t law_size;       // sizeof(eodbench::LawEntry) then
   std::size_t registry_size;  // sizeof(eodbench::PluginRegistry) then
   const char* name;           // for messages
   void (*register_laws)(eodbench::PluginRegistry& registry);
@@ -66,7 +63,7 @@ struct EodbenchPlugin {
   extern "C" __attribute__((visibility("default"))) const EodbenchPlugin*                 \
   eodbench_plugin_v1() {                                                                  \
     static const EodbenchPlugin record = {EODBENCH_PLUGIN_ABI_VERSION,                    \
-                                          sizeof(eodbench::PluginLaw),                    \
+                                          sizeof(eodbench::LawEntry),                     \
                                           sizeof(eodbench::PluginRegistry), plugin_name,  \
                                           register_function};                             \
     return &record;                                                                       \

@@ -7,6 +7,7 @@
 #include "bench/io/files.h"
 #include "bench/io/input_error.h"
 #include "bench/metrics/metrics_json.h"
+#include "bench/runner/controller_setup.h"
 #include "bench/runner/experiment.h"
 #include "bench/runner/job_pool.h"
 
@@ -89,7 +90,7 @@ Tables BuildTables(const TablesOptions& options, const PaperTables& paper,
     return it->second;
   };
   for (const std::string& name : options.controllers) {
-    BuildController(name, scenarios.front().scenario, scenarios.front().Context(), params_of(name), {});
+    MakeRunPlan(scenarios.front(), {.law = name, .params_file = params_of(name)});
   }
 
   tables.controllers = options.controllers;
@@ -99,7 +100,7 @@ Tables BuildTables(const TablesOptions& options, const PaperTables& paper,
   RunJobs(count, tables.jobs, [&](size_t k) {
     const PreparedScenario& prepared = scenarios[k / options.controllers.size()];
     const std::string& controller = options.controllers[k % options.controllers.size()];
-    ExperimentRun run = RunExperiment(prepared, controller, params_of(controller));
+    ExperimentRun run = RunExperiment(prepared, {.law = controller, .params_file = params_of(controller)});
     if (options.traces) {
       WriteFileAtomically(*options.traces / (prepared.scenario.name + "-" + controller + ".csv"),
                           TraceCsv(run.result.trace));

@@ -4,7 +4,6 @@
 
 #include "bench/io/input_error.h"
 #include "bench/io/json_reader.h"
-#include "controllers/replay/replay.h"
 
 namespace eodbench {
 
@@ -55,21 +54,12 @@ void ApplyOverrides(ParameterList& parameters, const nlohmann::json& overrides,
   }
 }
 
-std::vector<std::string> ControllerNames() {
-  std::vector<std::string> names;
-  for (const ControlLawEntry& entry : Catalog()) names.push_back(entry.law.name);
-  names.push_back("replay");
-  return names;
+const LawEntry& CatalogEntryOrThrow(const std::string& name, const std::string& flag) {
+  if (const LawEntry* entry = FindInCatalog(name)) return *entry;
+  throw InputError(flag, "", "unknown controller '" + name + "'; expected one of " + CatalogNames());
 }
 
-const ControlLawEntry& CatalogEntryOrThrow(const std::string& name, const std::string& flag) {
-  if (const ControlLawEntry* entry = FindInCatalog(name)) return *entry;
-  std::string valid;
-  for (const std::string& n : ControllerNames()) valid += (valid.empty() ? "" : ", ") + n;
-  throw InputError(flag, "", "unknown controller '" + name + "'; expected one of " + valid);
-}
-
-ParameterList ResolveParameters(const ControlLawEntry& entry, const Scenario& scenario,
+ParameterList ResolveParameters(const LawEntry& entry, const Scenario& scenario,
                                 const std::optional<std::filesystem::path>& params_file) {
   CheckScenarioOverrides(scenario);
   const std::string& name = entry.law.name;
@@ -88,55 +78,14 @@ ParameterList ResolveParameters(const ControlLawEntry& entry, const Scenario& sc
 void CheckScenarioOverrides(const Scenario& scenario) {
   if (!scenario.controllers.is_object()) return;  // ParseScenario refused it already
   for (const auto& [key, unused] : scenario.controllers.items()) {
-    if ((!key.empty() && key[0] == '$') || FindInCatalog(key) != nullptr) continue;
-    std::string valid;
-    for (const ControlLawEntry& entry : Catalog()) valid += (valid.empty() ? "" : ", ") + entry.law.name;
+    if (!key.empty() && key[0] == '$') continue;
+    const LawEntry* entry = FindInCatalog(key);
+    if (entry != nullptr && !entry->needs_schedule) continue;
     throw InputError(scenario.file, "controllers." + key,
-                     "unknown controller '" + key + "'; expected one of " + valid +
-                         (key == "replay" ? " (replay has no parameters)" : ""));
+                     "unknown controller '" + key + "'; expected one of " +
+                         JoinNames(ClosedLoopLawNames()) +
+                         (entry != nullptr ? " (" + key + " has no parameters)" : ""));
   }
-}
-
-BuiltController BuildController(const std::string& name, const Scenario& scenario,
-                                const ControllerContext& context,
-                                const std::optional<std::filesystem::path>& params_file,
-                                const std::optional<std::filesystem::path>& voltages_file) {
-  CheckScenarioOverrides(scenario);
-  if (name == "replay" && params_file) {
-    throw InputError("command line", "--params",
-                     "the replay controller has no parameters; its schedule comes from "
-                     "--voltages or the scenario's \"voltages\"");
-  }
-  if (name != "replay" && voltages_file) {
-    throw InputError("command line", "--voltages",
-                     "only --controller replay takes a voltage schedule, not " + name);
-  }
-  BuiltController built;
-  built.name = name;
-  if (name == "replay") {
-    std::vector<VoltageRow> rows =
-        voltages_file ? ReadVoltageCsv(*voltages_file) : scenario.voltages;
-    if (rows.empty()) {
-      throw InputError(scenario.file, "voltages",
-                       "the replay controller needs a schedule: --voltages FILE.csv or a "
-                       "\"voltages\" array in the scenario");
-    }
-    try {
-      built.controller = std::make_unique<ReplayController>(std::move(rows));
-    } catch (const std::invalid_argument& e) {
-      throw InputError(voltages_file ? voltages_file->string() : scenario.file, "voltages", e.what());
-    }
-    return built;
-  }
-  const ControlLawEntry& entry = CatalogEntryOrThrow(name, "--controller");
-  built.parameters = ResolveParameters(entry, scenario, params_file);
-  try {
-    built.controller = entry.law.make(built.parameters, context);
-  } catch (const std::invalid_argument& e) {
-    throw InputError(params_file ? params_file->string() : scenario.file,
-                     "controllers." + name, e.what());
-  }
-  return built;
 }
 
 }  // namespace eodbench

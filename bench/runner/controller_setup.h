@@ -2,7 +2,6 @@
 #define EODBENCH_BENCH_RUNNER_CONTROLLER_SETUP_H_
 
 #include <filesystem>
-#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -11,7 +10,6 @@
 
 #include "bench/catalog/control_laws.h"
 #include "bench/scenario/scenario.h"
-#include "controllers/common/controller.h"
 
 namespace eodbench {
 
@@ -25,38 +23,18 @@ nlohmann::json ParametersToJson(const ParameterList& parameters);
 void ApplyOverrides(ParameterList& parameters, const nlohmann::json& overrides,
                     const std::string& file, const std::string& path);
 
-// Names accepted by --controller: every control law of the catalog, then "replay".
-std::vector<std::string> ControllerNames();
-
-struct BuiltController {
-  std::string name;
-  std::unique_ptr<Controller> controller;
-  ParameterList parameters;  // as used (empty for replay)
-};
-
 // The parameters `name` runs with on `scenario`: its defaults, then the scenario's
 // "controllers"."<name>" overrides, then `params_file` (a flat mapping). InputError for an
 // unknown parameter or a bad value.
-ParameterList ResolveParameters(const ControlLawEntry& entry, const Scenario& scenario,
+ParameterList ResolveParameters(const LawEntry& entry, const Scenario& scenario,
                                 const std::optional<std::filesystem::path>& params_file);
 
-// Every key of the scenario's "controllers" must name a control law of the catalog (a typo
+// Every key of the scenario's "controllers" must name a closed-loop law of the catalog (a typo
 // would otherwise be ignored silently); InputError naming "controllers.<key>" if not.
 void CheckScenarioOverrides(const Scenario& scenario);
 
-// Builds `name` for `scenario` with ResolveParameters(). "replay" takes its schedule from
-// `voltages_file` if given, else from the scenario's "voltages". InputError for an unknown
-// name (listing the valid ones), any bad parameter, an unknown controller among the
-// scenario's overrides (CheckScenarioOverrides), a `params_file` for replay or a
-// `voltages_file` for anything else. Every command builds controllers here, so the same
-// overrides and checks apply to run, tables, tune and render.
-BuiltController BuildController(const std::string& name, const Scenario& scenario,
-                                const ControllerContext& context,
-                                const std::optional<std::filesystem::path>& params_file,
-                                const std::optional<std::filesystem::path>& voltages_file);
-
 // `name`'s catalog entry; InputError naming `flag` and listing the valid names if there is none.
-const ControlLawEntry& CatalogEntryOrThrow(const std::string& name, const std::string& flag);
+const LawEntry& CatalogEntryOrThrow(const std::string& name, const std::string& flag);
 
 }  // namespace eodbench
 

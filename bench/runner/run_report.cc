@@ -6,6 +6,7 @@
 #include <mujoco/mujoco.h>
 
 #include "bench/metrics/metrics_json.h"
+#include "bench/runner/controller_setup.h"
 #include "bench/version.h"
 
 namespace eodbench {
@@ -39,7 +40,7 @@ std::vector<JointMetrics> ComputeRunMetrics(const RunResult& result, const Vec3&
   return joints;
 }
 
-nlohmann::json RunReport(const Scenario& scenario, const BuiltController& controller,
+nlohmann::json RunReport(const Scenario& scenario, const RunPlan& controller,
                          const RunResult& result, const std::vector<JointMetrics>& metrics) {
   nlohmann::json j;
   j["scenario"] = scenario.name;

@@ -7,7 +7,7 @@
 
 #include "bench/metrics/metrics.h"
 #include "bench/plant/plant_effects.h"
-#include "bench/runner/controller_setup.h"
+#include "bench/runner/run_plan.h"
 #include "bench/runner/simulation.h"
 
 namespace eodbench {
@@ -24,7 +24,7 @@ std::vector<JointMetrics> ComputeRunMetrics(const RunResult& result, const Vec3&
 // The run's JSON record (DIR/<scenario>-<controller>.json): status, metrics, the scenario and
 // the parameters used, versions, and timing. "deterministic" holds what is bit-for-bit
 // repeatable; "timing" what is not (wall clock).
-nlohmann::json RunReport(const Scenario& scenario, const BuiltController& controller,
+nlohmann::json RunReport(const Scenario& scenario, const RunPlan& controller,
                          const RunResult& result, const std::vector<JointMetrics>& metrics);
 
 }  // namespace eodbench

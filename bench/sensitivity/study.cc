@@ -113,10 +113,11 @@ Study RunStudy(const StudyOptions& options) {
     study.plants.push_back({static_cast<int>(e), true, options.effects[e].high});
   }
 
-  // Every plant of every scenario is read and checked before anything runs; the MJCF is
-  // compiled once per scenario.
+  // Every plant of every scenario is read and checked before anything runs; each MJCF and
+  // backlash shape is compiled once (ModelCache).
   const size_t n_scenarios = options.scenarios.size();
   std::vector<PreparedScenario> prepared(study.plants.size() * n_scenarios);
+  ModelCache models;
   for (size_t s = 0; s < n_scenarios; ++s) {
     const StudyScenario& source = options.scenarios[s];
     const std::string file = source.path.string();
@@ -132,7 +133,6 @@ Study RunStudy(const StudyOptions& options) {
     }
     study.scenarios.push_back(base.name);
     study.kinds.push_back(source.kind);
-    const ModelPtr model = LoadModel(base.model);
     for (size_t p = 0; p < study.plants.size(); ++p) {
       const StudyPlant& plant = study.plants[p];
       Scenario scenario =
@@ -140,11 +140,9 @@ Study RunStudy(const StudyOptions& options) {
               ? base
               : ParseScenario(WithEffect(stripped, *options.effects[plant.effect].effect, plant.value),
                               file, source.path.parent_path());
-      prepared[p * n_scenarios + s] = PrepareScenario(std::move(scenario), *model);
+      prepared[p * n_scenarios + s] = PrepareScenario(std::move(scenario), &models);
     }
-    for (const std::string& name : options.controllers) {
-      BuildController(name, prepared[s].scenario, prepared[s].Context(), {}, {});
-    }
+    for (const std::string& name : options.controllers) MakeRunPlan(prepared[s], {.law = name});
   }
 
   const size_t n_controllers = options.controllers.size();
@@ -157,7 +155,7 @@ Study RunStudy(const StudyOptions& options) {
     const size_t c = k % n_controllers;
     const size_t ps = k / n_controllers;  // p * n_scenarios + s
     const PreparedScenario& run = prepared[ps];
-    BuiltController built = BuildController(options.controllers[c], run.scenario, run.Context(), {}, {});
+    const RunPlan built = MakeRunPlan(run, {.law = options.controllers[c]});
     std::vector<JointMetrics> metrics;
     const RunResult result = SimulateAndScore(run, *built.controller, &metrics, TraceDetail::kMetrics);
     steps[k] = static_cast<double>(run.scenario.PhysicsSteps());

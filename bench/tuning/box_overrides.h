@@ -8,7 +8,7 @@
 
 #include <nlohmann/json_fwd.hpp>
 
-#include "bench/tuning/tuning_box.h"
+#include "bench/catalog/tuning_box.h"
 
 namespace eodbench {
 

@@ -43,14 +43,14 @@ std::vector<std::string> TuningWarnings(const TuningResult& result, const Tuning
   return warnings;
 }
 
-TuningResult Tune(const PreparedScenario& prepared, const ControlLawEntry& entry,
-                  const TuningOptions& options,
-                  const std::optional<std::filesystem::path>& params_file) {
+TuningResult Tune(const PreparedScenario& prepared, const RunPlan& start_plan,
+                  const TuningOptions& options) {
+  const LawEntry& entry = *start_plan.entry;
   const TuningBox& box = options.box ? *options.box : entry.tuning;
   if (box.empty()) {
     throw InputError("--controller", entry.law.name, "has no tuning box: nothing to tune");
   }
-  const ParameterList defaults = ResolveParameters(entry, prepared.scenario, params_file);
+  const ParameterList& defaults = start_plan.parameters;
   for (const TunedParameter& t : box) {
     if (FindParameter(defaults, t.name) == nullptr) {
       throw InputError("--controller", entry.law.name,
@@ -69,6 +69,8 @@ TuningResult Tune(const PreparedScenario& prepared, const ControlLawEntry& entry
     std::vector<JointMetrics> metrics;
   };
   auto score = [&](const ParameterList& p) -> Scored {
+    // The search varies the plan's parameters: a combination the law refuses scores as a
+    // diverged run rather than ending the search.
     std::unique_ptr<Controller> controller;
     try {
       controller = entry.law.make(p, context);

@@ -42,18 +42,17 @@ struct TuningResult {
 double TuningObjective(const RunResult& result, const std::vector<JointMetrics>& metrics,
                        double chattering_weight);
 
-// Searches the entry's tuning box (or options.box) from its start values. The other parameters are
-// what `eodbench run` would use on this scenario: the defaults, the scenario's "controllers"
-// overrides, then `params_file` (ResolveParameters). InputError if the controller has nothing
-// to tune or its box names a parameter it does not have.
 // What `eodbench tune` warns about in a result, one line each (empty: nothing): a tuned value
 // on a bound of its box (the optimum may lie outside it), and a result whose J is worse than
 // the defaults' (the search never reached them from its start).
 std::vector<std::string> TuningWarnings(const TuningResult& result, const TuningBox& box);
 
-TuningResult Tune(const PreparedScenario& scenario, const ControlLawEntry& entry,
-                  const TuningOptions& options,
-                  const std::optional<std::filesystem::path>& params_file = {});
+// Searches the tuning box of `start`'s law (or options.box) from its start values. The other
+// parameters are `start`'s, the plan `eodbench run` would use on this scenario (MakeRunPlan:
+// the defaults, the scenario's gains, --params). InputError if the law has nothing to tune or
+// its box names a parameter it does not have.
+TuningResult Tune(const PreparedScenario& scenario, const RunPlan& start,
+                  const TuningOptions& options);
 
 }  // namespace eodbench
 

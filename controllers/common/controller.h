@@ -18,6 +18,9 @@ namespace eodbench {
 struct ControllerContext {
   const NominalModel* model = nullptr;  // not owned; must outlive the controller
   double control_period = 0.01;         // s, the sample time Ts
+  // The voltage schedule, for a law built from one (replay); empty for the others. Not owned:
+  // a law that needs it copies it when it is built.
+  std::span<const VoltageRow> schedule{};
 };
 
 // A sampled joint-space trajectory-tracking controller that outputs armature voltages.

@@ -11,6 +11,12 @@ inline constexpr int kJoints = 3;
 using Vec3 = Eigen::Matrix<double, kJoints, 1>;
 using Mat3 = Eigen::Matrix<double, kJoints, kJoints>;
 
+// One row of a voltage schedule: from time t on, apply u (held until the next row).
+struct VoltageRow {
+  double t = 0.0;         // s
+  Vec3 u = Vec3::Zero();  // V
+};
+
 // What the controller sees at a sample instant. Angles in rad, rates in rad/s, volts.
 struct Measurement {
   double t = 0.0;                 // s, time of the sample

@@ -8,12 +8,6 @@
 
 namespace eodbench {
 
-// One row of a voltage schedule: from time t on, apply u (held until the next row).
-struct VoltageRow {
-  double t = 0.0;        // s
-  Vec3 u = Vec3::Zero();  // V
-};
-
 // Not a control law: applies a logged voltage schedule open loop, u(t) = u_k for
 // t_k <= t < t_(k+1); before the first row it applies 0 V, after the last it holds the last
 // row. For checking the model against voltages recorded on a real arm.

@@ -254,7 +254,7 @@ void ExpectRowsEqualPlainRuns(const Campaign& campaign, std::initializer_list<lo
     const std::filesystem::path params =
         testing::SourceDir() / ("campaign_test_params_" + tag + ".json");
     std::ofstream(params) << campaign.controllers[row.controller].parameters.dump();
-    const ExperimentRun expected = RunExperiment(prepared, law, params);
+    const ExperimentRun expected = RunExperiment(prepared, {.law = law, .params_file = params});
     std::filesystem::remove(params);
     RunRow from_run;
     FillRunRowMetrics(expected.metrics, from_run);

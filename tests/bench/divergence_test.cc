@@ -28,7 +28,7 @@ TEST(Divergence, NonFiniteCommandStopsTheRunWithTimeAndReason) {
   EXPECT_LT(result.trace.t.back(), 1.5);
   EXPECT_GT(result.trace.t.back(), 1.49);
 
-  BuiltController built{"failing", nullptr, {}};
+  const RunPlan built{.name = "failing"};
   const auto metrics = ComputeRunMetrics(result, prepared.voltage_limit);
   EXPECT_TRUE(metrics.empty());
   const nlohmann::json report = RunReport(prepared.scenario, built, result, metrics);

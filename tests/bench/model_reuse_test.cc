@@ -84,9 +84,9 @@ std::string RealArmMetrics(double play_deg, const std::string& law, ModelCache* 
   Scenario scenario = ReadScenario(testing::SourceDir() / "scenarios/real-arm/exp2.json");
   scenario.plant.backlash_deg = Vec3(play_deg, 0.5 * play_deg, 2.0 * play_deg);
   scenario.duration = 6.0;
-  const PreparedScenario prepared = cache != nullptr ? PrepareScenario(scenario, *cache)
+  const PreparedScenario prepared = cache != nullptr ? PrepareScenario(scenario, cache)
                                                      : PrepareScenario(scenario);
-  BuiltController built = BuildController(law, prepared.scenario, prepared.Context(), {}, {});
+  const RunPlan built = MakeRunPlan(prepared, {.law = law});
   std::vector<JointMetrics> metrics;
   const RunResult result = SimulateAndScore(prepared, *built.controller, &metrics, detail);
   EXPECT_EQ(result.status, RunStatus::kOk) << result.failure_reason;
@@ -109,10 +109,10 @@ TEST(TraceDetail, MetricsOnlyScoresEveryLawAsTheFullTrace) {
     for (const char* law : {"pid", "rcsmc", "abftsmc"}) {
       SCOPED_TRACE(std::string(scenario) + " " + law);
       std::vector<JointMetrics> full_metrics, lean_metrics;
-      BuiltController a = BuildController(law, prepared.scenario, prepared.Context(), {}, {});
+      const RunPlan a = MakeRunPlan(prepared, {.law = law});
       const RunResult full =
           SimulateAndScore(prepared, *a.controller, &full_metrics, TraceDetail::kFull);
-      BuiltController b = BuildController(law, prepared.scenario, prepared.Context(), {}, {});
+      const RunPlan b = MakeRunPlan(prepared, {.law = law});
       const RunResult lean =
           SimulateAndScore(prepared, *b.controller, &lean_metrics, TraceDetail::kMetrics);
       EXPECT_EQ(full.status, lean.status);

@@ -24,7 +24,7 @@ TablesOptions PaperOptions(int jobs) {
   TablesSection section{"paper", SectionKind::kPaper, {}};
   for (const char* name : {"exp1", "exp2", "exp3"}) section.scenarios.push_back(testing::ScenarioPath(name));
   options.sections = {section};
-  for (const ControlLawEntry& e : Catalog()) options.controllers.push_back(e.law.name);
+  options.controllers = ClosedLoopLawNames();
   options.jobs = jobs;
   return options;
 }

@@ -1,6 +1,6 @@
 // What `eodbench tune` may search for each law of the catalog must exist, fit the
 // parameter's own range, contain the frozen default, and be searchable on its scale.
-#include "bench/tuning/tuning_box.h"
+#include "bench/catalog/tuning_box.h"
 
 #include <set>
 #include <string>
@@ -15,7 +15,7 @@ namespace {
 class TuningBoxTest : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(TuningBoxTest, NamesParametersWithinTheirRangesAroundTheDefaults) {
-  const ControlLawEntry* entry = FindInCatalog(GetParam());
+  const LawEntry* entry = FindInCatalog(GetParam());
   ASSERT_NE(entry, nullptr);
   const ParameterList defaults = entry->law.defaults();
   EXPECT_FALSE(entry->tuning.empty()) << "a built-in law without a tuning box";
@@ -41,14 +41,16 @@ TEST_P(TuningBoxTest, NamesParametersWithinTheirRangesAroundTheDefaults) {
 
 std::vector<std::string> CatalogLawNames() {
   std::vector<std::string> names;
-  for (const ControlLawEntry& e : Catalog()) names.push_back(e.law.name);
-  return names;
+  return ClosedLoopLawNames();
 }
 
 INSTANTIATE_TEST_SUITE_P(EveryLaw, TuningBoxTest, ::testing::ValuesIn(CatalogLawNames()),
                          [](const auto& info) { return info.param; });
 
-TEST(TuningBoxTest, AnUnknownLawHasNoBox) { EXPECT_TRUE(BuiltinTuningBox("lqr").empty()); }
+TEST(TuningBoxTest, ReplayHasNoBox) {
+  ASSERT_NE(FindInCatalog("replay"), nullptr);
+  EXPECT_TRUE(FindInCatalog("replay")->tuning.empty());
+}
 
 }  // namespace
 }  // namespace eodbench

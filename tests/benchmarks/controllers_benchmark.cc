@@ -10,7 +10,7 @@
 #include <benchmark/benchmark.h>
 
 #include "controllers/common/nominal_model.h"
-#include "controllers/registry.h"
+#include "bench/catalog/control_laws.h"
 #include "tests/controllers/test_plant.h"
 
 namespace eodbench {
@@ -50,8 +50,8 @@ BENCHMARK(BM_VoltageMassMatrix);
 
 void BM_Update(benchmark::State& state, const std::string& name) {
   const Inputs inputs;
-  const ControlLaw* entry = FindControlLaw(name);
-  auto controller = entry->make(entry->defaults(), TestContext());
+  const ControlLaw& law = FindInCatalog(name)->law;
+  auto controller = law.make(law.defaults(), TestContext());
   controller->Reset(inputs.measurement[0], inputs.reference[0]);
   int k = 0;
   for (auto _ : state) {
@@ -63,8 +63,8 @@ void BM_Update(benchmark::State& state, const std::string& name) {
 
 // One benchmark per registry entry, named Update/<law>.
 const bool kRegistered = [] {
-  for (const ControlLaw& entry : ControlLaws()) {
-    benchmark::RegisterBenchmark(("BM_Update/" + entry.name).c_str(), BM_Update, entry.name);
+  for (const std::string& name : ClosedLoopLawNames()) {
+    benchmark::RegisterBenchmark(("BM_Update/" + name).c_str(), BM_Update, name);
   }
   return true;
 }();

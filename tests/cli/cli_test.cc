@@ -4,6 +4,8 @@
 #include <string>
 
 #include <gtest/gtest.h>
+
+#include "bench/catalog/control_laws.h"
 #include <unistd.h>
 
 #include "tests/build_paths.h"
@@ -127,6 +129,35 @@ TEST_F(Cli, UnknownControllerListsTheValidOnes) {
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.output.find("unknown controller 'lqr'; expected one of"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("replay"), std::string::npos);
+}
+
+// --list-laws --json is the catalog as the figure scripts read it: every law once, in report
+// order, with the label and colour the reports use and replay marked as needing a schedule.
+TEST_F(Cli, ListLawsJsonIsTheCatalog) {
+  const Outcome r = Eodbench("--list-laws --json");
+  ASSERT_EQ(r.code, 0) << r.output;
+  const nlohmann::json laws = nlohmann::json::parse(r.output)["laws"];
+  ASSERT_EQ(laws.size(), Catalog().size());
+  for (size_t k = 0; k < laws.size(); ++k) {
+    const LawEntry& entry = Catalog()[k];
+    EXPECT_EQ(laws[k]["name"], entry.law.name);
+    EXPECT_EQ(laws[k]["label"], entry.Label());
+    EXPECT_EQ(laws[k]["needs_schedule"], entry.needs_schedule);
+    EXPECT_EQ(laws[k]["tuning"].size(), entry.tuning.size());
+  }
+  EXPECT_EQ(laws[0]["name"], "pid");
+  EXPECT_EQ(laws[0]["colour"], "#d62728");
+  EXPECT_EQ(laws[2]["paper"], "proposed");
+  EXPECT_EQ(laws[3]["paper"], "none");
+  EXPECT_EQ(laws[4]["name"], "replay");
+  EXPECT_TRUE(laws[4]["colour"].is_null());
+  EXPECT_TRUE(laws[4]["needs_schedule"].get<bool>());
+}
+
+TEST_F(Cli, NoVerbAndNoListIsExitTwo) {
+  const Outcome r = Eodbench("");
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("subcommand"), std::string::npos) << r.output;
 }
 
 TEST_F(Cli, UnknownFlagIsExitTwo) {

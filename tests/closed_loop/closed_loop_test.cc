@@ -16,9 +16,7 @@ namespace {
 constexpr double kDeg = std::numbers::pi / 180.0;
 
 std::vector<std::string> LawNames() {
-  std::vector<std::string> names;
-  for (const ControlLawEntry& e : Catalog()) names.push_back(e.law.name);
-  return names;
+  return ClosedLoopLawNames();
 }
 
 // A 10 degree step on every joint from rest, ideal sensors, no payload.

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include "bench/catalog/control_laws.h"
 #include "controllers/registry.h"
 #include "tests/controllers/test_plant.h"
 
@@ -20,8 +21,8 @@ struct Case {
 
 std::vector<Case> Cases() {
   std::vector<Case> cases;
-  for (const ControlLaw& law : ControlLaws()) {
-    for (const std::string& check : ConformanceChecks()) cases.push_back({law.name, check});
+  for (const std::string& law : ClosedLoopLawNames()) {
+    for (const std::string& check : ConformanceChecks()) cases.push_back({law, check});
   }
   return cases;
 }
@@ -29,9 +30,9 @@ std::vector<Case> Cases() {
 class Conformance : public ::testing::TestWithParam<Case> {};
 
 TEST_P(Conformance, Passes) {
-  const ControlLaw* law = FindControlLaw(GetParam().law);
-  ASSERT_NE(law, nullptr);
-  for (const ConformanceResult& r : CheckConformance(*law, TestContext())) {
+  const LawEntry* entry = FindInCatalog(GetParam().law);
+  ASSERT_NE(entry, nullptr);
+  for (const ConformanceResult& r : CheckConformance(entry->law, TestContext())) {
     if (r.check != GetParam().check) continue;
     EXPECT_TRUE(r.passed) << GetParam().law << " " << r.check << ": " << r.detail;
     return;
@@ -119,12 +120,12 @@ TEST(ConformanceChecks, CatchEachFaultTheyLookFor) {
   EXPECT_FALSE(Passed(MisbehavingLaw(F::kNoModelCheck), "context"));
 }
 
-TEST(RegistryTest, FindsEveryLawByItsNameAndNothingElse) {
-  for (const ControlLaw& law : ControlLaws()) {
-    ASSERT_NE(FindControlLaw(law.name), nullptr) << law.name;
-    EXPECT_EQ(FindControlLaw(law.name)->name, law.name);
+TEST(CatalogTest, FindsEveryLawByItsNameAndNothingElse) {
+  for (const LawEntry& entry : Catalog()) {
+    ASSERT_NE(FindInCatalog(entry.law.name), nullptr) << entry.law.name;
+    EXPECT_EQ(FindInCatalog(entry.law.name), &entry);
   }
-  EXPECT_EQ(FindControlLaw("nonexistent"), nullptr);
+  EXPECT_EQ(FindInCatalog("nonexistent"), nullptr);
 }
 
 }  // namespace

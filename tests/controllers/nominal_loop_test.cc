@@ -12,7 +12,7 @@
 
 #include "controllers/abftsmc/abftsmc.h"
 #include "controllers/rcsmc/rcsmc.h"
-#include "controllers/registry.h"
+#include "bench/catalog/control_laws.h"
 #include "tests/controllers/test_plant.h"
 
 namespace eodbench {
@@ -36,9 +36,9 @@ std::string CaseName(const ::testing::TestParamInfo<StepCase>& info) {
 
 std::vector<StepCase> Cases() {
   std::vector<StepCase> cases;
-  for (const ControlLaw& entry : ControlLaws()) {
-    cases.push_back({entry.name, 10.0});
-    cases.push_back({entry.name, -10.0});
+  for (const std::string& name : ClosedLoopLawNames()) {
+    cases.push_back({name, 10.0});
+    cases.push_back({name, -10.0});
   }
   return cases;
 }
@@ -48,9 +48,9 @@ class NominalStepTest : public ::testing::TestWithParam<StepCase> {};
 // A 10 deg step on every joint from the exp2 start pose: within 0.25 deg by 3 s (the
 // no-load speed alone needs 0.55 s) and held there until 6 s; every command in range.
 TEST_P(NominalStepTest, SettlesWithinAQuarterDegreeAndHolds) {
-  const ControlLaw* entry = FindControlLaw(GetParam().controller);
+  const LawEntry* entry = FindInCatalog(GetParam().controller);
   ASSERT_NE(entry, nullptr);
-  auto controller = entry->make(entry->defaults(), TestContext());
+  auto controller = entry->law.make(entry->law.defaults(), TestContext());
   const Vec3 q0 = Vec3(90, 120, 90) * kDegree;
   NominalPlant plant(TestModel(), q0);
   Reference reference;

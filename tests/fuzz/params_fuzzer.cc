@@ -19,7 +19,7 @@
 
 #include "bench/io/input_error.h"
 #include "bench/runner/controller_setup.h"
-#include "controllers/registry.h"
+#include "bench/catalog/control_laws.h"
 #include "tests/controllers/test_plant.h"
 #include "tests/fuzz/fuzz_support.h"
 
@@ -46,7 +46,8 @@ void Exercise(const std::string& name, Controller& controller) {
 
 void Run(const nlohmann::json& overrides) {
   ControllerContext context = TestContext();
-  for (const ControlLaw& entry : ControlLaws()) {
+  for (const std::string& name : ClosedLoopLawNames()) {
+    const ControlLaw& entry = FindInCatalog(name)->law;
     ParameterList parameters = entry.defaults();
     try {
       ApplyOverrides(parameters, overrides, "fuzz-params.json", "");

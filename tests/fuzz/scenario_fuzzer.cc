@@ -1,6 +1,6 @@
 // libFuzzer target: the scenario reader. Bytes -> ParseJsonText (as ReadJsonFile) ->
 // ParseScenario, then every controller the scenario could run is built from it
-// (BuildController, which applies the scenario's "controllers" overrides and, for replay,
+// (MakeRunPlan, which applies the scenario's "controllers" overrides and, for replay,
 // its "voltages").
 //
 // Expected outcomes: JSON that ReadJsonFile refuses (the input is then kept out of the
@@ -71,12 +71,13 @@ void CheckAccepted(const Scenario& s) {
 void Run(const nlohmann::json& json) {
   const Scenario scenario = ParseScenario(json, "fuzz.json", "/nonexistent/scenarios");
   CheckAccepted(scenario);
-  for (const std::string& name : ControllerNames()) {
+  for (const LawEntry& entry : Catalog()) {
+    const std::string& name = entry.law.name;
     try {
       // The scenario's own control period, as PreparedScenario::Context() gives it.
       const ControllerContext context{&TestModel(), scenario.control_period};
-      BuiltController built = BuildController(name, scenario, context, std::nullopt, std::nullopt);
-      if (built.controller == nullptr) Finding("BuildController built no controller for " + name);
+      const RunPlan built = MakeRunPlan(scenario, context, {.law = name});
+      if (built.controller == nullptr) Finding("MakeRunPlan built no controller for " + name);
     } catch (const InputError&) {
       // expected: bad overrides, an unknown controller among them, or replay without a schedule
     }

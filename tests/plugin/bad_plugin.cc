@@ -31,8 +31,8 @@ namespace {
 
 #if defined(BAD_PLUGIN_abi)
 extern "C" __attribute__((visibility("default"))) const EodbenchPlugin* eodbench_plugin_v1() {
-  static const EodbenchPlugin record = {EODBENCH_PLUGIN_ABI_VERSION + 98,
-                                        sizeof(eodbench::PluginLaw),
+  static const EodbenchPlugin record = {99,  // no eodbench loads ABI 99
+                                        sizeof(eodbench::LawEntry),
                                         sizeof(eodbench::PluginRegistry), "abi", Register};
   return &record;
 }

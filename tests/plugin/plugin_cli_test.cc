@@ -89,7 +89,7 @@ TEST_F(PluginCli, TablesRunTheTunedParametersOfTune) {
   if (FindInCatalog("smc") == nullptr) {
     AppendToCatalog({{MakeControlLaw<my_controller::SlidingModeController>("in-tree copy"), {}}});
   }
-  const ExperimentRun in_tree = RunExperiment(PrepareScenario(testing::ScenarioPath("exp2")), "smc", tuned);
+  const ExperimentRun in_tree = RunExperiment(PrepareScenario(testing::ScenarioPath("exp2")), {.law = "smc", .params_file = tuned});
   EXPECT_EQ(tables["experiments"]["exp2"]["smc"]["joints"].dump(),
             in_tree.report["metrics"]["joints"].dump());
 }

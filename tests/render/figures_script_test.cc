@@ -108,7 +108,9 @@ class FiguresScript : public ::testing::Test {
   void TearDown() override { fs::remove_all(dir_); }
 
   testing::Outcome Figures(const std::string& arguments) {
-    const std::string command = "/usr/bin/python3 " + std::string(build_paths::SourceDir()) +
+    // The laws' labels and colours come from this build's eodbench (scripts/eodbench_laws.py).
+    const std::string command = "EODBENCH=" + std::string(build_paths::EodbenchBinary()) +
+                                " /usr/bin/python3 " + std::string(build_paths::SourceDir()) +
                                 "/scripts/figures.py --traces " + (dir_ / "traces").string() +
                                 " --out " + (dir_ / "out").string() + " " + arguments + " 2>&1";
     FILE* pipe = popen(command.c_str(), "r");
@@ -203,6 +205,7 @@ TEST_F(FiguresScript, RegeneratingWritesTheSameBytes) {
 TEST_F(FiguresScript, EveryControllerGetsItsOwnColour) {
   const std::string check =
       "import sys; sys.path.insert(0, '" + std::string(build_paths::SourceDir()) + "/scripts'); import figures\n"
+      "figures.use_laws(figures.eodbench_laws.read_laws())\n"
       "names = ['law%02d' % i for i in range(40)] + ['pid', 'rcsmc', 'abftsmc', 'ctpd']\n"
       "figures.assign_colours(reversed(names))\n"
       "colours = [figures.colour(n) for n in names]\n"
@@ -210,7 +213,8 @@ TEST_F(FiguresScript, EveryControllerGetsItsOwnColour) {
       "assert figures.colour('pid') == '#d62728' and figures.colour('law00') == '#ff7f0e'\n"
       "print('distinct')\n";
   const testing::Outcome r =
-      testing::Shell("/usr/bin/python3 -c \"" + check + "\" 2>&1");
+      testing::Shell("EODBENCH=" + std::string(build_paths::EodbenchBinary()) +
+                     " /usr/bin/python3 -c \"" + check + "\" 2>&1");
   EXPECT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("distinct"), std::string::npos) << r.output;
 }

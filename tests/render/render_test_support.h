@@ -37,7 +37,7 @@ inline Scenario ShortScenario(double seconds, double payload = 0.0) {
 inline RunResult RunReplay(const Scenario& scenario, const mjModel& model) {
   const NominalModel nominal_model(ControllerView(model));
   const ControllerContext context{&nominal_model, scenario.control_period};
-  BuiltController built = BuildController("replay", scenario, context, std::nullopt, std::nullopt);
+  const RunPlan built = MakeRunPlan(scenario, context, {.law = "replay"});
   return Simulate(scenario, model, *built.controller);
 }
 

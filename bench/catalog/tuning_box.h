@@ -1,8 +1,7 @@
-#ifndef EODBENCH_BENCH_TUNING_TUNING_BOX_H_
-#define EODBENCH_BENCH_TUNING_TUNING_BOX_H_
+#ifndef EODBENCH_BENCH_CATALOG_TUNING_BOX_H_
+#define EODBENCH_BENCH_CATALOG_TUNING_BOX_H_
 
 #include <string>
-#include <string_view>
 #include <vector>
 
 #include "controllers/common/parameters.h"
@@ -28,9 +27,6 @@ struct TunedParameter {
 // "Tuning"); the rest stays at its documented default. Empty: nothing to tune.
 using TuningBox = std::vector<TunedParameter>;
 
-// The box of the built-in law `law`, empty if it has none.
-TuningBox BuiltinTuningBox(std::string_view law);
-
 // Throws std::invalid_argument, naming the parameter and its values, unless every entry names
 // one parameter of `parameters` (once), has finite lower < upper within that parameter's
 // [min, max], lower > 0 on a log scale, and a start in [lower, upper].
@@ -38,4 +34,4 @@ void ValidateTuningBox(const TuningBox& box, const ParameterList& parameters);
 
 }  // namespace eodbench
 
-#endif  // EODBENCH_BENCH_TUNING_TUNING_BOX_H_
+#endif  // EODBENCH_BENCH_CATALOG_TUNING_BOX_H_

@@ -1,0 +1,78 @@
+#include "bench/runner/run_plan.h"
+
+#include <stdexcept>
+
+#include <nlohmann/json.hpp>
+
+#include "bench/io/input_error.h"
+#include "bench/runner/controller_setup.h"
+
+namespace eodbench {
+namespace {
+
+// The names of the laws built from a schedule, joined by " or ".
+std::string ScheduleLawNames() {
+  std::string names;
+  for (const LawEntry& entry : Catalog()) {
+    if (entry.needs_schedule) names += (names.empty() ? "" : " or ") + entry.law.name;
+  }
+  return names;
+}
+
+}  // namespace
+
+RunPlan MakeRunPlan(const PreparedScenario& prepared, const ControllerRequest& request) {
+  return MakeRunPlan(prepared.scenario, prepared.Context(), request);
+}
+
+RunPlan MakeRunPlan(const Scenario& scenario, const ControllerContext& base_context,
+                    const ControllerRequest& request) {
+  CheckScenarioOverrides(scenario);
+  const LawEntry& entry = CatalogEntryOrThrow(request.law, "--controller");
+  const std::string& name = entry.law.name;
+  if (entry.needs_schedule && request.params_file) {
+    throw InputError("command line", "--params",
+                     "the " + name + " controller has no parameters; its schedule comes from "
+                     "--voltages or the scenario's \"voltages\"");
+  }
+  if (!entry.needs_schedule && request.voltages_file) {
+    throw InputError("command line", "--voltages",
+                     "only --controller " + ScheduleLawNames() +
+                         " takes a voltage schedule, not " + name);
+  }
+  RunPlan plan;
+  plan.name = name;
+  plan.entry = &entry;
+  ControllerContext context = base_context;
+  std::vector<VoltageRow> schedule;
+  // The file the parameters (or the schedule) last came from, for the factory's errors.
+  std::string source = scenario.file;
+  if (entry.needs_schedule) {
+    schedule = request.voltages_file ? ReadVoltageCsv(*request.voltages_file) : scenario.voltages;
+    if (request.voltages_file) source = request.voltages_file->string();
+    if (schedule.empty()) {
+      throw InputError(scenario.file, "voltages",
+                       "the " + name + " controller needs a schedule: --voltages FILE.csv or a "
+                       "\"voltages\" array in the scenario");
+    }
+    context.schedule = schedule;
+  } else {
+    plan.parameters = ResolveParameters(entry, scenario, request.params_file);
+    if (request.params_file) source = request.params_file->string();
+    if (request.overrides != nullptr) {
+      ApplyOverrides(plan.parameters, *request.overrides, request.overrides_file,
+                     request.overrides_field);
+      source = request.overrides_file;
+    }
+  }
+  try {
+    plan.controller = entry.law.make(plan.parameters, context);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(source, entry.needs_schedule ? "voltages" : "controllers." + name, e.what());
+  }
+  plan.memory = EstimateRunMemory(scenario, plan.controller->SignalNames().size(), request.csv_trace);
+  CheckMemoryBudget(scenario, plan.memory, request.runs_at_once, request.budget_flag);
+  return plan;
+}
+
+}  // namespace eodbench
