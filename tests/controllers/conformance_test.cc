@@ -2,6 +2,7 @@
 // checked for every built-in law: one test per law and check, so that ctest names the failure.
 #include "controllers/conformance/conformance.h"
 
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,9 @@ struct Case {
   std::string law;
   std::string check;
 };
+
+// "pid/defaults" in test listings and ctest's names, not a dump of the struct's bytes.
+void PrintTo(const Case& c, std::ostream* os) { *os << c.law << "/" << c.check; }
 
 std::vector<Case> Cases() {
   std::vector<Case> cases;
