@@ -1,9 +1,8 @@
 // The simulation loop allocates nothing per step, with every real-arm effect on: the plant's
-// Command/Step and the sensors' Sample. Every global operator new of this test binary goes
-// through the counter below (MuJoCo steps in its own preallocated mjData arena).
-#include <atomic>
-#include <cstdlib>
-#include <new>
+// Command/Step and the sensors' Sample. Counted by the conformance library's replacement of
+// every global operator new, aligned and nothrow forms included
+// (controllers/conformance/allocation_counter.cc, tested in tests/controllers/conformance/);
+// MuJoCo steps in its own preallocated mjData arena.
 #include <numbers>
 #include <vector>
 
@@ -12,42 +11,19 @@
 #include "bench/plant/plant.h"
 #include "bench/plant/plant_model.h"
 #include "bench/sensors/sensor_model.h"
+#include "controllers/conformance/conformance.h"
 #include "tests/bench/test_paths.h"
-
-namespace {
-std::atomic<long long> g_allocations{0};
-
-void* Counted(std::size_t size) {
-  ++g_allocations;
-  return std::malloc(size == 0 ? 1 : size);
-}
-void Release(void* p) noexcept { std::free(p); }
-}  // namespace
-
-void* operator new(std::size_t size) {
-  if (void* p = Counted(size)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) {
-  if (void* p = Counted(size)) return p;
-  throw std::bad_alloc();
-}
-void* operator new(std::size_t size, const std::nothrow_t&) noexcept { return Counted(size); }
-void* operator new[](std::size_t size, const std::nothrow_t&) noexcept { return Counted(size); }
-void operator delete(void* p) noexcept { Release(p); }
-void operator delete[](void* p) noexcept { Release(p); }
-void operator delete(void* p, std::size_t) noexcept { Release(p); }
-void operator delete[](void* p, std::size_t) noexcept { Release(p); }
 
 namespace eodbench {
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
+// The counter is the one this binary's operator new goes through.
 TEST(PlantAllocation, TheCounterSeesAnAllocation) {
-  const long long before = g_allocations.load();
+  const long long before = HeapAllocations();
   auto* v = new std::vector<double>(100);
-  EXPECT_GT(g_allocations.load(), before);
+  EXPECT_EQ(HeapAllocations() - before, 2);  // the vector and its elements
   delete v;
 }
 
@@ -70,7 +46,7 @@ TEST(PlantAllocation, StepsWithEveryEffectOnAllocateNothing) {
   plant.Reset(Vec3(90, 120, 90) * kDeg);
   sensors.Reset(plant.q(), plant.qdot());
 
-  const long long before = g_allocations.load();
+  const long long before = HeapAllocations();
   Vec3 rate;
   for (int k = 0; k < 1000; ++k) {  // across the pulse and the payload's arrival
     if (k % 10 == 0) {
@@ -79,7 +55,7 @@ TEST(PlantAllocation, StepsWithEveryEffectOnAllocateNothing) {
     }
     plant.Step();
   }
-  EXPECT_EQ(g_allocations.load() - before, 0);
+  EXPECT_EQ(HeapAllocations() - before, 0);
   EXPECT_EQ(plant.FailureReason(), "");
 }
 
