@@ -182,19 +182,20 @@ long long JsonObjectReader::Integer(const std::string& key, long long min, long 
   const std::string expected = "expected a whole number in [" + std::to_string(min) + ", " +
                                std::to_string(max) + "], got " + Describe(v);
   if (!v.is_number_integer()) Fail(key, expected);
-  const long long x = v.is_number_unsigned() && v.get<unsigned long long>() > 9e18
-                          ? max + 1
-                          : v.get<long long>();
+  // nlohmann holds a non-negative literal unsigned: compare it as one, since above LLONG_MAX
+  // it has no long long (and max + 1 would overflow).
+  if (v.is_number_unsigned() &&
+      (max < 0 || v.get<unsigned long long>() > static_cast<unsigned long long>(max))) {
+    Fail(key, expected);
+  }
+  const long long x = v.get<long long>();
   if (x < min || x > max) Fail(key, expected);
   return x;
 }
 
 long long JsonObjectReader::IntegerOr(const std::string& key, long long fallback, long long min,
                                       long long max) {
-  if (!Has(key)) {
-    read_.insert(key);
-    return fallback;
-  }
+  if (Optional(key) == nullptr) return fallback;  // refuses null as the other Or forms do
   return Integer(key, min, max);
 }
 
