@@ -51,6 +51,7 @@ eodbench_test_folder(controllers/conformance controllers conformance)
 # bench_tests links conformance for its allocation counter, the one every counting test uses.
 eodbench_test_folder(bench bench conformance)
 eodbench_test_folder(bench/io bench)
+eodbench_test_folder(bench/campaign bench)
 eodbench_test_folder(closed_loop bench)
 eodbench_test_folder(cli bench)
 eodbench_test_folder(identify bench)

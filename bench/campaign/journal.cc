@@ -43,6 +43,9 @@ int RowIndex::Open(const fs::path& path) {
 
 std::string RowIndex::Text(long long run) const {
   const RowLocation& at = locations_[static_cast<size_t>(run)];
+  if (at.file < 0) {
+    throw std::runtime_error("run " + std::to_string(run) + " has no finished row to read back");
+  }
   std::string text(at.length, '\0');
   size_t done = 0;
   while (done < at.length) {
