@@ -29,8 +29,15 @@ const char* EodbenchBinary() { return \"$<TARGET_FILE:eodbench>\"; }
 add_library(test_build_paths STATIC ${CMAKE_CURRENT_BINARY_DIR}/build_paths.cc)
 target_include_directories(test_build_paths PRIVATE ${PROJECT_SOURCE_DIR})
 
-# One test binary per source folder; a new *_test.cc in a folder is picked up on the next
-# configure. Tests mirror the source tree: tests/controllers/ tests controllers/, and so on.
+# One test binary per folder of tests/, named after it (tests/bench/io/ builds bench_io_tests);
+# a new *_test.cc in a folder is picked up on the next configure. A unit's own tests go at its
+# path: tests/bench/io/csv_test.cc tests bench/io/csv.h (so far bench/io/, bench/campaign/ and
+# controllers/conformance/ have such folders). The older suites are flat, one folder per part:
+#   tests/controllers/  the laws of controllers/, the conformance suite over every built-in law
+#   tests/bench/        the units of bench/ (a file per unit or per topic, e.g. output_set_test.cc)
+#   tests/closed_loop/  every law on the MuJoCo plant      tests/cli/     the eodbench binary
+#   tests/identify/     bench/identify/                    tests/render/  bench/render/, figures.py
+#   tests/plugin/       the example plugin and broken ones (built below)
 function(eodbench_test_folder folder)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*_test.cc)
   if(NOT sources)
