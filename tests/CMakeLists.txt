@@ -34,8 +34,15 @@ add_library(test_main STATIC test_main.cc)
 target_link_libraries(test_main PUBLIC catalog GTest::gtest)
 target_compile_options(test_main PRIVATE ${eodbench_test_options})
 
-# One test binary per source folder; a new *_test.cc in a folder is picked up on the next
-# configure. Tests mirror the source tree: tests/controllers/ tests controllers/, and so on.
+# One test binary per folder of tests/, named after it (tests/bench/io/ builds bench_io_tests);
+# a new *_test.cc in a folder is picked up on the next configure. A unit's own tests go at its
+# path: tests/bench/io/csv_test.cc tests bench/io/csv.h (so far bench/io/, bench/campaign/ and
+# controllers/conformance/ have such folders). The older suites are flat, one folder per part:
+#   tests/controllers/  the laws of controllers/, the conformance suite over every built-in law
+#   tests/bench/        the units of bench/ (a file per unit or per topic, e.g. output_set_test.cc)
+#   tests/closed_loop/  every law on the MuJoCo plant      tests/cli/     the eodbench binary
+#   tests/identify/     bench/identify/                    tests/render/  bench/render/, figures.py
+#   tests/plugin/       the example plugin and broken ones (built below)
 function(eodbench_test_folder folder)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*_test.cc)
   if(NOT sources)
@@ -52,7 +59,11 @@ endfunction()
 
 # controllers/ has no MuJoCo in it; its tests must not need it either.
 eodbench_test_folder(controllers controllers conformance catalog)
-eodbench_test_folder(bench bench)
+eodbench_test_folder(controllers/conformance controllers conformance)
+# bench_tests links conformance for its allocation counter, the one every counting test uses.
+eodbench_test_folder(bench bench conformance)
+eodbench_test_folder(bench/io bench)
+eodbench_test_folder(bench/campaign bench)
 eodbench_test_folder(closed_loop bench)
 eodbench_test_folder(cli bench)
 eodbench_test_folder(identify bench)
