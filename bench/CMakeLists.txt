@@ -20,6 +20,7 @@ add_library(bench
   io/output_set.cc
   io/streamed_file.cc
   io/temporaries.cc
+  metrics/metric_table.cc
   metrics/metrics.cc
   metrics/metrics_json.cc
   metrics/trace_metrics.cc

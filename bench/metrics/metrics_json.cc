@@ -4,19 +4,22 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
+#include <string_view>
+
+#include "bench/metrics/metric_table.h"
 
 namespace eodbench {
 namespace {
 
 // nlohmann would write NaN as null and so hide the fault; a metric is a number or absent.
-nlohmann::json Finite(double value, const char* key) {
+nlohmann::json Finite(double value, std::string_view key) {
   if (!std::isfinite(value)) {
-    throw std::invalid_argument(std::string("metric '") + key + "' is not a finite number");
+    throw std::invalid_argument("metric '" + std::string(key) + "' is not a finite number");
   }
   return value;
 }
 
-nlohmann::json Optional(const std::optional<double>& value, const char* key) {
+nlohmann::json Optional(const std::optional<double>& value, std::string_view key) {
   return value ? Finite(*value, key) : nlohmann::json(nullptr);
 }
 
@@ -35,32 +38,6 @@ void to_json(nlohmann::json& j, const SegmentMetrics& m) {
   };
 }
 
-void to_json(nlohmann::json& j, const JointTrackingMetrics& m) {
-  j = nlohmann::json{
-      {"joint", m.joint},
-      {"rmse", Finite(m.rmse, "rmse")},
-      {"iae", Finite(m.iae, "iae")},
-      {"rmse_10s", Finite(m.rmse_10s, "rmse_10s")},
-      {"iae_paper", Finite(m.iae_paper, "iae_paper")},
-      {"settling_time", Optional(m.settling_time, "settling_time")},
-      {"max_error_after_settling",
-       Optional(m.max_error_after_settling, "max_error_after_settling")},
-      {"steady_rmse", Optional(m.steady_rmse, "steady_rmse")},
-      {"limit_cycle", Finite(m.limit_cycle, "limit_cycle")},
-      {"measured_segments", m.measured_segments},
-      {"unsettled_segments", m.unsettled_segments},
-      {"segments", m.segments},
-  };
-}
-
-void to_json(nlohmann::json& j, const JointControlMetrics& m) {
-  j = nlohmann::json{
-      {"effort", Finite(m.effort, "effort")},
-      {"saturation_fraction", Finite(m.saturation_fraction, "saturation_fraction")},
-      {"chattering", Finite(m.chattering, "chattering")},
-  };
-}
-
 void to_json(nlohmann::json& j, const DisturbanceMetrics& m) {
   j = nlohmann::json{
       {"joint", m.joint},
@@ -73,14 +50,15 @@ void to_json(nlohmann::json& j, const DisturbanceMetrics& m) {
 }
 
 void to_json(nlohmann::json& j, const JointMetrics& m) {
-  j = m.tracking;
-  j["disturbances"] = m.disturbances;
-  if (m.control) {
-    j.update(nlohmann::json(*m.control));
-  } else {
-    j["effort"] = nullptr;
-    j["saturation_fraction"] = nullptr;
-    j["chattering"] = nullptr;
+  j = nlohmann::json{
+      {"joint", m.tracking.joint},
+      {"measured_segments", m.tracking.measured_segments},
+      {"unsettled_segments", m.tracking.unsettled_segments},
+      {"segments", m.tracking.segments},
+      {"disturbances", m.disturbances},
+  };
+  for (const MetricInfo& info : Metrics()) {
+    if (info.joint_key) j[std::string(info.key)] = Optional(info.value(m), info.key);
   }
 }
 

@@ -9,11 +9,12 @@
 //   segment: {"start", "end", "e0", "skipped", "settling_time", "max_error_after_band",
 //             "steady_rmse", "limit_cycle"}
 //   pulse:   {"joint", "start", "end", "window_end", "peak_deviation", "recovery_time"}
-//   joint:   {"joint", "rmse", "iae", "rmse_10s", "iae_paper", "settling_time",
-//             "max_error_after_settling", "steady_rmse", "limit_cycle",
-//             "measured_segments", "unsettled_segments", "segments": [segment...],
-//             "disturbances": [pulse...], "effort", "saturation_fraction", "chattering"}
-//            (the last three null when no voltages were recorded)
+//   joint:   {"joint", "measured_segments", "unsettled_segments", "segments": [segment...],
+//             "disturbances": [pulse...], and the key of every metric of metric_table.h that
+//             is a joint key: "rmse", "iae", "rmse_10s", "iae_paper", "settling_time",
+//             "steady_rmse", "limit_cycle", "max_error_after_settling", "effort",
+//             "saturation_fraction", "chattering" (the last three null when no voltages
+//             were recorded)}
 //   trace:   {"rows", "t_start", "t_end", "voltage_limit", "control_samples",
 //             "control_sample_source": "sample" | "rows" | null, "joints": [joint...]}
 
@@ -25,8 +26,6 @@
 namespace eodbench {
 
 void to_json(nlohmann::json& j, const SegmentMetrics& m);
-void to_json(nlohmann::json& j, const JointTrackingMetrics& m);
-void to_json(nlohmann::json& j, const JointControlMetrics& m);
 void to_json(nlohmann::json& j, const DisturbanceMetrics& m);
 // The tracking and control keys of one joint in one flat object.
 void to_json(nlohmann::json& j, const JointMetrics& m);

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/metrics/metric_table.h"
 #include "bench/metrics/metrics_json.h"
 
 namespace eodbench {
@@ -379,16 +380,36 @@ TEST(MetricsJsonTest, OptionalsBecomeNullAndKeysAreComplete) {
   EXPECT_EQ(with_control.at("rmse"), j.at("rmse"));
 }
 
+// A joint's JSON has every joint key of the metric table, with the table's value, and none of
+// the pulse summaries (its pulses are listed instead).
+TEST(MetricsJsonTest, JointKeysAreTheMetricTables) {
+  ThreeSteps s;
+  JointMetrics joint;
+  joint.tracking = ComputeTrackingMetrics(1, s.t, s.qd, AngleFromError(s.qd, s.e));
+  joint.control = JointControlMetrics{3.5, 0.25, 7.0};
+  const nlohmann::json j = joint;
+  for (const MetricInfo& info : Metrics()) {
+    const std::string key(info.key);
+    ASSERT_EQ(j.contains(key), info.joint_key) << key;
+    const std::optional<double> value = info.value(joint);
+    if (info.joint_key) EXPECT_EQ(j.at(key), value ? nlohmann::json(*value) : nlohmann::json()) << key;
+  }
+  EXPECT_TRUE(j.at("disturbances").is_array());
+}
+
 TEST(MetricsJsonTest, NonFiniteValuesAreRefused) {
-  JointTrackingMetrics m;
-  m.rmse = std::numeric_limits<double>::quiet_NaN();
+  JointMetrics m;
+  m.tracking.rmse = std::numeric_limits<double>::quiet_NaN();
   EXPECT_THROW(nlohmann::json(m).dump(), std::invalid_argument);
-  m.rmse = 1.0;
-  m.settling_time = std::numeric_limits<double>::infinity();
-  EXPECT_THROW(nlohmann::json(m).dump(), std::invalid_argument);
-  JointControlMetrics c;
-  c.chattering = -std::numeric_limits<double>::infinity();
-  EXPECT_THROW(nlohmann::json(c).dump(), std::invalid_argument);
+  m.tracking.rmse = 1.0;
+  m.tracking.settling_time = std::numeric_limits<double>::infinity();
+  EXPECT_NE(ThrownMessage([&] { nlohmann::json(m).dump(); }).find("'settling_time'"),
+            std::string::npos);
+  m.tracking.settling_time = 1.0;
+  m.control = JointControlMetrics{};
+  m.control->chattering = -std::numeric_limits<double>::infinity();
+  EXPECT_NE(ThrownMessage([&] { nlohmann::json(m).dump(); }).find("'chattering'"),
+            std::string::npos);
 }
 
 // ---- What comes after the transient, and the paper's window.

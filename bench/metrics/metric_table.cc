@@ -1,0 +1,122 @@
+#include "bench/metrics/metric_table.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace eodbench {
+namespace {
+
+// A member of JointTrackingMetrics (a double or an optional).
+template <auto field>
+std::optional<double> Tracking(const JointMetrics& joint) {
+  return joint.tracking.*field;
+}
+
+// A member of JointControlMetrics; none without recorded voltages.
+template <double JointControlMetrics::*field>
+std::optional<double> Control(const JointMetrics& joint) {
+  if (!joint.control) return std::nullopt;
+  return *joint.control.*field;
+}
+
+std::optional<double> PeakDeviation(const JointMetrics& joint) {
+  double peak = 0.0;
+  for (const DisturbanceMetrics& d : joint.disturbances) peak = std::max(peak, d.peak_deviation);
+  return peak;
+}
+
+std::optional<double> SlowestRecovery(const JointMetrics& joint) {
+  double slowest = 0.0;
+  for (const DisturbanceMetrics& d : joint.disturbances) {
+    if (!d.recovery_time) return std::nullopt;
+    slowest = std::max(slowest, *d.recovery_time);
+  }
+  return slowest;
+}
+
+using T = JointTrackingMetrics;
+using C = JointControlMetrics;
+
+// Defaults of MetricInfo: lower is better, a joint key, neither gated nor a campaign score.
+constexpr MetricInfo kMetrics[] = {
+    {.metric = Metric::kRmse, .key = "rmse", .name = "RMSE", .unit = "deg",
+     .value = Tracking<&T::rmse>, .gated = true, .campaign_score = true},
+    {.metric = Metric::kIae, .key = "iae", .name = "IAE", .unit = "deg·s",
+     .value = Tracking<&T::iae>, .gated = true, .campaign_score = true},
+    {.metric = Metric::kRmse10s, .key = "rmse_10s", .name = "RMSE₁₀", .unit = "deg",
+     .value = Tracking<&T::rmse_10s>, .campaign_score = true},
+    {.metric = Metric::kIaePaper, .key = "iae_paper", .name = "IAE (paper)", .unit = "deg·s^½",
+     .value = Tracking<&T::iae_paper>, .campaign_score = true},
+    {.metric = Metric::kSettlingTime, .key = "settling_time", .name = "settling", .unit = "s",
+     .value = Tracking<&T::settling_time>, .gated = true},
+    {.metric = Metric::kSteadyRmse, .key = "steady_rmse", .name = "steady RMSE", .unit = "deg",
+     .value = Tracking<&T::steady_rmse>, .gated = true, .campaign_score = true},
+    {.metric = Metric::kLimitCycle, .key = "limit_cycle", .name = "limit cycle", .unit = "deg",
+     .value = Tracking<&T::limit_cycle>, .gated = true, .campaign_score = true},
+    {.metric = Metric::kMaxErrorAfterSettling, .key = "max_error_after_settling",
+     .name = "max error after settling", .unit = "deg",
+     .value = Tracking<&T::max_error_after_settling>},
+    {.metric = Metric::kEffort, .key = "effort", .name = "effort", .unit = "V²·s",
+     .value = Control<&C::effort>, .campaign_score = true},
+    {.metric = Metric::kSaturationFraction, .key = "saturation_fraction", .name = "saturation",
+     .unit = "1", .value = Control<&C::saturation_fraction>},
+    {.metric = Metric::kChattering, .key = "chattering", .name = "chattering", .unit = "V/s",
+     .value = Control<&C::chattering>},
+    {.metric = Metric::kPeakDeviation, .key = "peak_deviation", .name = "peak deviation",
+     .unit = "deg", .value = PeakDeviation, .joint_key = false},
+    {.metric = Metric::kRecoveryTime, .key = "recovery_time", .name = "recovery", .unit = "s",
+     .value = SlowestRecovery, .joint_key = false},
+};
+
+constexpr bool InEnumOrder() {
+  for (size_t k = 0; k < std::size(kMetrics); ++k) {
+    if (static_cast<size_t>(kMetrics[k].metric) != k) return false;
+  }
+  return std::size(kMetrics) == static_cast<size_t>(Metric::kRecoveryTime) + 1;
+}
+static_assert(InEnumOrder(), "one row per Metric, in enum order");
+
+}  // namespace
+
+std::span<const MetricInfo> Metrics() { return kMetrics; }
+
+const MetricInfo& MetricInfoOf(Metric metric) { return kMetrics[static_cast<size_t>(metric)]; }
+
+std::string_view MetricKey(Metric metric) { return MetricInfoOf(metric).key; }
+
+std::optional<double> MetricValue(Metric metric, const JointMetrics& joint) {
+  return MetricInfoOf(metric).value(joint);
+}
+
+std::vector<Metric> MetricsWith(bool MetricInfo::*flag) {
+  std::vector<Metric> metrics;
+  for (const MetricInfo& info : kMetrics) {
+    if (info.*flag) metrics.push_back(info.metric);
+  }
+  return metrics;
+}
+
+std::optional<Metric> FindMetric(std::string_view key) {
+  for (const MetricInfo& info : kMetrics) {
+    if (info.key == key) return info.metric;
+  }
+  return std::nullopt;
+}
+
+Metric MetricFromKey(std::string_view key, bool MetricInfo::*flag) {
+  const std::optional<Metric> metric = FindMetric(key);
+  if (metric && (flag == nullptr || MetricInfoOf(*metric).*flag)) return *metric;
+  std::string list;
+  for (const MetricInfo& info : kMetrics) {
+    if (flag == nullptr || info.*flag) list += (list.empty() ? "" : ", ") + std::string(info.key);
+  }
+  throw std::invalid_argument("expected one of " + list + ", got \"" + std::string(key) + "\"");
+}
+
+bool MetricBetter(Metric metric, const std::optional<double>& a, const std::optional<double>& b) {
+  if (!a) return false;
+  if (!b) return true;
+  return MetricInfoOf(metric).lower_is_better ? *a < *b : *a > *b;
+}
+
+}  // namespace eodbench
