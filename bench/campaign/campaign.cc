@@ -188,12 +188,6 @@ long long Campaign::Runs() const {
          static_cast<long long>(controllers.size());
 }
 
-const std::vector<std::string>& CampaignScoreMetrics() {
-  static const std::vector<std::string> kMetrics = {"iae", "rmse", "rmse_10s", "iae_paper",
-                                                    "steady_rmse", "limit_cycle", "effort"};
-  return kMetrics;
-}
-
 Campaign ReadCampaign(const fs::path& path) {
   const nlohmann::json json = ReadJsonFile(path);
   Campaign campaign;
@@ -245,12 +239,12 @@ Campaign ReadCampaign(const fs::path& path) {
       campaign.vary.push_back({pointer, ReadDistribution(value, file, "vary." + pointer)});
     }
   }
-  const std::vector<std::string>& scores = CampaignScoreMetrics();
-  campaign.score = r.StringOr("score", "iae");
-  if (std::find(scores.begin(), scores.end(), campaign.score) == scores.end()) {
-    std::string list;
-    for (const std::string& m : scores) list += (list.empty() ? "" : ", ") + m;
-    r.Fail("score", "expected one of " + list + ", got \"" + campaign.score + "\"");
+  // The metrics a campaign's score may name: summed over the three joints, lower is better.
+  const std::string score = r.StringOr("score", std::string(MetricKey(campaign.score)));
+  try {
+    campaign.score = MetricFromKey(score, &MetricInfo::campaign_score);
+  } catch (const std::invalid_argument& e) {
+    r.Fail("score", e.what());
   }
   r.Finish();
 

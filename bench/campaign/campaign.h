@@ -9,6 +9,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "bench/metrics/metric_table.h"
+
 namespace eodbench {
 
 // A robustness campaign (campaigns/README.md): base scenarios, controllers, a number of
@@ -57,7 +59,7 @@ struct Campaign {
   std::uint64_t seed = 0;
   std::vector<std::pair<std::string, nlohmann::json>> set;  // fixed overrides, in key order
   std::vector<VariedField> vary;                            // in pointer order
-  std::string score = "iae";  // the metric (summed over the joints) of the pairwise comparison
+  Metric score = Metric::kIae;  // the metric (summed over the joints) of the pairwise comparison
   // SHA-256 (hex) of the campaign's canonical form: the file's JSON re-serialised with sorted
   // keys, each base scenario's likewise, and the eodbench version. A results folder is
   // refused by a campaign with another hash.
@@ -69,9 +71,6 @@ struct Campaign {
 
 // Documented bounds.
 inline constexpr long long kMaxSamples = 10'000'000;
-
-// The metrics a campaign's `score` may name (summed over the three joints, lower is better).
-const std::vector<std::string>& CampaignScoreMetrics();
 
 // Reads and validates a campaign file: the schema (unknown keys are errors), the scenarios
 // (each parsed as `eodbench run` would), the controllers (catalog names, parameter overrides

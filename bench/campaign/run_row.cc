@@ -1,5 +1,6 @@
 #include "bench/campaign/run_row.h"
 
+#include <algorithm>
 #include <charconv>
 #include <stdexcept>
 
@@ -54,12 +55,19 @@ size_t IndexOf(std::string_view name, const std::vector<std::string>& names, con
 
 }  // namespace
 
-const std::vector<std::string>& RunRowMetrics() {
-  static const std::vector<std::string> kMetrics = {
-      "rmse",        "iae",         "rmse_10s", "iae_paper",           "settling_time",
-      "steady_rmse", "limit_cycle", "max_error_after_settling", "effort",
-      "saturation_fraction", "chattering"};
+std::span<const Metric> RunRowMetrics() {
+  static const std::vector<Metric> kMetrics = MetricsWith(&MetricInfo::joint_key);
   return kMetrics;
+}
+
+std::size_t RunRowColumn(Metric metric) {
+  const std::span<const Metric> metrics = RunRowMetrics();
+  const auto it = std::find(metrics.begin(), metrics.end(), metric);
+  if (it == metrics.end()) {
+    throw std::invalid_argument("'" + std::string(MetricKey(metric)) +
+                                "' is not a column of runs.csv");
+  }
+  return static_cast<std::size_t>(it - metrics.begin());
 }
 
 std::string_view RowStatusName(RowStatus status) {
@@ -75,27 +83,14 @@ std::string_view RowStatusName(RowStatus status) {
 }
 
 void FillRunRowMetrics(const std::vector<JointMetrics>& joints, RunRow& row) {
-  const std::vector<std::string>& names = RunRowMetrics();
-  row.metrics.assign(names.size(), {});
+  const std::span<const Metric> metrics = RunRowMetrics();
+  row.metrics.assign(metrics.size(), {});
   row.failed = false;
   for (int j = 0; j < kJoints && j < static_cast<int>(joints.size()); ++j) {
+    for (size_t k = 0; k < metrics.size(); ++k) {
+      row.metrics[k][j] = MetricValue(metrics[k], joints[j]);
+    }
     const JointTrackingMetrics& t = joints[j].tracking;
-    const std::optional<JointControlMetrics>& c = joints[j].control;
-    const std::optional<double> values[] = {
-        t.rmse,
-        t.iae,
-        t.rmse_10s,
-        t.iae_paper,
-        t.settling_time,
-        t.steady_rmse,
-        t.limit_cycle,
-        t.max_error_after_settling,
-        c ? std::optional(c->effort) : std::nullopt,
-        c ? std::optional(c->saturation_fraction) : std::nullopt,
-        c ? std::optional(c->chattering) : std::nullopt,
-    };
-    static_assert(std::size(values) == 11);
-    for (size_t k = 0; k < names.size(); ++k) row.metrics[k][j] = values[k];
     const bool unsettled = t.measured_segments > 0 && !t.settling_time;
     row.failed = row.failed || unsettled || t.limit_cycle > kLimitCycleFailure;
   }
@@ -105,8 +100,9 @@ std::string RunRowHeader(const Campaign& campaign) {
   std::string header = "run,sample,scenario,controller";
   for (const VariedField& f : campaign.vary) header += "," + f.pointer;
   header += ",status,failed";
-  for (const std::string& m : RunRowMetrics()) {
-    for (int j = 1; j <= kJoints; ++j) header += "," + m + "_q" + std::to_string(j);
+  for (const Metric m : RunRowMetrics()) {
+    const std::string key(MetricKey(m));
+    for (int j = 1; j <= kJoints; ++j) header += "," + key + "_q" + std::to_string(j);
   }
   return header + ",reason";
 }
@@ -187,19 +183,17 @@ RunRow ParseRunRow(const Campaign& campaign, std::string_view line) {
   return row;
 }
 
-std::optional<double> SumOverJoints(const RunRow& row, std::string_view metric) {
-  const std::vector<std::string>& names = RunRowMetrics();
-  for (size_t k = 0; k < names.size(); ++k) {
-    if (names[k] != metric) continue;
-    if (k >= row.metrics.size()) return std::nullopt;
-    double sum = 0.0;
-    for (int j = 0; j < kJoints; ++j) {
-      if (!row.metrics[k][j]) return std::nullopt;
-      sum += *row.metrics[k][j];
-    }
-    return sum;
+std::optional<double> SumOverJoints(const RunRow& row, Metric metric) {
+  const std::span<const Metric> metrics = RunRowMetrics();
+  const auto it = std::find(metrics.begin(), metrics.end(), metric);
+  const size_t k = static_cast<size_t>(it - metrics.begin());
+  if (it == metrics.end() || k >= row.metrics.size()) return std::nullopt;
+  double sum = 0.0;
+  for (int j = 0; j < kJoints; ++j) {
+    if (!row.metrics[k][j]) return std::nullopt;
+    sum += *row.metrics[k][j];
   }
-  return std::nullopt;
+  return sum;
 }
 
 }  // namespace eodbench

@@ -3,6 +3,7 @@
 
 #include <array>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -10,6 +11,7 @@
 #include <nlohmann/json_fwd.hpp>
 
 #include "bench/campaign/campaign.h"
+#include "bench/metrics/metric_table.h"
 #include "bench/metrics/metrics.h"
 #include "controllers/common/types.h"
 
@@ -24,8 +26,12 @@ namespace eodbench {
 // says why). failed is 1 if the run diverged, a joint never settled, or a joint limit-cycled
 // above kLimitCycleFailure, else 0 (and 0 for invalid runs, which are not counted).
 
-// The metrics of each row, per joint, in column order (bench/metrics/README.md).
-const std::vector<std::string>& RunRowMetrics();
+// The metrics of each row, per joint, in column order: every joint key of the metric table
+// (bench/metrics/metric_table.h), in its order.
+std::span<const Metric> RunRowMetrics();
+// The index k of `metric` in RunRowMetrics(), as in RunRow::metrics[k].
+// @throws std::invalid_argument if it is not a column of runs.csv.
+std::size_t RunRowColumn(Metric metric);
 
 // A joint limit-cycling above this (deg, peak to peak) counts as failed.
 inline constexpr double kLimitCycleFailure = 0.5;
@@ -59,8 +65,8 @@ std::string FormatRunRow(const Campaign& campaign, const RunRow& row);
 RunRow ParseRunRow(const Campaign& campaign, std::string_view line);
 
 // The value of metric `metric` of `row`, summed over the joints (for the pairwise score);
-// empty if any joint has none.
-std::optional<double> SumOverJoints(const RunRow& row, std::string_view metric);
+// empty if any joint has none or the row has no such column.
+std::optional<double> SumOverJoints(const RunRow& row, Metric metric);
 
 }  // namespace eodbench
 

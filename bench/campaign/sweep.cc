@@ -72,6 +72,7 @@ bool DrawFigures(const fs::path& out, const Campaign& campaign) {
     if (::getppid() != parent) std::_Exit(1);
     const std::string runs = (out / "runs.csv").string(), dest = staging.string();
     const std::string title = fs::path(campaign.file).filename().string();
+    const std::string score(MetricKey(campaign.score));
     const int null_fd = ::open("/dev/null", O_RDONLY);
     if (null_fd >= 0) ::dup2(null_fd, STDIN_FILENO);
     // Debian's python3 has python3-matplotlib; EODBENCH_PYTHON names another.
@@ -80,7 +81,7 @@ bool DrawFigures(const fs::path& out, const Campaign& campaign) {
     const std::string python =
         env != nullptr ? env : (fs::exists("/usr/bin/python3", exists) ? "/usr/bin/python3" : "python3");
     ::execlp(python.c_str(), python.c_str(), script->c_str(), "--runs", runs.c_str(), "--out",
-             dest.c_str(), "--title", title.c_str(), "--score", campaign.score.c_str(),
+             dest.c_str(), "--title", title.c_str(), "--score", score.c_str(),
              static_cast<char*>(nullptr));
     std::_Exit(127);
   }

@@ -181,8 +181,7 @@ TEST(CampaignStatistics, MatchHandComputedValuesOnASmallTable) {
 //   4: b invalid                not counted             not counted
 TEST(CampaignSummary, PairsCountFailuresAndTheScoreAloneAsDefined) {
   const Campaign campaign = ReadCampaign(SmallCampaign());
-  const size_t iae = static_cast<size_t>(
-      std::find(RunRowMetrics().begin(), RunRowMetrics().end(), "iae") - RunRowMetrics().begin());
+  const size_t iae = RunRowColumn(Metric::kIae);
   struct Made {
     RowStatus status;
     bool failed;
@@ -262,7 +261,7 @@ void ExpectRowsEqualPlainRuns(const Campaign& campaign, std::initializer_list<lo
     for (size_t k = 0; k < row.metrics.size(); ++k) {
       for (int j = 0; j < kJoints; ++j) {
         EXPECT_EQ(row.metrics[k][j], from_run.metrics[k][j])
-            << "run " << run << " " << RunRowMetrics()[k] << " q" << j + 1;
+            << "run " << run << " " << MetricKey(RunRowMetrics()[k]) << " q" << j + 1;
       }
     }
     // The row survives its CSV form.
