@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <nlohmann/json.hpp>
+#include <stdexcept>
 
 #include "bench/io/format.h"
 #include "bench/io/input_error.h"
@@ -13,18 +14,6 @@ namespace {
 
 using nlohmann::json;
 
-// The gated metrics of each joint (bench/metrics/README.md) and the floor each one's bound has.
-struct Gated {
-  const char* metric;
-  double ThresholdRule::*floor;
-};
-constexpr Gated kGated[] = {
-    {"rmse", &ThresholdRule::floor_rmse},
-    {"iae", &ThresholdRule::floor_iae},
-    {"settling_time", &ThresholdRule::floor_settling},
-    {"steady_rmse", &ThresholdRule::floor_steady},
-    {"limit_cycle", &ThresholdRule::floor_steady},
-};
 constexpr double kMaxBound = 1e12;
 constexpr double kMaxRelative = 10.0;
 
@@ -119,6 +108,24 @@ const json& Bounds(const json& thresholds, const std::string& file) {
 
 }  // namespace
 
+double ThresholdRule::Floor(Metric metric) const {
+  switch (metric) {
+    case Metric::kRmse:
+      return floor_rmse;
+    case Metric::kIae:
+      return floor_iae;
+    case Metric::kSettlingTime:
+      return floor_settling;
+    case Metric::kSteadyRmse:
+    case Metric::kLimitCycle:
+      return floor_steady;
+    default:
+      break;
+  }
+  throw std::logic_error("the thresholds have no floor for '" + std::string(MetricKey(metric)) +
+                         "', which the metric table marks gated");
+}
+
 json MakeThresholds(const json& tables, const ThresholdRule& rule, const std::string& tables_file) {
   CheckRule(rule);
   json out;
@@ -140,10 +147,11 @@ json MakeThresholds(const json& tables, const ThresholdRule& rule, const std::st
       for (size_t i = 0; i < joints.size(); ++i) {
         const std::string joint_path = path + ".joints[" + std::to_string(i) + "]";
         const std::string q = "q" + std::to_string(i + 1);
-        for (const auto& [metric, floor_member] : kGated) {
+        for (const Metric gated : MetricsWith(&MetricInfo::gated)) {
+          const std::string metric(MetricKey(gated));
           const json& v = TablesMember(joints[i], metric, tables_file, joint_path);
           if (v.is_null()) continue;
-          const double floor = rule.*floor_member;
+          const double floor = rule.Floor(gated);
           // So that the bound stays within what CheckThresholds accepts.
           const double max = (kMaxBound - floor) / (1 + rule.relative);
           const double measured =

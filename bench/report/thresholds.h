@@ -6,19 +6,24 @@
 
 #include <nlohmann/json_fwd.hpp>
 
+#include "bench/metrics/metric_table.h"
+
 namespace eodbench {
 
 // The regression rule (reports/README.md): for every experiment, controller, joint and
-// gated metric, bound = measured x (1 + relative) + floor, with floors of 0.01 deg (RMSE,
-// steady RMSE, limit cycle), 0.05 deg s (IAE) and 0.05 s (settling time). A metric that was
-// null (a settling time that never settled, a steady RMSE without a steady window) gets no
-// bound.
+// gated metric (MetricInfo::gated: rmse, iae, settling_time, steady_rmse, limit_cycle),
+// bound = measured x (1 + relative) + floor, with floors of 0.01 deg (RMSE, steady RMSE,
+// limit cycle), 0.05 deg s (IAE) and 0.05 s (settling time). A metric that was null (a
+// settling time that never settled, a steady RMSE without a steady window) gets no bound.
 struct ThresholdRule {
   double relative = 0.05;
   double floor_rmse = 0.01;      // deg
   double floor_iae = 0.05;       // deg s
   double floor_settling = 0.05;  // s
   double floor_steady = 0.01;    // deg, steady RMSE and limit cycle
+
+  // The floor of a gated metric's bound. @throws std::logic_error for any other metric.
+  double Floor(Metric metric) const;
 };
 
 // Bounds for every run of a tables.json (`tables_file` names it in messages). Nothing in the

@@ -1,6 +1,7 @@
 #include "bench/report/tables.h"
 
 #include <algorithm>
+#include <stdexcept>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -8,6 +9,7 @@
 #include "bench/catalog/control_laws.h"
 #include "bench/io/input_error.h"
 #include "bench/io/json_reader.h"
+#include "bench/metrics/metric_table.h"
 #include "bench/report/tables_markdown.h"
 #include "bench/report/thresholds.h"
 #include "bench/runner/experiment.h"
@@ -98,6 +100,24 @@ TEST(Thresholds, RuleIsMeasuredTimesOnePointZeroFivePlusFloor) {
   EXPECT_DOUBLE_EQ(t["thresholds"]["exp1"]["pid"]["q1"]["limit_cycle"].get<double>(), 0.5 * 1.05 + 0.01);
   EXPECT_FALSE(t["thresholds"]["exp1"]["pid"]["q3"].contains("settling_time"));
   EXPECT_FALSE(t["thresholds"]["exp1"]["pid"]["q3"].contains("steady_rmse"));
+}
+
+// The metric table says which metrics are gated; the rule has a floor for each, and none for
+// the others.
+TEST(Thresholds, EveryGatedMetricHasItsFloor) {
+  const ThresholdRule rule{0.05, 1.0, 2.0, 3.0, 4.0};
+  EXPECT_EQ(rule.Floor(Metric::kRmse), 1.0);
+  EXPECT_EQ(rule.Floor(Metric::kIae), 2.0);
+  EXPECT_EQ(rule.Floor(Metric::kSettlingTime), 3.0);
+  EXPECT_EQ(rule.Floor(Metric::kSteadyRmse), 4.0);
+  EXPECT_EQ(rule.Floor(Metric::kLimitCycle), 4.0);
+  for (const MetricInfo& info : Metrics()) {
+    if (info.gated) {
+      EXPECT_NO_THROW(rule.Floor(info.metric)) << info.key;
+    } else {
+      EXPECT_THROW(rule.Floor(info.metric), std::logic_error) << info.key;
+    }
+  }
 }
 
 TEST(Thresholds, CheckPassesOnItsOwnResultsAndFailsOnWorseOnes) {
