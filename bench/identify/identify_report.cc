@@ -38,9 +38,14 @@ nlohmann::json Optional(const std::optional<double>& v) {
 }
 
 nlohmann::json CellJson(const CellComparison& c) {
-  return {{"experiment", c.experiment}, {"controller", c.controller}, {"metric", c.metric},
-          {"joint", c.joint},           {"ours", Optional(c.ours)},  {"paper", Optional(c.paper)},
-          {"in_sample", c.in_sample},   {"log_ratio", Optional(c.log_ratio)}};
+  return {{"experiment", c.experiment},
+          {"controller", c.controller},
+          {"metric", std::string(MetricKey(c.metric))},
+          {"joint", c.joint},
+          {"ours", Optional(c.ours)},
+          {"paper", Optional(c.paper)},
+          {"in_sample", c.in_sample},
+          {"log_ratio", Optional(c.log_ratio)}};
 }
 
 nlohmann::json ClaimsJson(const std::vector<ClaimVerdict>& claims) {
@@ -80,8 +85,8 @@ void CellsTable(std::ostringstream& md, const std::vector<CellComparison>& cells
   md << "| controller | metric | joint | paper | ours | log(ours/paper) | |\n|---|---|---|---|---|---|---|\n";
   for (const CellComparison& c : cells) {
     if (c.experiment != experiment) continue;
-    md << "| " << c.controller << " | " << c.metric << " | q" << c.joint << " | " << Num(c.paper)
-       << " | " << Num(c.ours) << " | " << Num(c.log_ratio) << " | "
+    md << "| " << c.controller << " | " << MetricKey(c.metric) << " | q" << c.joint << " | "
+       << Num(c.paper) << " | " << Num(c.ours) << " | " << Num(c.log_ratio) << " | "
        << (c.in_sample ? "fitted" : "out of sample") << " |\n";
   }
   md << "\n";
@@ -113,13 +118,16 @@ std::vector<TableSummary> SummarizeTables(const std::vector<CellComparison>& cel
       std::vector<double> a;
       for (const CellComparison& c : cells) {
         if (c.experiment != p.name || c.in_sample) continue;
-        if ((c.metric == "settling_time") == (errors == 1)) continue;
-        if (c.metric == "settling_time" && c.ours.has_value() != c.paper.has_value()) ++s.settling_mismatch;
+        if ((c.metric == Metric::kSettlingTime) == (errors == 1)) continue;
+        if (c.metric == Metric::kSettlingTime && c.ours.has_value() != c.paper.has_value()) {
+          ++s.settling_mismatch;
+        }
         if (!c.log_ratio) continue;
         const double v = std::abs(*c.log_ratio);
         if (v > s.worst_abs || a.empty()) {
           s.worst_abs = v;
-          s.worst_cell = c.controller + " q" + std::to_string(c.joint) + " " + c.metric;
+          s.worst_cell =
+              c.controller + " q" + std::to_string(c.joint) + " " + std::string(MetricKey(c.metric));
         }
         a.push_back(v);
       }

@@ -40,7 +40,7 @@ RunScore Score(const Case& c) {
   }
   if (result.status != RunStatus::kOk || metrics.size() != kJoints) return score;
   score.ok = true;
-  for (int j = 0; j < kJoints; ++j) score.joints[j] = JointScoreOf(metrics[j]);
+  for (int j = 0; j < kJoints; ++j) score.joints[j] = std::move(metrics[j]);
   return score;
 }
 
@@ -52,27 +52,17 @@ std::vector<CellComparison> Compare(const ScoreTable& ours, const PaperTables& p
     if (p == nullptr) continue;
     for (const char* controller : kPaperControllers) {
       const RunScore& run = ours.at(experiment).at(controller);
-      for (const char* metric : {"settling_time", "rmse_10s", "iae_paper"}) {
+      for (const PaperColumn& column : kPaperColumns) {
         for (int j = 0; j < kJoints; ++j) {
           CellComparison c;
           c.experiment = experiment;
           c.controller = controller;
-          c.metric = metric;
+          c.metric = column.metric;
           c.joint = j + 1;
-          const std::string m = metric;
-          const JointScore& s = run.joints[j];
-          if (m == "settling_time") {
-            c.paper = p->settling_time.at(controller)[j];
-            if (run.ok) c.ours = s.settling_time;
-          } else if (m == "rmse_10s") {
-            c.paper = p->rmse.at(controller)[j];
-            if (run.ok) c.ours = s.rmse_10s;
-          } else {
-            c.paper = p->iae.at(controller)[j];
-            if (run.ok) c.ours = s.iae_paper;
-          }
+          c.paper = (p->*column.table).at(controller)[j];
+          if (run.ok) c.ours = MetricValue(column.metric, run.joints[j]);
           c.in_sample = experiment == "exp1" && std::string(controller) == "abftsmc" &&
-                        m != "iae_paper";
+                        column.metric != Metric::kIaePaper;
           if (c.ours && c.paper && *c.ours > 0.0 && *c.paper > 0.0) {
             c.log_ratio = std::log(*c.ours / *c.paper);
           }

@@ -33,7 +33,8 @@ inline constexpr std::array<double, 3> kPaperSizeSteps = {14.0, 10.0, 10.0};
 struct CellComparison {
   std::string experiment;  // "exp1"
   std::string controller;  // "abftsmc"
-  std::string metric;      // "settling_time", "rmse_10s" (paper's RMSE), "iae_paper" (its IAE)
+  Metric metric = Metric::kSettlingTime;  // of kPaperColumns: rmse_10s is the paper's RMSE,
+                                          // iae_paper its IAE
   int joint = 1;           // 1-based
   std::optional<double> ours;   // empty: never settled (or the run diverged)
   std::optional<double> paper;  // empty: the paper's dash

@@ -1,7 +1,6 @@
 #include "bench/report/claims.h"
 
 #include <algorithm>
-#include <limits>
 #include <nlohmann/json.hpp>
 
 #include "bench/io/format.h"
@@ -10,9 +9,9 @@ namespace eodbench {
 namespace {
 
 // Three decimals, "—" for a settling time that never came.
-std::string Cell(const JointScore& joint, ClaimMetric metric) {
-  if (!joint.Has(metric)) return "—";
-  return FormatFixed(joint.Value(metric), 3);
+std::string Cell(const JointMetrics& joint, Metric metric) {
+  const std::optional<double> value = MetricValue(metric, joint);
+  return value ? FormatFixed(*value, 3) : "—";
 }
 
 bool Usable(const std::map<std::string, RunScore>& runs, const std::string& controller) {
@@ -22,95 +21,12 @@ bool Usable(const std::map<std::string, RunScore>& runs, const std::string& cont
 
 }  // namespace
 
-std::string_view ClaimMetricKey(ClaimMetric metric) {
-  switch (metric) {
-    case ClaimMetric::kSettlingTime:
-      return "settling_time";
-    case ClaimMetric::kRmse:
-      return "rmse";
-    case ClaimMetric::kIae:
-      return "iae";
-    case ClaimMetric::kRmse10s:
-      return "rmse_10s";
-    case ClaimMetric::kIaePaper:
-      return "iae_paper";
-    case ClaimMetric::kSteadyRmse:
-      return "steady_rmse";
-    case ClaimMetric::kLimitCycle:
-      return "limit_cycle";
-    case ClaimMetric::kPeakDeviation:
-      return "peak_deviation";
-    case ClaimMetric::kRecoveryTime:
-      return "recovery_time";
-    case ClaimMetric::kChattering:
-      return "chattering";
-  }
-  return "";
-}
-
-double JointScore::Value(ClaimMetric metric) const {
-  constexpr double kNever = std::numeric_limits<double>::infinity();
-  switch (metric) {
-    case ClaimMetric::kSettlingTime:
-      return settling_time.value_or(kNever);
-    case ClaimMetric::kRmse:
-      return rmse;
-    case ClaimMetric::kIae:
-      return iae;
-    case ClaimMetric::kRmse10s:
-      return rmse_10s;
-    case ClaimMetric::kIaePaper:
-      return iae_paper;
-    case ClaimMetric::kSteadyRmse:
-      return steady_rmse.value_or(kNever);
-    case ClaimMetric::kLimitCycle:
-      return limit_cycle;
-    case ClaimMetric::kPeakDeviation:
-      return peak_deviation;
-    case ClaimMetric::kRecoveryTime:
-      return recovery_time.value_or(kNever);
-    case ClaimMetric::kChattering:
-      return chattering;
-  }
-  return 0.0;
-}
-
-bool JointScore::Has(ClaimMetric metric) const {
-  if (metric == ClaimMetric::kSettlingTime) return settling_time.has_value();
-  if (metric == ClaimMetric::kSteadyRmse) return steady_rmse.has_value();
-  if (metric == ClaimMetric::kRecoveryTime) return recovery_time.has_value();
-  return true;
-}
-
-JointScore JointScoreOf(const JointMetrics& metrics) {
-  const JointTrackingMetrics& m = metrics.tracking;
-  JointScore score;
-  score.settling_time = m.settling_time;
-  score.rmse = m.rmse;
-  score.iae = m.iae;
-  score.rmse_10s = m.rmse_10s;
-  score.iae_paper = m.iae_paper;
-  score.steady_rmse = m.steady_rmse;
-  score.limit_cycle = m.limit_cycle;
-  score.recovery_time = 0.0;
-  for (const DisturbanceMetrics& d : metrics.disturbances) {
-    score.peak_deviation = std::max(score.peak_deviation, d.peak_deviation);
-    if (!d.recovery_time) {
-      score.recovery_time.reset();
-    } else if (score.recovery_time) {
-      score.recovery_time = std::max(*score.recovery_time, *d.recovery_time);
-    }
-  }
-  score.chattering = metrics.control ? metrics.control->chattering : 0.0;
-  return score;
-}
-
 std::span<const Claim> PaperClaims() {
   using enum ClaimKind;
-  constexpr ClaimMetric kSettling = ClaimMetric::kSettlingTime;
+  constexpr Metric kSettling = Metric::kSettlingTime;
   // The paper's RMSE and IAE columns are its 10 s window (reports/README.md): like with like.
-  constexpr ClaimMetric kRmse = ClaimMetric::kRmse10s;
-  constexpr ClaimMetric kIae = ClaimMetric::kIaePaper;
+  constexpr Metric kRmse = Metric::kRmse10s;
+  constexpr Metric kIae = Metric::kIaePaper;
   static const std::vector<Claim> kClaims = {
       {"exp1-settling", "ABFTSMC has the shortest settling time on all three joints in exp1 (Table 4)",
        "exp1", kBest, {kSettling}, "abftsmc", "", {1, 2, 3}},
@@ -166,20 +82,22 @@ std::vector<ClaimVerdict> EvaluateClaims(std::span<const Claim> claims, const Sc
     };
     for (int joint : claim.joints) {
       const std::string q = "q" + std::to_string(joint);
-      const JointScore& mine = runs.at(claim.controller).joints[joint - 1];
-      for (ClaimMetric metric : claim.metrics) {
-        const std::string key(ClaimMetricKey(metric));
+      const JointMetrics& mine = runs.at(claim.controller).joints[joint - 1];
+      for (Metric metric : claim.metrics) {
+        const std::string key(MetricKey(metric));
+        const std::optional<double> my_value = MetricValue(metric, mine);
         if (claim.kind == ClaimKind::kNeverSettles) {
-          holds = holds && !mine.Has(metric);
+          holds = holds && !my_value;
           add(q + " " + key + " " + Cell(mine, metric));
           continue;
         }
         std::string line = q + " " + key + ": " + claim.controller + " " + Cell(mine, metric);
         for (const std::string& rival : rivals) {
-          const JointScore& theirs = runs.at(rival).joints[joint - 1];
+          const JointMetrics& theirs = runs.at(rival).joints[joint - 1];
+          const std::optional<double> their_value = MetricValue(metric, theirs);
           const bool ok = claim.kind == ClaimKind::kWorst
-                              ? mine.Value(metric) > theirs.Value(metric)
-                              : mine.Value(metric) < theirs.Value(metric);
+                              ? MetricBetter(metric, their_value, my_value)
+                              : MetricBetter(metric, my_value, their_value);
           holds = holds && ok;
           line += ", " + rival + " " + Cell(theirs, metric);
         }
@@ -195,10 +113,10 @@ std::vector<ClaimVerdict> EvaluateClaims(std::span<const Claim> claims, const Sc
 
 std::span<const Claim> PrecisionClaims() {
   using enum ClaimKind;
-  constexpr ClaimMetric kSettling = ClaimMetric::kSettlingTime;
-  constexpr ClaimMetric kSteady = ClaimMetric::kSteadyRmse;
-  constexpr ClaimMetric kCycle = ClaimMetric::kLimitCycle;
-  constexpr ClaimMetric kRmse = ClaimMetric::kRmse;
+  constexpr Metric kSettling = Metric::kSettlingTime;
+  constexpr Metric kSteady = Metric::kSteadyRmse;
+  constexpr Metric kCycle = Metric::kLimitCycle;
+  constexpr Metric kRmse = Metric::kRmse;
   static const std::vector<Claim> kClaims = {
       {"small-steps-settling", "ABFTSMC settles fastest on all three joints after small steps",
        "precision-small-steps", kBest, {kSettling}, "abftsmc", "", {1, 2, 3}},
@@ -207,13 +125,13 @@ std::span<const Claim> PrecisionClaims() {
       {"small-steps-no-hunting", "ABFTSMC has the smallest limit cycle on all three joints after small steps",
        "precision-small-steps", kBest, {kCycle}, "abftsmc", "", {1, 2, 3}},
       {"small-steps-chattering", "ABFTSMC's command chatters least on all three joints (small steps)",
-       "precision-small-steps", kBest, {ClaimMetric::kChattering}, "abftsmc", "", {1, 2, 3}},
+       "precision-small-steps", kBest, {Metric::kChattering}, "abftsmc", "", {1, 2, 3}},
       {"slow-tracking-accuracy", "ABFTSMC tracks a slow sinusoid with the lowest RMSE on all three joints",
        "precision-slow-tracking", kBest, {kRmse}, "abftsmc", "", {1, 2, 3}},
       {"knocks-deviation", "ABFTSMC is knocked the least far off its pose on all three joints",
-       "precision-knocks", kBest, {ClaimMetric::kPeakDeviation}, "abftsmc", "", {1, 2, 3}},
+       "precision-knocks", kBest, {Metric::kPeakDeviation}, "abftsmc", "", {1, 2, 3}},
       {"knocks-recovery", "ABFTSMC recovers from knocks fastest on all three joints",
-       "precision-knocks", kBest, {ClaimMetric::kRecoveryTime}, "abftsmc", "", {1, 2, 3}},
+       "precision-knocks", kBest, {Metric::kRecoveryTime}, "abftsmc", "", {1, 2, 3}},
       {"grab-accuracy", "ABFTSMC tracks with the lowest RMSE on all three joints when it grabs the package",
        "precision-grab", kBest, {kRmse}, "abftsmc", "", {1, 2, 3}},
       {"grab-pid-most-affected", "When it grabs the package, the PID is the worst of the three on q2 and q3 (RMSE)",
@@ -229,10 +147,11 @@ ScoreTable PaperScores(const PaperTables& paper) {
       RunScore& run = scores[e.name][controller];
       run.ok = true;
       for (int j = 0; j < kJoints; ++j) {
-        run.joints[j].settling_time = e.settling_time.at(controller)[j];
+        JointTrackingMetrics& tracking = run.joints[j].tracking;
+        tracking.settling_time = e.settling_time.at(controller)[j];
         // The paper's columns are its 10 s window's (an inference, reports/README.md).
-        run.joints[j].rmse_10s = e.rmse.at(controller)[j].value_or(0.0);
-        run.joints[j].iae_paper = e.iae.at(controller)[j].value_or(0.0);
+        tracking.rmse_10s = e.rmse.at(controller)[j].value_or(0.0);
+        tracking.iae_paper = e.iae.at(controller)[j].value_or(0.0);
       }
     }
   }

@@ -11,6 +11,7 @@
 
 #include <nlohmann/json_fwd.hpp>
 
+#include "bench/metrics/metric_table.h"
 #include "controllers/common/types.h"
 
 namespace eodbench {
@@ -30,6 +31,18 @@ struct PaperExperiment {
   std::map<std::string, PaperRow> settling_time;  // s
   std::map<std::string, PaperRow> rmse;           // deg, never empty
   std::map<std::string, PaperRow> iae;            // deg s, never empty
+};
+
+// A column of the paper's tables and the metric of ours it is set beside: its settling time,
+// and its RMSE and IAE, which are our 10 s window's (an inference, reports/README.md).
+struct PaperColumn {
+  Metric metric;
+  const std::map<std::string, PaperRow> PaperExperiment::*table;
+};
+inline constexpr PaperColumn kPaperColumns[] = {
+    {Metric::kSettlingTime, &PaperExperiment::settling_time},
+    {Metric::kRmse10s, &PaperExperiment::rmse},
+    {Metric::kIaePaper, &PaperExperiment::iae},
 };
 
 // reports/paper.json: Tables 4-9, typed in by hand.

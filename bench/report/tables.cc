@@ -152,7 +152,7 @@ ScoreTable RunScores(const Tables& tables, const std::vector<size_t>& scenarios,
       RunScore& score = scores[key][run.controller];
       score.ok = run.status == RunStatus::kOk;
       if (!score.ok) continue;
-      for (int j = 0; j < kJoints; ++j) score.joints[j] = JointScoreOf(run.joints[j]);
+      for (int j = 0; j < kJoints; ++j) score.joints[j] = run.joints[j];
     }
   }
   return scores;

@@ -2,8 +2,10 @@
 
 #include <optional>
 #include <sstream>
+#include <utility>
 
 #include "bench/io/format.h"
+#include "bench/metrics/metric_table.h"
 
 namespace eodbench {
 namespace {
@@ -21,29 +23,12 @@ std::string Label(const std::string& controller) {
   return controller;
 }
 
-// The three metrics set beside the paper's columns: its settling time, and its RMSE and IAE,
-// which are our 10 s window's (the inference explained in the note below the tables).
-struct PaperColumn {
-  const char* heading;
-  std::optional<double> (*ours)(const JointMetrics&);
-  const std::map<std::string, PaperRow> PaperExperiment::*paper;
-};
-
-const PaperColumn kPaperColumns[] = {
-    {"settling", [](const JointMetrics& m) { return m.tracking.settling_time; },
-     &PaperExperiment::settling_time},
-    {"RMSE₁₀", [](const JointMetrics& m) { return std::optional(m.tracking.rmse_10s); },
-     &PaperExperiment::rmse},
-    {"IAE (paper)", [](const JointMetrics& m) { return std::optional(m.tracking.iae_paper); },
-     &PaperExperiment::iae},
-};
-
-using Getter = std::optional<double> (*)(const JointMetrics&);
-
 // "a / b / c" of one metric over the three joints.
-std::string PerJoint(const TableRun& run, Getter get, int digits) {
+std::string PerJoint(const TableRun& run, Metric metric, int digits) {
   std::string cell;
-  for (int j = 0; j < kJoints; ++j) cell += (j ? " / " : "") + Cell(get(run.joints[j]), digits);
+  for (int j = 0; j < kJoints; ++j) {
+    cell += (j ? " / " : "") + Cell(MetricValue(metric, run.joints[j]), digits);
+  }
   return cell;
 }
 
@@ -60,7 +45,7 @@ void MainTable(std::ostringstream& md, const Tables& tables, size_t s) {
   }
   md << "| controller";
   for (const PaperColumn& column : kPaperColumns) {
-    for (int j = 1; j <= kJoints; ++j) md << " | " << column.heading << " q" << j;
+    for (int j = 1; j <= kJoints; ++j) md << " | " << MetricInfoOf(column.metric).name << " q" << j;
   }
   md << " |\n|---|---|---|---|---|---|---|---|---|---|\n";
   for (size_t c = 0; c < tables.controllers.size(); ++c) {
@@ -69,10 +54,10 @@ void MainTable(std::ostringstream& md, const Tables& tables, size_t s) {
     for (const PaperColumn& column : kPaperColumns) {
       for (int j = 0; j < kJoints; ++j) {
         std::string cell = run.status == RunStatus::kOk
-                               ? "**" + Cell(column.ours(run.joints[j])) + "**"
+                               ? "**" + Cell(MetricValue(column.metric, run.joints[j])) + "**"
                                : "diverged";
         if (paper != nullptr) {
-          const auto& table = paper->*column.paper;
+          const auto& table = paper->*column.table;
           if (const auto it = table.find(run.controller); it != table.end()) {
             cell += " (" + Cell(it->second[j]) + ")";
           }
@@ -87,18 +72,21 @@ void MainTable(std::ostringstream& md, const Tables& tables, size_t s) {
 // The precision suite's headline: settling, steady RMSE and limit cycle, which separate
 // controllers that the slew limit of the paper's experiments makes look alike.
 void PrecisionTable(std::ostringstream& md, const Tables& tables, size_t s) {
-  md << "| controller | settling (s) | steady RMSE (deg) | limit cycle (deg) |\n|---|---|---|---|\n";
+  // Each metric with its digits.
+  constexpr std::pair<Metric, int> kColumns[] = {
+      {Metric::kSettlingTime, 3}, {Metric::kSteadyRmse, 4}, {Metric::kLimitCycle, 4}};
+  md << "| controller";
+  for (const auto& [metric, digits] : kColumns) {
+    md << " | " << MetricInfoOf(metric).name << " (" << MetricInfoOf(metric).unit << ")";
+  }
+  md << " |\n|---|---|---|---|\n";
   for (size_t c = 0; c < tables.controllers.size(); ++c) {
     const TableRun& run = tables.Run(s, c);
-    if (run.status != RunStatus::kOk) {
-      md << "| " << Label(run.controller) << " | diverged | diverged | diverged |\n";
-      continue;
+    md << "| " << Label(run.controller);
+    for (const auto& [metric, digits] : kColumns) {
+      md << " | " << (run.status == RunStatus::kOk ? PerJoint(run, metric, digits) : "diverged");
     }
-    md << "| " << Label(run.controller) << " | "
-       << PerJoint(run, [](const JointMetrics& m) { return m.tracking.settling_time; }, 3) << " | "
-       << PerJoint(run, [](const JointMetrics& m) { return m.tracking.steady_rmse; }, 4) << " | "
-       << PerJoint(run, [](const JointMetrics& m) { return std::optional(m.tracking.limit_cycle); }, 4)
-       << " |\n";
+    md << " |\n";
   }
 }
 
@@ -151,15 +139,16 @@ void FurtherMetrics(std::ostringstream& md, const Tables& tables, size_t s) {
         "saturated at ±12 V, chattering index (V/s), max |e| after first entering the band (deg).\n\n"
      << "| controller | RMSE (49) | IAE (49) | steady RMSE | limit cycle | effort | saturated | chattering | max e after band |\n"
      << "|---|---|---|---|---|---|---|---|---|\n";
-  const std::pair<Getter, int> columns[] = {
-      {[](const JointMetrics& m) { return std::optional(m.tracking.rmse); }, 3},
-      {[](const JointMetrics& m) { return std::optional(m.tracking.iae); }, 3},
-      {[](const JointMetrics& m) { return m.tracking.steady_rmse; }, 3},
-      {[](const JointMetrics& m) { return std::optional(m.tracking.limit_cycle); }, 3},
-      {[](const JointMetrics& m) { return m.control ? std::optional(m.control->effort) : std::nullopt; }, 0},
-      {[](const JointMetrics& m) { return m.control ? std::optional(m.control->saturation_fraction) : std::nullopt; }, 3},
-      {[](const JointMetrics& m) { return m.control ? std::optional(m.control->chattering) : std::nullopt; }, 2},
-      {[](const JointMetrics& m) { return m.tracking.max_error_after_settling; }, 3},
+  // Each metric with its digits, in the heading's order.
+  constexpr std::pair<Metric, int> kColumns[] = {
+      {Metric::kRmse, 3},
+      {Metric::kIae, 3},
+      {Metric::kSteadyRmse, 3},
+      {Metric::kLimitCycle, 3},
+      {Metric::kEffort, 0},
+      {Metric::kSaturationFraction, 3},
+      {Metric::kChattering, 2},
+      {Metric::kMaxErrorAfterSettling, 3},
   };
   for (size_t c = 0; c < tables.controllers.size(); ++c) {
     const TableRun& run = tables.Run(s, c);
@@ -169,7 +158,7 @@ void FurtherMetrics(std::ostringstream& md, const Tables& tables, size_t s) {
       continue;
     }
     md << "| " << run.controller;
-    for (const auto& [get, digits] : columns) md << " | " << PerJoint(run, get, digits);
+    for (const auto& [metric, digits] : kColumns) md << " | " << PerJoint(run, metric, digits);
     md << " |\n";
   }
   md << "\n";

@@ -18,14 +18,14 @@ bool Finite(double v) { return std::isfinite(v); }
 
 nlohmann::json Value(double v) { return Finite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
 
-std::string Number(double v, HeadlineMetric metric) {
-  if (!Finite(v)) return metric == HeadlineMetric::kSettlingTime ? "never" : "–";
+std::string Number(double v, Metric metric) {
+  if (!Finite(v)) return metric == Metric::kSettlingTime ? "never" : "–";
   return FormatSignificant(v, 3);
 }
 
-std::string WithUnit(double v, HeadlineMetric metric) {
+std::string WithUnit(double v, Metric metric) {
   const std::string n = Number(v, metric);
-  return Finite(v) ? n + " " + std::string(HeadlineMetricUnit(metric)) : n;
+  return Finite(v) ? n + " " + std::string(MetricInfoOf(metric).unit) : n;
 }
 
 std::string Level(const Effect& effect, double value) {
@@ -36,13 +36,13 @@ std::string Level(const Effect& effect, double value) {
 
 // The change against the baseline: relative, or absolute (with the unit) when the baseline is
 // below the metric's floor, where a ratio would only magnify nothing.
-std::string Change(double v, double v0, HeadlineMetric metric) {
+std::string Change(double v, double v0, Metric metric) {
   if (Finite(v0) && !Finite(v)) return "none";
   if (!Finite(v0) && Finite(v)) return "new";
   if (!Finite(v0)) return "";
   if (v0 < MetricFloor(metric)) {
     if (v == v0) return "";
-    return (v > v0 ? "+" : "") + FormatSignificant(v - v0, 2) + " " + std::string(HeadlineMetricUnit(metric));
+    return (v > v0 ? "+" : "") + FormatSignificant(v - v0, 2) + " " + std::string(MetricInfoOf(metric).unit);
   }
   const double pct = 100.0 * (v / v0 - 1.0);
   std::string s = FormatFixed(pct, std::fabs(pct) < 10.0 ? 1 : 0);
@@ -69,12 +69,12 @@ std::string FlipText(const Study& study, const std::vector<Flip>& flips) {
 // Every (scenario, metric) cell of the study.
 struct Cell {
   size_t scenario;
-  HeadlineMetric metric;
+  Metric metric;
 };
 std::vector<Cell> Cells(const Study& study) {
   std::vector<Cell> cells;
   for (size_t s = 0; s < study.scenarios.size(); ++s) {
-    for (HeadlineMetric m : HeadlineMetrics(study.kinds[s])) cells.push_back({s, m});
+    for (Metric m : HeadlineMetrics(study.kinds[s])) cells.push_back({s, m});
   }
   return cells;
 }
@@ -82,7 +82,7 @@ std::vector<Cell> Cells(const Study& study) {
 struct Move {
   double rel = -1.0;
   size_t plant = 0, scenario = 0, controller = 0;
-  HeadlineMetric metric = HeadlineMetric::kRmse10s;
+  Metric metric = Metric::kRmse10s;
 };
 
 // The largest relative move of a finite headline metric under effect `e` (either end).
@@ -122,7 +122,7 @@ std::string MoveSentence(const Study& study, const Move& m) {
   }
   return std::string("`") + std::string(effect.key) + "` at " + Level(effect, plant.value) +
          (v > v0 ? " raises " : " lowers ") + study.controllers[m.controller] + "'s " +
-         std::string(HeadlineMetricKey(m.metric)) + " on " + study.scenarios[m.scenario] +
+         std::string(MetricKey(m.metric)) + " on " + study.scenarios[m.scenario] +
          " from " + WithUnit(v0, m.metric) + " to " + WithUnit(v, m.metric) +
          " (mean of the joints, " + Change(v, v0, m.metric) + "; on q" + std::to_string(joint + 1) + " " +
          WithUnit(JointValue(base.joints[joint], m.metric), m.metric) + " → " +
@@ -159,7 +159,7 @@ std::vector<std::string> StudyFindings(const Study& study) {
         for (size_t c = 0; c < study.controllers.size(); ++c) {
           if (Finite(base.values[c]) != Finite(now.values[c])) {
             lost.push_back(study.controllers[c] + (Finite(now.values[c]) ? " gains a " : " loses its ") +
-                           std::string(HeadlineMetricKey(cell.metric)) + " on " +
+                           std::string(MetricKey(cell.metric)) + " on " +
                            study.scenarios[cell.scenario] + " at " + Level(effect, level));
           }
         }
@@ -168,7 +168,7 @@ std::vector<std::string> StudyFindings(const Study& study) {
           ++ranking_total;
           if (ranking.size() < kMaxListed) {
             ranking.push_back(study.scenarios[cell.scenario] + " " +
-                              std::string(HeadlineMetricKey(cell.metric)) + " at " +
+                              std::string(MetricKey(cell.metric)) + " at " +
                               Level(effect, level) + ": " + Names(study, now.best) + " (baseline " +
                               Names(study, base.best) + ")");
           }
@@ -207,7 +207,7 @@ std::vector<std::string> StudyFindings(const Study& study) {
   // How far apart the controllers are, per suite: the baseline's largest spread, and the
   // effect that widens a cell's spread most against the baseline's.
   for (SectionKind kind : {SectionKind::kPaper, SectionKind::kPrecision}) {
-    for (HeadlineMetric m : HeadlineMetrics(kind)) {
+    for (Metric m : HeadlineMetrics(kind)) {
       double base_max = 0.0, widen = 0.0, overall = 0.0;
       std::string base_where, widen_what;
       bool any = false;
@@ -232,7 +232,7 @@ std::vector<std::string> StudyFindings(const Study& study) {
       }
       if (!any) continue;
       std::string s = std::string(kind == SectionKind::kPaper ? "Paper experiments" : "Precision suite") +
-                      ", " + std::string(HeadlineMetricKey(m)) +
+                      ", " + std::string(MetricKey(m)) +
                       ": on the ideal plant the worst controller is at most " + Spread(base_max) +
                       "× the best" + (base_where.empty() ? "" : " (" + base_where + ")");
       if (!widen_what.empty()) {
@@ -260,8 +260,8 @@ nlohmann::json StudyJson(const Study& study) {
       {"headline", "mean over the three joints; lower is better"},
       {"metrics", {{"paper", nlohmann::json::array()}, {"precision", nlohmann::json::array()}}}};
   for (SectionKind kind : {SectionKind::kPaper, SectionKind::kPrecision}) {
-    for (HeadlineMetric m : HeadlineMetrics(kind)) {
-      j["design"]["metrics"][std::string(SectionKindName(kind))].push_back(HeadlineMetricKey(m));
+    for (Metric m : HeadlineMetrics(kind)) {
+      j["design"]["metrics"][std::string(SectionKindName(kind))].push_back(MetricKey(m));
     }
   }
   j["scenarios"] = nlohmann::json::array();
@@ -289,22 +289,22 @@ nlohmann::json StudyJson(const Study& study) {
     nlohmann::json scenarios = nlohmann::json::object();
     for (size_t s = 0; s < study.scenarios.size(); ++s) {
       nlohmann::json controllers = nlohmann::json::object();
-      const std::vector<HeadlineMetric> metrics = HeadlineMetrics(study.kinds[s]);
+      const std::vector<Metric> metrics = HeadlineMetrics(study.kinds[s]);
       for (size_t c = 0; c < study.controllers.size(); ++c) {
         const RunScore& run = study.Run(p, s, c);
         nlohmann::json headline = nlohmann::json::object(), joints = nlohmann::json::array();
-        for (HeadlineMetric m : metrics) headline[std::string(HeadlineMetricKey(m))] = Value(Headline(run, m));
+        for (Metric m : metrics) headline[std::string(MetricKey(m))] = Value(Headline(run, m));
         for (int q = 0; q < kJoints && run.ok; ++q) {
           nlohmann::json joint = nlohmann::json::object();
-          for (HeadlineMetric m : metrics) {
-            joint[std::string(HeadlineMetricKey(m))] = Value(JointValue(run.joints[q], m));
+          for (Metric m : metrics) {
+            joint[std::string(MetricKey(m))] = Value(JointValue(run.joints[q], m));
           }
           joints.push_back(joint);
         }
         controllers[study.controllers[c]] = {{"ok", run.ok}, {"headline", headline}, {"joints", joints}};
       }
       nlohmann::json rankings = nlohmann::json::object();
-      for (HeadlineMetric m : metrics) {
+      for (Metric m : metrics) {
         const Ranking r = RankControllers(study, p, s, m);
         nlohmann::json order = nlohmann::json::array(), best = nlohmann::json::array(),
                        flips = nlohmann::json::array();
@@ -313,7 +313,7 @@ nlohmann::json StudyJson(const Study& study) {
         for (const Flip& f : Flips(RankControllers(study, 0, s, m), r)) {
           flips.push_back({study.controllers[f.better], study.controllers[f.worse]});
         }
-        rankings[std::string(HeadlineMetricKey(m))] = {
+        rankings[std::string(MetricKey(m))] = {
             {"order", order}, {"best", best}, {"spread", Value(r.spread)}, {"flips", flips}};
       }
       scenarios[study.scenarios[s]] = {{"controllers", controllers}, {"rankings", rankings}};
@@ -351,7 +351,7 @@ std::string StudyMarkdown(const Study& study) {
       if (s > largest || where == "–") {
         largest = s;
         where = Spread(s) + " (" + study.scenarios[cell.scenario] + ", " +
-                std::string(HeadlineMetricKey(cell.metric)) + ")";
+                std::string(MetricKey(cell.metric)) + ")";
       }
     }
     return where;
@@ -385,8 +385,8 @@ std::string StudyMarkdown(const Study& study) {
   md += "\n## Baseline: every effect stripped\n\n" + header + " best | spread |\n" + rule + "---|---|\n";
   for (const Cell& cell : cells) {
     const Ranking r = RankControllers(study, 0, cell.scenario, cell.metric);
-    md += "| " + study.scenarios[cell.scenario] + " | " + std::string(HeadlineMetricKey(cell.metric)) +
-          " (" + std::string(HeadlineMetricUnit(cell.metric)) + ") |";
+    md += "| " + study.scenarios[cell.scenario] + " | " + std::string(MetricKey(cell.metric)) +
+          " (" + std::string(MetricInfoOf(cell.metric).unit) + ") |";
     for (double v : r.values) md += " " + Number(v, cell.metric) + " |";
     md += " " + Names(study, r.best) + " | " + Spread(r.spread) + " |\n";
   }
@@ -407,7 +407,7 @@ std::string StudyMarkdown(const Study& study) {
       for (bool high : {false, true}) {
         const size_t p = study.PlantOf(e, high);
         const Ranking r = RankControllers(study, p, cell.scenario, cell.metric);
-        md += "| " + study.scenarios[cell.scenario] + " | " + std::string(HeadlineMetricKey(cell.metric)) +
+        md += "| " + study.scenarios[cell.scenario] + " | " + std::string(MetricKey(cell.metric)) +
               " | " + Level(effect, study.plants[p].value) + " |";
         for (size_t c = 0; c < r.values.size(); ++c) {
           const std::string change = Change(r.values[c], base.values[c], cell.metric);

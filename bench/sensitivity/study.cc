@@ -24,44 +24,24 @@ std::string PlantLabel(const std::vector<EffectLevels>& effects, const StudyPlan
 
 }  // namespace
 
-std::string_view HeadlineMetricKey(HeadlineMetric metric) {
-  switch (metric) {
-    case HeadlineMetric::kRmse10s: return "rmse_10s";
-    case HeadlineMetric::kSettlingTime: return "settling_time";
-    case HeadlineMetric::kSteadyRmse: return "steady_rmse";
-    case HeadlineMetric::kLimitCycle: return "limit_cycle";
-  }
-  return "";
+std::vector<Metric> HeadlineMetrics(SectionKind kind) {
+  if (kind == SectionKind::kPaper) return {Metric::kRmse10s, Metric::kSettlingTime};
+  return {Metric::kSteadyRmse, Metric::kLimitCycle};
 }
 
-std::string_view HeadlineMetricUnit(HeadlineMetric metric) {
-  return metric == HeadlineMetric::kSettlingTime ? "s" : "deg";
+double JointValue(const JointMetrics& joint, Metric metric) {
+  return MetricValue(metric, joint).value_or(kNone);
 }
 
-std::vector<HeadlineMetric> HeadlineMetrics(SectionKind kind) {
-  if (kind == SectionKind::kPaper) return {HeadlineMetric::kRmse10s, HeadlineMetric::kSettlingTime};
-  return {HeadlineMetric::kSteadyRmse, HeadlineMetric::kLimitCycle};
-}
-
-double JointValue(const JointScore& joint, HeadlineMetric metric) {
-  switch (metric) {
-    case HeadlineMetric::kRmse10s: return joint.rmse_10s;
-    case HeadlineMetric::kSettlingTime: return joint.settling_time.value_or(kNone);
-    case HeadlineMetric::kSteadyRmse: return joint.steady_rmse.value_or(kNone);
-    case HeadlineMetric::kLimitCycle: return joint.limit_cycle;
-  }
-  return kNone;
-}
-
-double Headline(const RunScore& score, HeadlineMetric metric) {
+double Headline(const RunScore& score, Metric metric) {
   if (!score.ok) return kNone;
   double sum = 0.0;
-  for (const JointScore& joint : score.joints) sum += JointValue(joint, metric);
+  for (const JointMetrics& joint : score.joints) sum += JointValue(joint, metric);
   return sum / static_cast<double>(score.joints.size());
 }
 
-double MetricFloor(HeadlineMetric metric) {
-  return metric == HeadlineMetric::kSettlingTime ? kTimeFloorS : kAngleFloorDeg;
+double MetricFloor(Metric metric) {
+  return metric == Metric::kSettlingTime ? kTimeFloorS : kAngleFloorDeg;
 }
 
 bool ClearlyBetter(double a, double b, double floor) {
@@ -70,7 +50,7 @@ bool ClearlyBetter(double a, double b, double floor) {
   return a * (1.0 + kRankTolerance) < b && b - a > floor;
 }
 
-Ranking RankControllers(const Study& study, size_t plant, size_t scenario, HeadlineMetric metric) {
+Ranking RankControllers(const Study& study, size_t plant, size_t scenario, Metric metric) {
   Ranking r;
   r.floor = MetricFloor(metric);
   for (size_t c = 0; c < study.controllers.size(); ++c) {
@@ -169,7 +149,7 @@ Study RunStudy(const StudyOptions& options) {
       return;
     }
     score.ok = true;
-    for (int j = 0; j < kJoints; ++j) score.joints[j] = JointScoreOf(metrics[j]);
+    for (int j = 0; j < kJoints; ++j) score.joints[j] = std::move(metrics[j]);
   });
   for (size_t k = 0; k < count; ++k) {
     if (!failure[k].empty()) study.failures.push_back(failure[k]);

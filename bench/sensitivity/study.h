@@ -37,26 +37,19 @@ struct StudyOptions {
   int jobs = 1;                            // worker threads; results do not depend on it
 };
 
-// The headline metrics, each the mean over the three joints of a metric of
-// bench/metrics/metrics.h, lower is better. A joint without a value (never settled, no steady
+// The headline metrics are metrics of the table (bench/metrics/metric_table.h), each the mean
+// over the three joints, lower is better. A joint without a value (never settled, no steady
 // window) makes the headline empty (infinity): worse than any number.
-enum class HeadlineMetric {
-  kRmse10s,       // deg, the paper's 10 s window (paper experiments)
-  kSettlingTime,  // s (paper experiments)
-  kSteadyRmse,    // deg, after the transients (precision suite)
-  kLimitCycle,    // deg, peak to peak over each segment's last 2 s (precision suite)
-};
-
-std::string_view HeadlineMetricKey(HeadlineMetric metric);   // "rmse_10s", ...
-std::string_view HeadlineMetricUnit(HeadlineMetric metric);  // "deg", "s"
-// The metrics a scenario of `kind` is judged on: rmse_10s and settling_time for the paper's
-// experiments, steady_rmse and limit_cycle for the precision suite.
-std::vector<HeadlineMetric> HeadlineMetrics(SectionKind kind);
+//
+// The metrics a scenario of `kind` is judged on: rmse_10s (the paper's 10 s window) and
+// settling_time for the paper's experiments, steady_rmse and limit_cycle for the precision
+// suite.
+std::vector<Metric> HeadlineMetrics(SectionKind kind);
 
 // The mean over the joints of `metric` (infinity if a joint has none or the run diverged).
-double Headline(const RunScore& score, HeadlineMetric metric);
+double Headline(const RunScore& score, Metric metric);
 // One joint's value of `metric` (infinity if none).
-double JointValue(const JointScore& joint, HeadlineMetric metric);
+double JointValue(const JointMetrics& joint, Metric metric);
 
 // Two controllers are ordered only when one's value is below the other's by more than this
 // fraction and by more than the metric's floor: closer than that is a tie, not a ranking.
@@ -65,7 +58,7 @@ inline constexpr double kRankTolerance = 0.01;
 // the arm's 12-bit encoder (0.088 deg), 0.01 s is one control period.
 inline constexpr double kAngleFloorDeg = 0.01;
 inline constexpr double kTimeFloorS = 0.01;
-double MetricFloor(HeadlineMetric metric);
+double MetricFloor(Metric metric);
 
 // a is clearly better than b: a (1 + kRankTolerance) < b and b - a > floor (a finite value
 // beats infinity).
@@ -106,7 +99,7 @@ struct Ranking {
   double floor = 0.0;           // MetricFloor of the metric ranked
 };
 
-Ranking RankControllers(const Study& study, size_t plant, size_t scenario, HeadlineMetric metric);
+Ranking RankControllers(const Study& study, size_t plant, size_t scenario, Metric metric);
 
 // A pair whose order reversed against the baseline: `better` was clearly behind `worse` on the
 // baseline and is clearly ahead under the effect.

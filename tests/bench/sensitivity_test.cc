@@ -119,12 +119,13 @@ TEST(SensitivityStudy, StrippedRealArmGivesThePlainIdealRun) {
   ASSERT_TRUE(stripped.ok);
   const ExperimentRun plain = RunExperiment(PrepareScenario(ScenarioPath("exp1")), "abftsmc");
   for (int j = 0; j < kJoints; ++j) {
-    const JointScore ideal = JointScoreOf(plain.metrics[j]);
-    EXPECT_EQ(stripped.joints[j].rmse_10s, ideal.rmse_10s) << "q" << j + 1;
-    EXPECT_EQ(stripped.joints[j].rmse, ideal.rmse) << "q" << j + 1;
-    EXPECT_EQ(stripped.joints[j].settling_time, ideal.settling_time) << "q" << j + 1;
-    EXPECT_EQ(stripped.joints[j].steady_rmse, ideal.steady_rmse) << "q" << j + 1;
-    EXPECT_EQ(stripped.joints[j].limit_cycle, ideal.limit_cycle) << "q" << j + 1;
+    const JointTrackingMetrics& ideal = plain.metrics[j].tracking;
+    const JointTrackingMetrics& got = stripped.joints[j].tracking;
+    EXPECT_EQ(got.rmse_10s, ideal.rmse_10s) << "q" << j + 1;
+    EXPECT_EQ(got.rmse, ideal.rmse) << "q" << j + 1;
+    EXPECT_EQ(got.settling_time, ideal.settling_time) << "q" << j + 1;
+    EXPECT_EQ(got.steady_rmse, ideal.steady_rmse) << "q" << j + 1;
+    EXPECT_EQ(got.limit_cycle, ideal.limit_cycle) << "q" << j + 1;
   }
   EXPECT_EQ(study.scenarios[0], "real-arm-exp1");
 }
@@ -156,8 +157,8 @@ TEST(SensitivityStudy, SameResultsOnOneAndOnTwoThreadsAndBacklashMovesTheLimitCy
   // 3 deg of play makes pid hunt on the small steps: its limit cycle grows beyond the
   // baseline's, and the report says so.
   const size_t precision = 1, pid = 0;
-  const double base = Headline(one.Run(0, precision, pid), HeadlineMetric::kLimitCycle);
-  const double play = Headline(one.Run(one.PlantOf(0, true), precision, pid), HeadlineMetric::kLimitCycle);
+  const double base = Headline(one.Run(0, precision, pid), Metric::kLimitCycle);
+  const double play = Headline(one.Run(one.PlantOf(0, true), precision, pid), Metric::kLimitCycle);
   EXPECT_GT(play, 1.5 * base) << "baseline " << base << " deg, with 3 deg of backlash " << play;
   const std::string md = StudyMarkdown(one);
   EXPECT_NE(md.find("## `backlash_deg`"), std::string::npos);
