@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 #include <set>
+#include <utility>
 
 #include "bench/io/format.h"
 
@@ -79,15 +80,10 @@ std::vector<Cell> Cells(const Study& study) {
   return cells;
 }
 
-struct Move {
-  double rel = -1.0;
-  size_t plant = 0, scenario = 0, controller = 0;
-  Metric metric = Metric::kRmse10s;
-};
-
 // The largest relative move of a finite headline metric under effect `e` (either end).
-Move LargestMove(const Study& study, size_t e) {
-  Move best;
+std::optional<HeadlineMove> LargestMove(const Study& study, size_t e) {
+  HeadlineMove best;
+  best.relative = -1.0;
   for (bool high : {false, true}) {
     const size_t p = study.PlantOf(e, high);
     for (const Cell& cell : Cells(study)) {
@@ -97,36 +93,25 @@ Move LargestMove(const Study& study, size_t e) {
         if (!Finite(v0) || !Finite(v)) continue;
         const double floor = MetricFloor(cell.metric);
         const double rel = std::fabs(std::max(v, floor) / std::max(v0, floor) - 1.0);
-        if (rel > best.rel) best = {rel, p, cell.scenario, c, cell.metric};
+        if (rel > best.relative) best = {rel, p, cell.scenario, c, cell.metric, v0, v};
       }
     }
   }
-  return best;
-}
-
-std::string MoveSentence(const Study& study, const Move& m) {
-  const StudyPlant& plant = study.plants[m.plant];
-  const Effect& effect = *study.effects[plant.effect].effect;
-  const RunScore& base = study.Run(0, m.scenario, m.controller);
-  const RunScore& run = study.Run(m.plant, m.scenario, m.controller);
-  const double v0 = Headline(base, m.metric), v = Headline(run, m.metric);
+  if (best.relative < kNoMove) return std::nullopt;
   // The joint that moved most, for the detail.
-  int joint = 0;
+  const RunScore& base = study.Run(0, best.scenario, best.controller);
+  const RunScore& run = study.Run(best.plant, best.scenario, best.controller);
   double largest = -1.0;
   for (int j = 0; j < kJoints; ++j) {
-    const double a = JointValue(base.joints[j], m.metric), b = JointValue(run.joints[j], m.metric);
+    const double a = JointValue(base.joints[j], best.metric), b = JointValue(run.joints[j], best.metric);
     if (Finite(a) && Finite(b) && std::fabs(b - a) > largest) {
       largest = std::fabs(b - a);
-      joint = j;
+      best.joint = j;
     }
   }
-  return std::string("`") + std::string(effect.key) + "` at " + Level(effect, plant.value) +
-         (v > v0 ? " raises " : " lowers ") + study.controllers[m.controller] + "'s " +
-         std::string(MetricKey(m.metric)) + " on " + study.scenarios[m.scenario] +
-         " from " + WithUnit(v0, m.metric) + " to " + WithUnit(v, m.metric) +
-         " (mean of the joints, " + Change(v, v0, m.metric) + "; on q" + std::to_string(joint + 1) + " " +
-         WithUnit(JointValue(base.joints[joint], m.metric), m.metric) + " → " +
-         WithUnit(JointValue(run.joints[joint], m.metric), m.metric) + ")";
+  best.joint_baseline = JointValue(base.joints[best.joint], best.metric);
+  best.joint_value = JointValue(run.joints[best.joint], best.metric);
+  return best;
 }
 
 // The best changes when none of the baseline's best (ties included) is among the best now.
@@ -137,119 +122,155 @@ bool BestChanged(const Ranking& base, const Ranking& now) {
   return true;
 }
 
+// Plant `p` against the baseline, added to `changes`.
+void ComparePlant(const Study& study, size_t p, PlantChanges& changes) {
+  for (const Cell& cell : Cells(study)) {
+    const Ranking base = RankControllers(study, 0, cell.scenario, cell.metric);
+    const Ranking now = RankControllers(study, p, cell.scenario, cell.metric);
+    for (size_t c = 0; c < study.controllers.size(); ++c) {
+      if (Finite(base.values[c]) != Finite(now.values[c])) {
+        changes.values.push_back({p, cell.scenario, c, cell.metric, Finite(now.values[c])});
+      }
+    }
+    changes.flips += Flips(base, now).size();
+    if (BestChanged(base, now)) changes.best.push_back({p, cell.scenario, cell.metric, now.best, base.best});
+    ++changes.cells;
+  }
+}
+
+std::optional<SpreadFinding> SpreadOn(const Study& study, SectionKind kind, Metric m) {
+  SpreadFinding f{.kind = kind, .metric = m};
+  bool any = false;
+  double widen = 0.0, overall = 0.0;
+  for (const Cell& cell : Cells(study)) {
+    if (study.kinds[cell.scenario] != kind || cell.metric != m) continue;
+    any = true;
+    const double b = RankControllers(study, 0, cell.scenario, m).spread;
+    if (Finite(b) && b > f.baseline_spread) {
+      f.baseline_spread = b;
+      f.baseline_scenario = cell.scenario;
+    }
+    for (size_t p = 1; p < study.plants.size(); ++p) {
+      const double now = RankControllers(study, p, cell.scenario, m).spread;
+      overall = std::max(overall, now);
+      if (!Finite(b) || !Finite(now) || now / b <= widen) continue;
+      widen = now / b;
+      f.widest = SpreadFinding::Widening{p, cell.scenario, b, now};
+    }
+  }
+  if (!any) return std::nullopt;
+  f.largest_spread = std::max(overall, f.baseline_spread);
+  return f;
+}
+
+// "`backlash_deg` at 3 deg"
+std::string EffectAt(const Study& study, size_t plant) {
+  const Effect& effect = *study.effects[study.plants[plant].effect].effect;
+  return "`" + std::string(effect.key) + "` at " + Level(effect, study.plants[plant].value);
+}
+
+std::string Text(const Study& study, const HeadlineMove& m) {
+  const std::string key(MetricKey(m.metric));
+  return EffectAt(study, m.plant) + (m.value > m.baseline ? " raises " : " lowers ") +
+         study.controllers[m.controller] + "'s " + key + " on " + study.scenarios[m.scenario] +
+         " from " + WithUnit(m.baseline, m.metric) + " to " + WithUnit(m.value, m.metric) +
+         " (mean of the joints, " + Change(m.value, m.baseline, m.metric) + "; on q" +
+         std::to_string(m.joint + 1) + " " + WithUnit(m.joint_baseline, m.metric) + " → " +
+         WithUnit(m.joint_value, m.metric) + ")";
+}
+
+std::string Text(const Study& study, const EffectFinding& f) {
+  const Effect& effect = *study.effects[f.effect].effect;
+  const auto level = [&](size_t plant) { return Level(effect, study.plants[plant].value); };
+  std::string s = f.move ? Text(study, *f.move) + "."
+                         : "`" + std::string(effect.key) + "` moves no finite headline metric by 0.1 % or more.";
+  const std::vector<ValueChange>& values = f.changes.values;
+  if (!values.empty()) {
+    const ValueChange& v = values.front();
+    s += " " + std::to_string(values.size()) + (values.size() == 1 ? " run changes" : " runs change") +
+         " kind: " + study.controllers[v.controller] + (v.gains ? " gains a " : " loses its ") +
+         std::string(MetricKey(v.metric)) + " on " + study.scenarios[v.scenario] + " at " +
+         level(v.plant) + (values.size() > 1 ? ", …" : "") + ".";
+  }
+  const std::vector<BestChange>& best = f.changes.best;
+  if (best.empty()) {
+    s += " The best controller stays the best everywhere";
+  } else {
+    s += " The best changes in " + std::to_string(best.size()) + " of " +
+         std::to_string(f.changes.cells) + " scenario-metric cells (";
+    for (size_t k = 0; k < best.size() && k < kMaxListed; ++k) {
+      const BestChange& b = best[k];
+      s += std::string(k ? "; " : "") + study.scenarios[b.scenario] + " " +
+           std::string(MetricKey(b.metric)) + " at " + level(b.plant) + ": " +
+           Names(study, b.best) + " (baseline " + Names(study, b.baseline_best) + ")";
+    }
+    s += best.size() > kMaxListed ? "; …)" : ")";
+  }
+  const size_t flips = f.changes.flips;
+  return s + "; " + std::to_string(flips) + (flips == 1 ? " pair" : " pairs") +
+         " of controllers reverse order.";
+}
+
+std::string Text(const Study& study, const UnmovedFinding& f) {
+  std::string s = "No headline metric of any controller moves by 0.1 % or more with ";
+  for (size_t k = 0; k < f.effects.size(); ++k) {
+    const EffectLevels& e = study.effects[f.effects[k]];
+    s += std::string(k == 0 ? "" : k + 1 == f.effects.size() ? " or " : ", ") + "`" +
+         std::string(e.effect->key) + "` (" + Level(*e.effect, e.low) + " to " +
+         Level(*e.effect, e.high) + ")";
+  }
+  return s + ".";
+}
+
+std::string Text(const Study& study, const SpreadFinding& f) {
+  std::string s = std::string(f.kind == SectionKind::kPaper ? "Paper experiments" : "Precision suite") +
+                  ", " + std::string(MetricKey(f.metric)) +
+                  ": on the ideal plant the worst controller is at most " +
+                  Spread(f.baseline_spread) + "× the best" +
+                  (f.baseline_scenario ? " (" + study.scenarios[*f.baseline_scenario] + ")" : "");
+  if (f.widest) {
+    const SpreadFinding::Widening& w = *f.widest;
+    s += "; the effect that widens a spread most is " + EffectAt(study, w.plant) + " on " +
+         study.scenarios[w.scenario] + " (" + Spread(w.baseline) + " → " + Spread(w.spread) +
+         "), ×" + FormatFixed(w.spread / w.baseline, 2);
+  }
+  if (f.largest_spread < kSeparates) {
+    s += ". With every effect of the study the controllers stay within " +
+         Spread(f.largest_spread) + "× of each other on it: no single imperfection separates them there";
+  }
+  return s + ".";
+}
+
+std::string Text(const Study&, const DivergedFinding& f) {
+  return std::to_string(f.runs) + " runs diverged (listed below).";
+}
+
 }  // namespace
 
-std::vector<std::string> StudyFindings(const Study& study) {
-  std::vector<std::string> findings;
-  const std::vector<Cell> cells = Cells(study);
-  std::vector<std::string> unmoved;
+std::vector<Finding> StudyFindings(const Study& study) {
+  std::vector<Finding> findings;
+  UnmovedFinding unmoved;
   for (size_t e = 0; e < study.effects.size(); ++e) {
-    const Effect& effect = *study.effects[e].effect;
-    const Move move = LargestMove(study, e);
-    // Runs that lose (or gain) a value: a joint that no longer settles, a diverged run.
-    std::vector<std::string> lost;
-    std::vector<std::string> ranking;
-    size_t ranking_total = 0, flips = 0;
-    for (bool high : {false, true}) {
-      const size_t p = study.PlantOf(e, high);
-      const double level = study.plants[p].value;
-      for (const Cell& cell : cells) {
-        const Ranking base = RankControllers(study, 0, cell.scenario, cell.metric);
-        const Ranking now = RankControllers(study, p, cell.scenario, cell.metric);
-        for (size_t c = 0; c < study.controllers.size(); ++c) {
-          if (Finite(base.values[c]) != Finite(now.values[c])) {
-            lost.push_back(study.controllers[c] + (Finite(now.values[c]) ? " gains a " : " loses its ") +
-                           std::string(MetricKey(cell.metric)) + " on " +
-                           study.scenarios[cell.scenario] + " at " + Level(effect, level));
-          }
-        }
-        flips += Flips(base, now).size();
-        if (BestChanged(base, now)) {
-          ++ranking_total;
-          if (ranking.size() < kMaxListed) {
-            ranking.push_back(study.scenarios[cell.scenario] + " " +
-                              std::string(MetricKey(cell.metric)) + " at " +
-                              Level(effect, level) + ": " + Names(study, now.best) + " (baseline " +
-                              Names(study, base.best) + ")");
-          }
-        }
-      }
-    }
-    if (move.rel < kNoMove && lost.empty()) {
-      unmoved.push_back("`" + std::string(effect.key) + "` (" + Level(effect, study.effects[e].low) +
-                        " to " + Level(effect, study.effects[e].high) + ")");
-      continue;
-    }
-    std::string s = move.rel >= kNoMove ? MoveSentence(study, move) + "." : 
-                    "`" + std::string(effect.key) + "` moves no finite headline metric by 0.1 % or more.";
-    if (!lost.empty()) {
-      s += " " + std::to_string(lost.size()) + (lost.size() == 1 ? " run changes" : " runs change") +
-           " kind: " + lost.front() + (lost.size() > 1 ? ", …" : "") + ".";
-    }
-    if (ranking_total == 0) {
-      s += " The best controller stays the best everywhere";
+    EffectFinding f{.effect = e, .move = LargestMove(study, e)};
+    for (bool high : {false, true}) ComparePlant(study, study.PlantOf(e, high), f.changes);
+    if (!f.move && f.changes.values.empty()) {
+      unmoved.effects.push_back(e);
     } else {
-      s += " The best changes in " + std::to_string(ranking_total) + " of " +
-           std::to_string(2 * cells.size()) + " scenario-metric cells (";
-      for (size_t k = 0; k < ranking.size(); ++k) s += (k ? "; " : "") + ranking[k];
-      s += ranking_total > ranking.size() ? "; …)" : ")";
+      findings.push_back(std::move(f));
     }
-    s += "; " + std::to_string(flips) + (flips == 1 ? " pair" : " pairs") + " of controllers reverse order.";
-    findings.push_back(s);
   }
-  if (!unmoved.empty()) {
-    std::string s = "No headline metric of any controller moves by 0.1 % or more with ";
-    for (size_t k = 0; k < unmoved.size(); ++k) {
-      s += (k == 0 ? "" : k + 1 == unmoved.size() ? " or " : ", ") + unmoved[k];
-    }
-    findings.push_back(s + ".");
-  }
-  // How far apart the controllers are, per suite: the baseline's largest spread, and the
-  // effect that widens a cell's spread most against the baseline's.
+  if (!unmoved.effects.empty()) findings.push_back(std::move(unmoved));
   for (SectionKind kind : {SectionKind::kPaper, SectionKind::kPrecision}) {
     for (Metric m : HeadlineMetrics(kind)) {
-      double base_max = 0.0, widen = 0.0, overall = 0.0;
-      std::string base_where, widen_what;
-      bool any = false;
-      for (const Cell& cell : cells) {
-        if (study.kinds[cell.scenario] != kind || cell.metric != m) continue;
-        any = true;
-        const double b = RankControllers(study, 0, cell.scenario, m).spread;
-        if (Finite(b) && b > base_max) {
-          base_max = b;
-          base_where = study.scenarios[cell.scenario];
-        }
-        for (size_t p = 1; p < study.plants.size(); ++p) {
-          const double now = RankControllers(study, p, cell.scenario, m).spread;
-          overall = std::max(overall, now);
-          if (!Finite(b) || !Finite(now) || now / b <= widen) continue;
-          widen = now / b;
-          const Effect& effect = *study.effects[study.plants[p].effect].effect;
-          widen_what = "`" + std::string(effect.key) + "` at " + Level(effect, study.plants[p].value) +
-                       " on " + study.scenarios[cell.scenario] + " (" + Spread(b) + " → " +
-                       Spread(now) + ")";
-        }
-      }
-      if (!any) continue;
-      std::string s = std::string(kind == SectionKind::kPaper ? "Paper experiments" : "Precision suite") +
-                      ", " + std::string(MetricKey(m)) +
-                      ": on the ideal plant the worst controller is at most " + Spread(base_max) +
-                      "× the best" + (base_where.empty() ? "" : " (" + base_where + ")");
-      if (!widen_what.empty()) {
-        s += "; the effect that widens a spread most is " + widen_what + ", ×" + FormatFixed(widen, 2);
-      }
-      overall = std::max(overall, base_max);
-      if (overall < kSeparates) {
-        s += ". With every effect of the study the controllers stay within " + Spread(overall) +
-             "× of each other on it: no single imperfection separates them there";
-      }
-      findings.push_back(s + ".");
+      if (std::optional<SpreadFinding> f = SpreadOn(study, kind, m)) findings.push_back(*f);
     }
   }
-  if (!study.failures.empty()) {
-    findings.push_back(std::to_string(study.failures.size()) + " runs diverged (listed below).");
-  }
+  if (!study.failures.empty()) findings.push_back(DivergedFinding{study.failures.size()});
   return findings;
+}
+
+std::string FindingText(const Study& study, const Finding& finding) {
+  return std::visit([&](const auto& f) { return Text(study, f); }, finding);
 }
 
 nlohmann::json StudyJson(const Study& study) {
@@ -320,7 +341,8 @@ nlohmann::json StudyJson(const Study& study) {
     }
     j["results"].push_back({{"scenarios", scenarios}});
   }
-  j["findings"] = StudyFindings(study);
+  j["findings"] = nlohmann::json::array();
+  for (const Finding& f : StudyFindings(study)) j["findings"].push_back(FindingText(study, f));
   j["failures"] = study.failures;
   return j;
 }
@@ -338,7 +360,7 @@ std::string StudyMarkdown(const Study& study) {
         FormatFixed(100.0 * kRankTolerance, 0) +
         " % better; spread = worst / best of the controllers.\n\n";
   md += "## What it says\n\n";
-  for (const std::string& f : StudyFindings(study)) md += "- " + f + "\n";
+  for (const Finding& f : StudyFindings(study)) md += "- " + FindingText(study, f) + "\n";
   md += "\n## Summary per effect\n\n";
   md += "| effect | meaning | level | best changes (cells) | reversed pairs | largest spread, paper | "
         "largest spread, precision |\n|---|---|---|---|---|---|---|\n";
@@ -362,16 +384,11 @@ std::string StudyMarkdown(const Study& study) {
     const Effect& effect = *study.effects[e].effect;
     for (bool high : {false, true}) {
       const size_t p = study.PlantOf(e, high);
-      size_t changes = 0, flips = 0;
-      for (const Cell& cell : cells) {
-        const Ranking base = RankControllers(study, 0, cell.scenario, cell.metric);
-        const Ranking now = RankControllers(study, p, cell.scenario, cell.metric);
-        if (BestChanged(base, now)) ++changes;
-        flips += Flips(base, now).size();
-      }
+      PlantChanges changes;
+      ComparePlant(study, p, changes);
       md += "| `" + std::string(effect.key) + "` | " + std::string(effect.meaning) + " | " +
-            Level(effect, study.plants[p].value) + " | " + std::to_string(changes) + " of " +
-            std::to_string(cells.size()) + " | " + std::to_string(flips) + " | " +
+            Level(effect, study.plants[p].value) + " | " + std::to_string(changes.best.size()) +
+            " of " + std::to_string(changes.cells) + " | " + std::to_string(changes.flips) + " | " +
             largest_spread(p, SectionKind::kPaper) + " | " + largest_spread(p, SectionKind::kPrecision) + " |\n";
     }
   }

@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <optional>
+#include <variant>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -104,6 +106,92 @@ TEST(SensitivityRanking, TiesWithinTheToleranceAndReversedPairs) {
   EXPECT_EQ(flips[0].worse, 0u);
   now.values = {1.0, 1.005, 3.0};  // a tie is not a reversal
   EXPECT_TRUE(Flips(base, now).empty());
+}
+
+// ---- The findings, on a study made by hand: one scenario of the paper's kind, pid and abftsmc,
+// backlash (which moves things) and latency (which moves nothing).
+
+// Every joint of a run: rmse_10s, and settling time (none: nullopt).
+RunScore Run(double rmse_10s, std::optional<double> settling) {
+  RunScore run;
+  run.ok = true;
+  for (JointMetrics& joint : run.joints) {
+    joint.tracking.rmse_10s = rmse_10s;
+    joint.tracking.settling_time = settling;
+  }
+  return run;
+}
+
+Study HandMadeStudy() {
+  Study study;
+  study.scenarios = {"exp-a"};
+  study.kinds = {SectionKind::kPaper};
+  study.controllers = {"pid", "abftsmc"};
+  study.effects = {Levels("backlash_deg"), Levels("latency_samples")};
+  study.plants = {{}, {0, false, 0.5}, {0, true, 3.0}, {1, false, 1.0}, {1, true, 3.0}};
+  // Per plant, pid then abftsmc. With 3 deg of play abftsmc's rmse_10s drops to a quarter and
+  // pid no longer settles; everything else is the baseline's.
+  study.runs = {Run(1.0, 1.0), Run(2.0, 2.0),   // baseline
+                Run(1.0, 1.0), Run(2.0, 2.0),   // backlash 0.5 deg
+                Run(1.0, {}),  Run(0.5, 2.0),   // backlash 3 deg
+                Run(1.0, 1.0), Run(2.0, 2.0),   // latency 1 sample
+                Run(1.0, 1.0), Run(2.0, 2.0)};  // latency 3 samples
+  return study;
+}
+
+TEST(SensitivityFindings, AreTypedValuesRenderedAsTheSameSentenceInBothReports) {
+  const Study study = HandMadeStudy();
+  const std::vector<Finding> findings = StudyFindings(study);
+  ASSERT_EQ(findings.size(), 4u);  // backlash, latency unmoved, two spreads of the paper suite
+
+  const auto* backlash = std::get_if<EffectFinding>(&findings[0]);
+  ASSERT_NE(backlash, nullptr);
+  EXPECT_EQ(backlash->effect, 0u);
+  ASSERT_TRUE(backlash->move.has_value());
+  EXPECT_EQ(backlash->move->plant, study.PlantOf(0, true));
+  EXPECT_EQ(backlash->move->controller, 1u);
+  EXPECT_EQ(backlash->move->metric, Metric::kRmse10s);
+  EXPECT_DOUBLE_EQ(backlash->move->relative, 0.75);
+  ASSERT_EQ(backlash->changes.values.size(), 1u);
+  EXPECT_EQ(backlash->changes.values[0].controller, 0u);
+  EXPECT_EQ(backlash->changes.values[0].metric, Metric::kSettlingTime);
+  EXPECT_FALSE(backlash->changes.values[0].gains);
+  EXPECT_EQ(backlash->changes.best.size(), 2u);  // both cells at 3 deg: abftsmc, was pid
+  EXPECT_EQ(backlash->changes.flips, 2u);
+  EXPECT_EQ(backlash->changes.cells, 4u);        // 2 cells x 2 levels
+  EXPECT_EQ(FindingText(study, findings[0]),
+            "`backlash_deg` at 3 deg lowers abftsmc's rmse_10s on exp-a from 2 deg to 0.5 deg "
+            "(mean of the joints, -75 %; on q1 2 deg → 0.5 deg). 1 run changes kind: pid loses "
+            "its settling_time on exp-a at 3 deg. The best changes in 2 of 4 scenario-metric "
+            "cells (exp-a rmse_10s at 3 deg: abftsmc (baseline pid); exp-a settling_time at 3 "
+            "deg: abftsmc (baseline pid)); 2 pairs of controllers reverse order.");
+
+  const auto* unmoved = std::get_if<UnmovedFinding>(&findings[1]);
+  ASSERT_NE(unmoved, nullptr);
+  EXPECT_EQ(unmoved->effects, std::vector<size_t>{1});
+  EXPECT_EQ(FindingText(study, findings[1]),
+            "No headline metric of any controller moves by 0.1 % or more with `latency_samples` "
+            "(1 sample to 3 samples).");
+
+  const auto* spread = std::get_if<SpreadFinding>(&findings[3]);
+  ASSERT_NE(spread, nullptr);
+  EXPECT_EQ(spread->metric, Metric::kSettlingTime);
+  EXPECT_DOUBLE_EQ(spread->baseline_spread, 2.0);
+  EXPECT_EQ(spread->baseline_scenario, std::optional<size_t>(0));
+  EXPECT_TRUE(std::isinf(spread->largest_spread));  // pid never settles at 3 deg
+
+  // sensitivity.json's findings are the Markdown's bullets, in order.
+  const nlohmann::json json = StudyJson(study);
+  const std::string md = StudyMarkdown(study);
+  ASSERT_EQ(json["findings"].size(), findings.size());
+  size_t at = md.find("## What it says\n\n");
+  ASSERT_NE(at, std::string::npos);
+  at += std::string("## What it says\n\n").size();
+  for (size_t k = 0; k < findings.size(); ++k) {
+    const std::string line = "- " + json["findings"][k].get<std::string>() + "\n";
+    EXPECT_EQ(md.compare(at, line.size(), line), 0) << line;
+    at += line.size();
+  }
 }
 
 // The baseline is the ideal plant: a real-arm scenario, stripped, scores exactly what a plain
