@@ -65,7 +65,7 @@ struct PlantChanges {
 struct EffectFinding {
   size_t effect = 0;                 // index into Study::effects
   std::optional<HeadlineMove> move;  // none: no finite headline moved by 0.1 % or more
-  PlantChanges changes;              // both ends, the low end's first
+  PlantChanges changes{};            // both ends, the low end's first
 };
 
 // The effects that move no headline metric of any controller by 0.1 % or more.
@@ -84,8 +84,8 @@ struct SpreadFinding {
   SectionKind kind = SectionKind::kPaper;
   Metric metric = Metric::kRmse10s;
   double baseline_spread = 0.0;              // the largest finite one on the baseline (0: none)
-  std::optional<size_t> baseline_scenario;   // where it is
-  std::optional<Widening> widest;            // the largest growth of a cell's finite spread
+  std::optional<size_t> baseline_scenario{};  // where it is
+  std::optional<Widening> widest{};          // the largest growth of a cell's finite spread
   double largest_spread = 0.0;               // on any plant, the baseline included
 };
 

@@ -392,7 +392,9 @@ TEST(MetricsJsonTest, JointKeysAreTheMetricTables) {
     const std::string key(info.key);
     ASSERT_EQ(j.contains(key), info.joint_key) << key;
     const std::optional<double> value = info.value(joint);
-    if (info.joint_key) EXPECT_EQ(j.at(key), value ? nlohmann::json(*value) : nlohmann::json()) << key;
+    if (info.joint_key) {
+      EXPECT_EQ(j.at(key), value ? nlohmann::json(*value) : nlohmann::json()) << key;
+    }
   }
   EXPECT_TRUE(j.at("disturbances").is_array());
 }
