@@ -46,6 +46,7 @@ add_library(bench
   runner/controller_setup.cc
   runner/data_files.cc
   runner/experiment.cc
+  runner/batch.cc
   runner/job_pool.cc
   runner/memory_budget.cc
   runner/model_cache.cc

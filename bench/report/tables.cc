@@ -8,8 +8,7 @@
 #include "bench/io/input_error.h"
 #include "bench/metrics/metrics_json.h"
 #include "bench/runner/controller_setup.h"
-#include "bench/runner/experiment.h"
-#include "bench/runner/job_pool.h"
+#include "bench/runner/batch.h"
 
 namespace eodbench {
 namespace {
@@ -94,25 +93,28 @@ Tables BuildTables(const TablesOptions& options, const PaperTables& paper,
   }
 
   tables.controllers = options.controllers;
-  const size_t count = scenarios.size() * options.controllers.size();
-  tables.runs.resize(count);
-  tables.jobs = JobThreads(options.jobs, count);
-  RunJobs(count, tables.jobs, [&](size_t k) {
-    const PreparedScenario& prepared = scenarios[k / options.controllers.size()];
-    const std::string& controller = options.controllers[k % options.controllers.size()];
-    ExperimentRun run = RunExperiment(prepared, {.law = controller, .params_file = params_of(controller)});
+  std::vector<ControllerRequest> requests;
+  for (const std::string& name : options.controllers) {
+    requests.push_back({.law = name, .params_file = params_of(name)});
+  }
+  tables.runs.resize(scenarios.size() * requests.size());
+  // A finished run keeps only its metrics: its trace is written (--traces) and dropped.
+  tables.jobs = RunBatch(scenarios, requests, options.jobs,
+                         options.traces ? TraceDetail::kFull : TraceDetail::kMetrics,
+                         [&](size_t k, BatchRun& run) {
+    const std::string& scenario = scenarios[run.scenario].scenario.name;
     if (options.traces) {
-      WriteFileAtomically(*options.traces / (prepared.scenario.name + "-" + controller + ".csv"),
+      WriteFileAtomically(*options.traces / (scenario + "-" + run.plan.name + ".csv"),
                           TraceCsv(run.result.trace));
     }
     TableRun& out = tables.runs[k];
-    out.scenario = prepared.scenario.name;
-    out.controller = controller;
+    out.scenario = scenario;
+    out.controller = run.plan.name;
     out.status = run.result.status;
     out.failure_time = run.result.failure_time;
     out.failure_reason = run.result.failure_reason;
     out.joints = std::move(run.metrics);
-    out.parameters = std::move(run.controller.parameters);
+    out.parameters = std::move(run.plan.parameters);
     out.wall_seconds = run.result.wall_seconds;
     out.update_ns_mean = run.result.update_ns_mean;
     out.update_ns_max = run.result.update_ns_max;

@@ -9,8 +9,7 @@
 #include "bench/io/format.h"
 #include "bench/io/input_error.h"
 #include "bench/io/json_reader.h"
-#include "bench/runner/experiment.h"
-#include "bench/runner/job_pool.h"
+#include "bench/runner/batch.h"
 
 namespace eodbench {
 namespace {
@@ -125,29 +124,26 @@ Study RunStudy(const StudyOptions& options) {
     for (const std::string& name : options.controllers) MakeRunPlan(prepared[s], {.law = name});
   }
 
-  const size_t n_controllers = options.controllers.size();
-  const size_t count = prepared.size() * n_controllers;
+  std::vector<ControllerRequest> requests;
+  for (const std::string& name : options.controllers) requests.push_back({.law = name});
+  const size_t count = prepared.size() * requests.size();
   study.runs.assign(count, {});
   std::vector<std::string> failure(count);
   std::vector<double> steps(count, 0.0);
-  study.jobs = JobThreads(options.jobs, count);
-  RunJobs(count, study.jobs, [&](size_t k) {
-    const size_t c = k % n_controllers;
-    const size_t ps = k / n_controllers;  // p * n_scenarios + s
-    const PreparedScenario& run = prepared[ps];
-    const RunPlan built = MakeRunPlan(run, {.law = options.controllers[c]});
-    std::vector<JointMetrics> metrics;
-    const RunResult result = SimulateAndScore(run, *built.controller, &metrics, TraceDetail::kMetrics);
-    steps[k] = static_cast<double>(run.scenario.PhysicsSteps());
+  study.jobs = RunBatch(prepared, requests, options.jobs, TraceDetail::kMetrics,
+                        [&](size_t k, BatchRun& run) {
+    const size_t ps = run.scenario;  // p * n_scenarios + s
+    const RunResult& result = run.result;
+    steps[k] = static_cast<double>(prepared[ps].scenario.PhysicsSteps());
     RunScore& score = study.runs[k];
     if (result.status != RunStatus::kOk) {
-      failure[k] = study.scenarios[ps % n_scenarios] + "/" + options.controllers[c] + "/" +
+      failure[k] = study.scenarios[ps % n_scenarios] + "/" + run.plan.name + "/" +
                    PlantLabel(options.effects, study.plants[ps / n_scenarios]) + ": at t = " +
                    FormatExact(result.failure_time) + " s: " + result.failure_reason;
       return;
     }
     score.ok = true;
-    for (int j = 0; j < kJoints; ++j) score.joints[j] = std::move(metrics[j]);
+    for (int j = 0; j < kJoints; ++j) score.joints[j] = std::move(run.metrics[j]);
   });
   for (size_t k = 0; k < count; ++k) {
     if (!failure[k].empty()) study.failures.push_back(failure[k]);
