@@ -14,6 +14,7 @@ add_library(bench
   identify/identify_report.cc
   identify/prediction.cc
   io/csv.cc
+  io/data_files.cc
   io/files.cc
   io/format.cc
   io/json_reader.cc
@@ -33,7 +34,6 @@ add_library(bench
   report/thresholds.cc
   plant/plant.cc
   runner/controller_setup.cc
-  runner/data_files.cc
   runner/experiment.cc
   runner/job_pool.cc
   runner/memory_budget.cc

@@ -42,7 +42,7 @@ plugin="$scratch/my_controller/build/libmy_controller.so"
 [ -f "$plugin" ] || fail "the example built no $plugin"
 
 # Everything from here runs outside the source tree, with the installed binary, which looks for
-# its data in <prefix>/share/eodbench before anywhere else (bench/runner/data_files.h).
+# its data in <prefix>/share/eodbench before anywhere else (bench/io/data_files.h).
 work="$scratch/work"
 mkdir -p "$work"
 cd "$work"

@@ -133,6 +133,13 @@ add_test(NAME scripts.identification_figures
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(scripts.identification_figures PROPERTIES LABELS slow TIMEOUT 120)
 
+# The layers of bench/ (tests/bench/include_layers_test.py): each file includes its own layer or
+# lower ones only.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME bench.include_layers
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/bench/include_layers_test.py
+                 ${PROJECT_SOURCE_DIR})
+
 # The tests labelled slow (tests/slow_tests.cmake, read by ctest after the discovered tests):
 # `ctest -LE slow` is the quick loop. The list must name only tests that exist.
 set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_SOURCE_DIR}/slow_tests.cmake)

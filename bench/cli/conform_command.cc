@@ -5,10 +5,10 @@
 #include "bench/catalog/control_laws.h"
 #include "bench/catalog/plugins.h"
 #include "bench/cli/commands.h"
+#include "bench/io/data_files.h"
 #include "bench/io/input_error.h"
 #include "bench/plant/mujoco_model.h"
 #include "bench/runner/controller_setup.h"
-#include "bench/runner/data_files.h"
 #include "bench/runner/experiment.h"
 #include "controllers/conformance/conformance.h"
 

@@ -7,6 +7,7 @@
 
 #include "bench/catalog/control_laws.h"
 #include "bench/cli/commands.h"
+#include "bench/io/data_files.h"
 #include "bench/io/format.h"
 #include "bench/io/input_error.h"
 #include "bench/io/json_reader.h"
@@ -17,7 +18,6 @@
 #include "bench/report/thresholds.h"
 #include "bench/runner/experiment.h"
 #include "bench/runner/job_pool.h"
-#include "bench/runner/data_files.h"
 #include "bench/runner/memory_budget.h"
 
 namespace eodbench {

@@ -4,11 +4,11 @@
 #include <optional>
 
 #include "bench/io/csv.h"
+#include "bench/io/data_files.h"
 #include "bench/io/files.h"
 #include "bench/io/format.h"
 #include "bench/io/input_error.h"
 #include "bench/io/json_reader.h"
-#include "bench/runner/data_files.h"
 
 namespace eodbench {
 namespace {

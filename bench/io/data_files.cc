@@ -1,4 +1,4 @@
-#include "bench/runner/data_files.h"
+#include "bench/io/data_files.h"
 
 #include <cstdlib>
 

@@ -1,5 +1,5 @@
-#ifndef EODBENCH_BENCH_RUNNER_DATA_FILES_H_
-#define EODBENCH_BENCH_RUNNER_DATA_FILES_H_
+#ifndef EODBENCH_BENCH_IO_DATA_FILES_H_
+#define EODBENCH_BENCH_IO_DATA_FILES_H_
 
 #include <filesystem>
 #include <optional>
@@ -21,4 +21,4 @@ std::filesystem::path HereOrDataFile(const std::filesystem::path& relative);
 
 }  // namespace eodbench
 
-#endif  // EODBENCH_BENCH_RUNNER_DATA_FILES_H_
+#endif  // EODBENCH_BENCH_IO_DATA_FILES_H_
