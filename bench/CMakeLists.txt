@@ -13,6 +13,7 @@ add_library(bench
   identify/identify.cc
   identify/identify_report.cc
   identify/prediction.cc
+  io/counter_random.cc
   io/csv.cc
   io/data_files.cc
   io/files.cc
@@ -42,6 +43,7 @@ add_library(bench
   runner/simulation.cc
   scenario/reference.cc
   scenario/scenario.cc
+  scenario/set_at_pointer.cc
   sensitivity/effects.cc
   sensitivity/report.cc
   sensitivity/study.cc

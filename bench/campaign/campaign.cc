@@ -15,6 +15,7 @@
 #include "bench/runner/controller_setup.h"
 #include "bench/runner/experiment.h"
 #include "bench/runner/memory_budget.h"
+#include "bench/scenario/set_at_pointer.h"
 #include "bench/version.h"
 
 namespace eodbench {

@@ -1,38 +1,12 @@
 #include "bench/campaign/sampler.h"
 
-#include <Random123/philox.h>
-
 #include <algorithm>
 #include <cmath>
 #include <numbers>
-#include <stdexcept>
+
+#include "bench/scenario/set_at_pointer.h"
 
 namespace eodbench {
-namespace {
-
-// FNV-1a, 64 bit: a documented, stable hash of a field's pointer text.
-std::uint64_t Fnv1a64(std::string_view text) {
-  std::uint64_t h = 0xcbf29ce484222325ull;
-  for (const unsigned char c : text) {
-    h ^= c;
-    h *= 0x100000001b3ull;
-  }
-  return h;
-}
-
-double UnitInterval(std::uint64_t bits) {
-  return static_cast<double>(bits >> 11) * 0x1.0p-53;  // [0, 1), 53 bits
-}
-
-}  // namespace
-
-UniformPair CampaignUniforms(std::uint64_t seed, std::uint64_t sample, std::string_view pointer) {
-  r123::Philox4x64 generator;
-  const r123::Philox4x64::key_type key = {{seed, Fnv1a64(pointer)}};
-  const r123::Philox4x64::ctr_type counter = {{sample, 0, 0, 0}};
-  const r123::Philox4x64::ctr_type out = generator(counter, key);
-  return {UnitInterval(out[0]), UnitInterval(out[1])};
-}
 
 nlohmann::json DrawValue(const Distribution& d, const UniformPair& u) {
   switch (d.kind) {
@@ -63,55 +37,9 @@ std::vector<nlohmann::json> DrawSample(const Campaign& campaign, std::uint64_t s
   values.reserve(campaign.vary.size());
   for (const VariedField& field : campaign.vary) {
     values.push_back(
-        DrawValue(field.distribution, CampaignUniforms(campaign.seed, sample, field.pointer)));
+        DrawValue(field.distribution, CounterUniforms(campaign.seed, sample, field.pointer)));
   }
   return values;
-}
-
-void SetAtPointer(nlohmann::json& scenario, const std::string& pointer,
-                  const nlohmann::json& value) {
-  const nlohmann::json::json_pointer path(pointer);  // throws on a malformed pointer
-  if (path.empty()) throw std::invalid_argument("the empty pointer would replace the scenario");
-  nlohmann::json* node = &scenario;
-  std::vector<std::string> tokens;
-  for (nlohmann::json::json_pointer p = path; !p.empty(); p = p.parent_pointer()) {
-    tokens.insert(tokens.begin(), p.back());
-  }
-  auto is_index_token = [](const std::string& token) {
-    return !token.empty() && std::all_of(token.begin(), token.end(), ::isdigit) &&
-           (token == "0" || token[0] != '0');
-  };
-  for (size_t k = 0; k < tokens.size(); ++k) {
-    const std::string& token = tokens[k];
-    const bool last = k + 1 == tokens.size();
-    const bool is_index = is_index_token(token);
-    if (is_index && node->is_number()) {
-      const nlohmann::json v = *node;
-      *node = nlohmann::json::array({v, v, v});  // a per-joint value given as one number
-    }
-    if (node->is_array()) {
-      if (!is_index || std::stoull(token) >= node->size()) {
-        throw std::invalid_argument("'" + token + "' is not an index of the " +
-                                    std::to_string(node->size()) + "-element array there");
-      }
-      node = &(*node)[std::stoull(token)];
-    } else if (node->is_object()) {
-      if (!last && !node->contains(token)) {
-        if (is_index_token(tokens[k + 1])) {
-          throw std::invalid_argument("there is no '" + token + "' to index; give it a value "
-                                      "(a number or [q1, q2, q3]) in the base scenario or in "
-                                      "the campaign's \"set\"");
-        }
-        (*node)[token] = nlohmann::json::object();
-      }
-      node = &(*node)[token];
-    } else {
-      throw std::invalid_argument("'" + token + "' goes into a " +
-                                  std::string(node->type_name()) +
-                                  ", which has no members or elements");
-    }
-  }
-  *node = value;
 }
 
 nlohmann::json SampleScenario(const Campaign& campaign, size_t scenario,

@@ -5,7 +5,7 @@
 #include <numeric>
 #include <span>
 
-#include "bench/campaign/sampler.h"
+#include "bench/io/counter_random.h"
 #include "bench/io/format.h"
 #include "bench/io/input_error.h"
 #include "bench/io/json_reader.h"
@@ -97,7 +97,7 @@ std::vector<std::array<double, kFitDimensions>> LatinHypercube(int n, std::uint6
     std::vector<double> keys(n);
     std::vector<double> offsets(n);
     for (int i = 0; i < n; ++i) {
-      const UniformPair u = CampaignUniforms(seed, static_cast<std::uint64_t>(i), field);
+      const UniformPair u = CounterUniforms(seed, static_cast<std::uint64_t>(i), field);
       keys[i] = u.u1;
       offsets[i] = u.u2;
     }

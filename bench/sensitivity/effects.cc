@@ -3,10 +3,10 @@
 #include <array>
 #include <cmath>
 
-#include "bench/campaign/sampler.h"
 #include "bench/io/format.h"
 #include "bench/io/input_error.h"
 #include "bench/scenario/scenario.h"
+#include "bench/scenario/set_at_pointer.h"
 
 namespace eodbench {
 namespace {

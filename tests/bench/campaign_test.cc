@@ -20,7 +20,9 @@
 #include "bench/campaign/statistics.h"
 #include "bench/campaign/summary.h"
 #include "bench/campaign/sweep.h"
+#include "bench/io/counter_random.h"
 #include "bench/runner/experiment.h"
+#include "bench/scenario/set_at_pointer.h"
 #include "tests/bench/test_paths.h"
 
 namespace eodbench {
@@ -32,16 +34,24 @@ std::filesystem::path SmallCampaign() {
 
 // ---- Draws.
 
+// The draws themselves are part of every committed campaign and identification result: these are
+// Philox4x64-10's for (seed 3, index 17, "/payload_mass"), pinned bit for bit.
+TEST(CampaignDraws, StayTheSameBitForBit) {
+  const UniformPair u = CounterUniforms(3, 17, "/payload_mass");
+  EXPECT_EQ(u.u1, 0x1.c84e4a7bfc27cp-2);
+  EXPECT_EQ(u.u2, 0x1.04b4a04bb7694p-2);
+}
+
 TEST(CampaignDraws, AreAPureFunctionOfSeedSampleAndField) {
-  const UniformPair a = CampaignUniforms(3, 17, "/payload_mass");
-  const UniformPair b = CampaignUniforms(3, 17, "/payload_mass");
+  const UniformPair a = CounterUniforms(3, 17, "/payload_mass");
+  const UniformPair b = CounterUniforms(3, 17, "/payload_mass");
   EXPECT_EQ(a.u1, b.u1);
   EXPECT_EQ(a.u2, b.u2);
-  EXPECT_NE(a.u1, CampaignUniforms(3, 18, "/payload_mass").u1);
-  EXPECT_NE(a.u1, CampaignUniforms(4, 17, "/payload_mass").u1);
-  EXPECT_NE(a.u1, CampaignUniforms(3, 17, "/plant/drag_nm").u1);
+  EXPECT_NE(a.u1, CounterUniforms(3, 18, "/payload_mass").u1);
+  EXPECT_NE(a.u1, CounterUniforms(4, 17, "/payload_mass").u1);
+  EXPECT_NE(a.u1, CounterUniforms(3, 17, "/plant/drag_nm").u1);
   for (int i = 0; i < 1000; ++i) {
-    const UniformPair u = CampaignUniforms(1, i, "/x");
+    const UniformPair u = CounterUniforms(1, i, "/x");
     ASSERT_GE(u.u1, 0.0);
     ASSERT_LT(u.u1, 1.0);
     ASSERT_GE(u.u2, 0.0);
@@ -63,7 +73,7 @@ double KolmogorovSmirnov(std::vector<double> x, const std::function<double(doubl
 
 std::vector<double> Draws(const Distribution& d, int n, const char* field) {
   std::vector<double> x;
-  for (int i = 0; i < n; ++i) x.push_back(DrawValue(d, CampaignUniforms(5, i, field)).get<double>());
+  for (int i = 0; i < n; ++i) x.push_back(DrawValue(d, CounterUniforms(5, i, field)).get<double>());
   return x;
 }
 
@@ -123,7 +133,7 @@ TEST(CampaignDistributions, ChoicePicksEachValueEquallyOften) {
   d.kind = Distribution::Kind::kChoice;
   d.choices = {0, 1, 2, 3};
   std::vector<int> counts(4, 0);
-  for (int i = 0; i < kN; ++i) ++counts[DrawValue(d, CampaignUniforms(9, i, "/c")).get<int>()];
+  for (int i = 0; i < kN; ++i) ++counts[DrawValue(d, CounterUniforms(9, i, "/c")).get<int>()];
   // Binomial(4000, 1/4): sd 27.4; 4 sd either side.
   for (int c : counts) EXPECT_NEAR(c, kN / 4, 110);
 }

@@ -1,0 +1,18 @@
+#ifndef EODBENCH_BENCH_SCENARIO_SET_AT_POINTER_H_
+#define EODBENCH_BENCH_SCENARIO_SET_AT_POINTER_H_
+
+#include <string>
+
+#include <nlohmann/json_fwd.hpp>
+
+namespace eodbench {
+
+// Writes `value` at `pointer` in the scenario document `scenario`. Missing objects on the way
+// are created; an index into a number (a per-joint value given as one number) expands it to
+// [v, v, v] first. Throws std::invalid_argument saying what is in the way otherwise.
+// Campaigns' "set" and "vary" and the sensitivity study's effects edit scenarios this way.
+void SetAtPointer(nlohmann::json& scenario, const std::string& pointer, const nlohmann::json& value);
+
+}  // namespace eodbench
+
+#endif  // EODBENCH_BENCH_SCENARIO_SET_AT_POINTER_H_
