@@ -16,6 +16,7 @@ add_library(bench
   io/counter_random.cc
   io/csv.cc
   io/data_files.cc
+  io/demand.cc
   io/files.cc
   io/format.cc
   io/json_reader.cc

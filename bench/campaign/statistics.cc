@@ -2,12 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
+
+#include "bench/io/demand.h"
 
 namespace eodbench {
 
 double Quantile(std::span<const double> sorted, double p) {
-  if (sorted.empty()) throw std::invalid_argument("Quantile of no values");
+  EODBENCH_DEMAND(!sorted.empty(), "Quantile of no values");
+  EODBENCH_DEMAND(std::is_sorted(sorted.begin(), sorted.end()), "Quantile of unsorted values");
   const double h = static_cast<double>(sorted.size() - 1) * std::clamp(p, 0.0, 1.0);
   const std::size_t lo = static_cast<std::size_t>(std::floor(h));
   if (lo + 1 >= sorted.size()) return sorted.back();

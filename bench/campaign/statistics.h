@@ -23,7 +23,7 @@ struct Distributional {
 
 // Quantile p in [0, 1] of sorted values, by linear interpolation between order statistics
 // (Hyndman and Fan's type 7, numpy's default): h = (n - 1) p, x[floor h] + (h - floor h)
-// (x[floor h + 1] - x[floor h]). `sorted` must be non-empty and sorted.
+// (x[floor h + 1] - x[floor h]). `sorted` is non-empty and sorted (EODBENCH_DEMAND).
 double Quantile(std::span<const double> sorted, double p);
 
 // The statistics of `values` (any order; copied and sorted inside). n = 0: all zero.

@@ -7,6 +7,7 @@
 #include <optional>
 #include <utility>
 
+#include "bench/io/demand.h"
 #include "bench/io/files.h"
 #include "bench/io/format.h"
 #include "bench/plant/plant.h"
@@ -164,7 +165,18 @@ RunResult Simulate(const Scenario& scenario, const mjModel& model, Controller& c
   return result;
 }
 
+bool Trace::HasEveryColumn() const {
+  const size_t n = rows();
+  return qd.size() == n && q.size() == n && qdot.size() == n && u.size() == n &&
+         q_measured.size() == n && qdot_measured.size() == n && sample.size() == n &&
+         signals.size() == n * signal_names.size();
+}
+
 std::string TraceCsv(const Trace& trace) {
+  EODBENCH_DEMAND(trace.HasEveryColumn(),
+                  "TraceCsv needs a TraceDetail::kFull trace; this one has " +
+                      std::to_string(trace.rows()) + " rows but " + std::to_string(trace.u.size()) +
+                      " voltages and " + std::to_string(trace.signals.size()) + " signal values");
   std::string out = "t,qd1,qd2,qd3,q1,q2,q3,u1,u2,u3,dq1,dq2,dq3,qm1,qm2,qm3,dqm1,dqm2,dqm3,sample";
   for (const std::string& name : trace.signal_names) out += "," + name;
   out += "\n";

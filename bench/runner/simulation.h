@@ -26,13 +26,16 @@ struct Trace {
   std::vector<double> signals;  // row-major, rows x signal_names.size(), after the last update
 
   size_t rows() const { return t.size(); }
+  // Whether every column has a value for every row, as Simulate's TraceDetail::kFull records;
+  // a kMetrics trace keeps only t, qd and q.
+  bool HasEveryColumn() const;
 };
 
 // What Simulate records. kFull: every column of Trace, for the trace CSV and the figures.
 // kMetrics: only what ComputeRunMetrics reads (t, qd, q, and RunResult's control samples);
 // the other columns stay empty, and the signals are checked for finiteness as they are read
 // instead of being kept. A campaign's runs keep a third of the bytes per step this way, and
-// the status, failure and metrics are the same as with kFull (tests/bench/simulation_test.cc).
+// the status, failure and metrics are the same as with kFull (tests/bench/model_reuse_test.cc).
 enum class TraceDetail { kFull, kMetrics };
 
 // How a run ended. Text ("ok", "diverged") only at the JSON boundary: RunStatusName().
@@ -70,7 +73,8 @@ RunResult Simulate(const Scenario& scenario, const mjModel& model, Controller& c
 
 // The trace as CSV: t,qd1,qd2,qd3,q1,q2,q3,u1,u2,u3,dq1,dq2,dq3,qm1,qm2,qm3,dqm1,dqm2,dqm3,
 // sample, then the controller's signals. Degrees and deg/s for angles and rates, volts.
-// Numbers are written in shortest round-trip form, so equal runs give equal bytes.
+// Numbers are written in shortest round-trip form, so equal runs give equal bytes. `trace` is a
+// TraceDetail::kFull one (HasEveryColumn); anything else is a bug, and aborts (EODBENCH_DEMAND).
 std::string TraceCsv(const Trace& trace);
 
 }  // namespace eodbench

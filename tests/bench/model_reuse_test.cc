@@ -1,7 +1,8 @@
 // What a campaign does to run fast changes no result: the metrics-only trace
 // (TraceDetail::kMetrics) scores a run exactly as the full trace does, and a backlash model
 // made from a per-worker template (BacklashTemplate, ModelCache) is the model a fresh
-// BuildBacklashModel compiles, byte for byte.
+// BuildBacklashModel compiles, byte for byte; and the trace CSV refuses (aborts on) a
+// metrics-only trace.
 #include <cstring>
 #include <limits>
 #include <numbers>
@@ -139,6 +140,25 @@ TEST(TraceDetail, MetricsOnlyReportsADivergenceAsTheFullTrace) {
     EXPECT_EQ(lean.failure_time, full.failure_time);
     EXPECT_EQ(lean.failure_reason, full.failure_reason);
   }
+}
+
+// A metrics-only trace has no voltages, rates or signals to write: TraceCsv of one is a bug in
+// the caller, and aborts saying so instead of reading past the end of its empty columns.
+TEST(TraceDetailDeathTest, TraceCsvOfAMetricsOnlyTraceAborts) {
+  const PreparedScenario prepared = PrepareScenario(testing::ScenarioPath("exp2"));
+  FailingController a(10.0, 0.0), b(10.0, 0.0);
+  Scenario scenario = prepared.scenario;
+  scenario.duration = 0.01;
+  const RunResult full = Simulate(scenario, *prepared.model, a, TraceDetail::kFull);
+  const RunResult lean = Simulate(scenario, *prepared.model, b, TraceDetail::kMetrics);
+  ASSERT_GT(lean.trace.rows(), 1u);
+  EXPECT_TRUE(full.trace.HasEveryColumn());
+  EXPECT_FALSE(lean.trace.HasEveryColumn());
+  EXPECT_FALSE(TraceCsv(full.trace).empty());
+  EXPECT_DEATH(TraceCsv(lean.trace),
+               "internal error \\(a bug\\): bench/runner/simulation.cc:[0-9]+: "
+               "'trace.HasEveryColumn\\(\\)' failed: TraceCsv needs a TraceDetail::kFull trace; "
+               "this one has 11 rows but 0 voltages");
 }
 
 }  // namespace
