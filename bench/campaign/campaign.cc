@@ -221,11 +221,7 @@ Campaign ReadCampaign(const fs::path& path) {
       throw InputError(file, field, "a second scenario called '" + s.name + "': results are "
                                     "keyed by the file's stem, so stems must differ");
     }
-    try {
-      s.source = ReadJsonFile(s.path);
-    } catch (const InputError& e) {
-      throw InputError(file, field, e.what());
-    }
+    s.source = Translate<InputError>({file, field, ""}, [&] { return ReadJsonFile(s.path); });
     if (s.name.find_first_of(",\"\n\r") != std::string::npos) {
       throw InputError(file, field, "expected a file name without commas, quotes or line breaks");
     }
@@ -262,11 +258,8 @@ Campaign ReadCampaign(const fs::path& path) {
     const std::string name = campaign.scenarios[s].name;
     nlohmann::json document = campaign.scenarios[s].source;
     for (const auto& [pointer, value] : campaign.set) {
-      try {
-        SetAtPointer(document, pointer, value);
-      } catch (const std::exception& e) {
-        throw InputError(file, "set." + pointer, "in " + name + ": " + e.what());
-      }
+      Translate<std::invalid_argument>({file, "set." + pointer, "in " + name + ": "},
+                                       [&] { SetAtPointer(document, pointer, value); });
     }
     CheckScenario(campaign, s, document,
                   campaign.set.empty() ? "scenarios[" + std::to_string(s) + "]" : "set",
@@ -275,11 +268,8 @@ Campaign ReadCampaign(const fs::path& path) {
       const VariedField& field = campaign.vary[f];
       for (const nlohmann::json& extreme : Extremes(field.distribution)) {
         nlohmann::json alone = document;
-        try {
-          SetAtPointer(alone, field.pointer, extreme);
-        } catch (const std::exception& e) {
-          throw InputError(file, "vary." + field.pointer, "in " + name + ": " + e.what());
-        }
+        Translate<std::invalid_argument>({file, "vary." + field.pointer, "in " + name + ": "},
+                                         [&] { SetAtPointer(alone, field.pointer, extreme); });
         CheckScenario(campaign, s, alone, "vary." + field.pointer,
                       "at " + Describe(extreme) + " in " + name);
       }

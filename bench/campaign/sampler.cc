@@ -3,7 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
+#include <string>
 
+#include "bench/io/input_error.h"
 #include "bench/scenario/set_at_pointer.h"
 
 namespace eodbench {
@@ -45,9 +48,15 @@ std::vector<nlohmann::json> DrawSample(const Campaign& campaign, std::uint64_t s
 nlohmann::json SampleScenario(const Campaign& campaign, size_t scenario,
                               const std::vector<nlohmann::json>& values) {
   nlohmann::json document = campaign.scenarios[scenario].source;
-  for (const auto& [pointer, value] : campaign.set) SetAtPointer(document, pointer, value);
+  const std::string in = "in " + campaign.scenarios[scenario].name + ": ";
+  for (const auto& [pointer, value] : campaign.set) {
+    Translate<std::invalid_argument>({campaign.file, "set." + pointer, in},
+                                     [&] { SetAtPointer(document, pointer, value); });
+  }
   for (size_t k = 0; k < campaign.vary.size(); ++k) {
-    SetAtPointer(document, campaign.vary[k].pointer, values[k]);
+    const std::string& pointer = campaign.vary[k].pointer;
+    Translate<std::invalid_argument>({campaign.file, "vary." + pointer, in},
+                                     [&] { SetAtPointer(document, pointer, values[k]); });
   }
   return document;
 }

@@ -27,7 +27,8 @@ nlohmann::json DrawValue(const Distribution& distribution, const UniformPair& u)
 std::vector<nlohmann::json> DrawSample(const Campaign& campaign, std::uint64_t sample);
 
 // The scenario document of `scenario` for sample `sample`: the base file, the campaign's
-// `set`, then the drawn `values` (DrawSample).
+// `set`, then the drawn `values` (DrawSample). InputError naming the campaign's field if a
+// value cannot go where its pointer says (drawn values together can put one in another's way).
 nlohmann::json SampleScenario(const Campaign& campaign, size_t scenario,
                               const std::vector<nlohmann::json>& values);
 

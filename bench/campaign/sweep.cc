@@ -382,12 +382,9 @@ SweepReport MergeShards(const fs::path& out) {
       if (!std::getline(in, row) || in.eof()) {
         throw InputError((folder / kShardRows).string(), "", "has fewer rows than its runs");
       }
-      RunRow parsed;
-      try {
-        parsed = ParseRunRow(campaign, row);
-      } catch (const std::invalid_argument& e) {
-        throw InputError((folder / kShardRows).string(), "run " + std::to_string(r), e.what());
-      }
+      const RunRow parsed = Translate<std::invalid_argument>(
+          {(folder / kShardRows).string(), "run " + std::to_string(r), ""},
+          [&] { return ParseRunRow(campaign, row); });
       if (parsed.run != r) {
         throw InputError((folder / kShardRows).string(), "run " + std::to_string(r),
                          "found run " + std::to_string(parsed.run) + " in its place");

@@ -1,9 +1,13 @@
 #ifndef EODBENCH_BENCH_CLI_COMMANDS_H_
 #define EODBENCH_BENCH_CLI_COMMANDS_H_
 
+#include <filesystem>
 #include <stdexcept>
+#include <string>
 
 #include <CLI/CLI.hpp>
+
+#include "bench/io/input_error.h"
 
 namespace eodbench {
 
@@ -12,6 +16,16 @@ class CheckFailed : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
+
+// Where a verb reports MuJoCo stopping a simulation (Translate<MujocoError>): of the model
+// `model` of the scenario in `scenario_file`, or of one of the --scenarios' models.
+inline InputWhere MujocoStopped(const std::string& scenario_file, const std::filesystem::path& model) {
+  return {scenario_file, "model", "MuJoCo stopped the simulation of " + model.string() + ": "};
+}
+inline InputWhere MujocoStoppedInOneOfTheScenarios() {
+  return {"command line", "--scenarios",
+          "MuJoCo stopped the simulation of one of the scenarios' models: "};
+}
 
 // Each verb of the `eodbench` binary registers itself on the app; main.cc lists them.
 // A verb's callback throws InputError for bad input (exit 2) and CheckFailed for a failed

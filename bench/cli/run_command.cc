@@ -50,13 +50,9 @@ void Run(const RunOptions& options) {
                     1);
 
   std::vector<JointMetrics> metrics;
-  RunResult result;
-  try {
-    result = SimulateAndScore(prepared, *built.controller, &metrics);
-  } catch (const MujocoError& e) {
-    throw InputError(scenario.file, "model",
-                     "MuJoCo stopped the simulation of " + scenario.model.string() + ": " + e.what());
-  }
+  const RunResult result = Translate<MujocoError>(
+      MujocoStopped(scenario.file, scenario.model),
+      [&] { return SimulateAndScore(prepared, *built.controller, &metrics); });
   if (trace) outputs.Put(*trace, TraceCsv(result.trace));
   if (report) outputs.Put(*report, RunReport(scenario, built, result, metrics).dump(2) + "\n");
   outputs.Commit();

@@ -120,13 +120,8 @@ void WriteSensitivity(const SensitivityArgs& args) {
   outputs.AddFolder(args.out, "--out");
   const size_t json_file = outputs.AddFile(args.out / "sensitivity.json", "--out");
   const size_t markdown_file = outputs.AddFile(args.out / "sensitivity.md", "--out");
-  Study study;
-  try {
-    study = RunStudy(options);
-  } catch (const MujocoError& e) {
-    throw InputError(kCommandLine, "--scenarios",
-                     std::string("MuJoCo stopped the simulation of one of the scenarios' models: ") + e.what());
-  }
+  const Study study = Translate<MujocoError>(MujocoStoppedInOneOfTheScenarios(),
+                                             [&] { return RunStudy(options); });
   outputs.Put(json_file, StudyJson(study).dump(2) + "\n");
   outputs.Put(markdown_file, StudyMarkdown(study));
   outputs.Commit();

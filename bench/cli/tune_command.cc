@@ -109,13 +109,9 @@ void AddTuneCommand(CLI::App& app) {
     std::optional<size_t> out;
     if (args->out) out = outputs.AddFile(*args->out, "--out");
     CheckMemoryBudget(scenario, EstimateRunMemory(scenario, start.controller->SignalNames().size(), false), 1);
-    TuningResult r;
-    try {
-      r = Tune(prepared, entry, args->options, args->params);
-    } catch (const MujocoError& e) {
-      throw InputError(scenario.file, "model", "MuJoCo stopped the simulation of " +
-                                                   scenario.model.string() + ": " + e.what());
-    }
+    const TuningResult r =
+        Translate<MujocoError>(MujocoStopped(scenario.file, scenario.model),
+                               [&] { return Tune(prepared, entry, args->options, args->params); });
     nlohmann::json tuned = nlohmann::json::object();
     nlohmann::json box = nlohmann::json::array();
     for (const TunedParameter& t : *args->options.box) {

@@ -1,8 +1,11 @@
 #ifndef EODBENCH_BENCH_IO_INPUT_ERROR_H_
 #define EODBENCH_BENCH_IO_INPUT_ERROR_H_
 
+#include <exception>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
+#include <utility>
 
 namespace eodbench {
 
@@ -31,6 +34,35 @@ class OutputError : public InputError {
  public:
   using InputError::InputError;
 };
+
+// Where a translated error is reported (Translate): InputError(file, field, prefix + what()).
+struct InputWhere {
+  std::string file;
+  std::string field;
+  std::string prefix;  // before the error's what(), e.g. "backlash: "; may be empty
+};
+
+// Runs `fn` and returns what it returns. An exception of one of `Errors` (each a std::exception)
+// from it becomes InputError(where.file, where.field, where.prefix + what()); any other passes
+// through unchanged, so that a bug stays a bug. The one way to put a user's file and field on
+// an error that code below knew nothing of:
+//   const Backlash b = Translate<std::invalid_argument>({file, "", "backlash: "}, [&] {
+//     return ParseBacklash(text);
+//   });
+template <typename... Errors, typename Fn>
+decltype(auto) Translate(const InputWhere& where, Fn&& fn) {
+  static_assert(sizeof...(Errors) > 0, "Translate<Errors...>: name the errors it translates");
+  static_assert((std::is_base_of_v<std::exception, Errors> && ...),
+                "Translate<Errors...>: each error is a std::exception");
+  try {
+    return std::forward<Fn>(fn)();
+  } catch (const std::exception& e) {
+    if ((... || (dynamic_cast<const Errors*>(&e) != nullptr))) {
+      throw InputError(where.file, where.field, where.prefix + e.what());
+    }
+    throw;
+  }
+}
 
 }  // namespace eodbench
 

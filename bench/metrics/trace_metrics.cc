@@ -99,7 +99,7 @@ TraceMetrics ComputeTraceMetrics(const CsvTable& table, const std::string& file,
 
   // The spans were checked above; what can still fail is a setting or an overflow, which
   // the messages of metrics.cc describe well enough once the file is named.
-  try {
+  Translate<std::invalid_argument>({file, "", ""}, [&] {
     for (int j = 1; j <= kJoints; ++j) {
       JointMetrics joint;
       joint.tracking = ComputeTrackingMetrics(j, t, *qd[j - 1], *q[j - 1], settings.settling);
@@ -112,9 +112,7 @@ TraceMetrics ComputeTraceMetrics(const CsvTable& table, const std::string& file,
       }
       metrics.joints.push_back(std::move(joint));
     }
-  } catch (const std::invalid_argument& e) {
-    throw InputError(file, "", e.what());
-  }
+  });
   return metrics;
 }
 

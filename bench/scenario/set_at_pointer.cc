@@ -2,16 +2,30 @@
 
 #include <algorithm>
 #include <cctype>
+#include <charconv>
 #include <stdexcept>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
 namespace eodbench {
+namespace {
+
+// nlohmann's parse_error for a malformed pointer, as the std::invalid_argument SetAtPointer
+// throws for everything in the way (same text).
+nlohmann::json::json_pointer ParsePointer(const std::string& pointer) {
+  try {
+    return nlohmann::json::json_pointer(pointer);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw std::invalid_argument(e.what());
+  }
+}
+
+}  // namespace
 
 void SetAtPointer(nlohmann::json& scenario, const std::string& pointer,
                   const nlohmann::json& value) {
-  const nlohmann::json::json_pointer path(pointer);  // throws on a malformed pointer
+  const nlohmann::json::json_pointer path = ParsePointer(pointer);
   if (path.empty()) throw std::invalid_argument("the empty pointer would replace the scenario");
   nlohmann::json* node = &scenario;
   std::vector<std::string> tokens;
@@ -31,11 +45,16 @@ void SetAtPointer(nlohmann::json& scenario, const std::string& pointer,
       *node = nlohmann::json::array({v, v, v});  // a per-joint value given as one number
     }
     if (node->is_array()) {
-      if (!is_index || std::stoull(token) >= node->size()) {
+      size_t index = 0;
+      const bool fits = is_index &&
+                        std::from_chars(token.data(), token.data() + token.size(), index).ec ==
+                            std::errc() &&
+                        index < node->size();
+      if (!fits) {
         throw std::invalid_argument("'" + token + "' is not an index of the " +
                                     std::to_string(node->size()) + "-element array there");
       }
-      node = &(*node)[std::stoull(token)];
+      node = &(*node)[index];
     } else if (node->is_object()) {
       if (!last && !node->contains(token)) {
         if (is_index_token(tokens[k + 1])) {

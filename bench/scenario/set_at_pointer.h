@@ -9,7 +9,8 @@ namespace eodbench {
 
 // Writes `value` at `pointer` in the scenario document `scenario`. Missing objects on the way
 // are created; an index into a number (a per-joint value given as one number) expands it to
-// [v, v, v] first. Throws std::invalid_argument saying what is in the way otherwise.
+// [v, v, v] first. Throws std::invalid_argument saying what is in the way otherwise (a
+// malformed pointer included).
 // Campaigns' "set" and "vary" and the sensitivity study's effects edit scenarios this way.
 void SetAtPointer(nlohmann::json& scenario, const std::string& pointer, const nlohmann::json& value);
 

@@ -4,11 +4,17 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <initializer_list>
 #include <numbers>
+#include <memory>
+#include <new>
 #include <optional>
+#include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include <unistd.h>
@@ -20,6 +26,8 @@
 #include "bench/campaign/statistics.h"
 #include "bench/campaign/summary.h"
 #include "bench/campaign/sweep.h"
+#include "bench/catalog/control_laws.h"
+#include "bench/io/input_error.h"
 #include "bench/io/counter_random.h"
 #include "bench/runner/experiment.h"
 #include "bench/scenario/set_at_pointer.h"
@@ -151,7 +159,22 @@ TEST(CampaignPointers, CreateObjectsExpandPerJointNumbersAndRefuseWhatIsInTheWay
   EXPECT_THROW(SetAtPointer(s, "/initial_pose/3", 1), std::invalid_argument);
   EXPECT_THROW(SetAtPointer(s, "/plant/drag_nm/1", 1), std::invalid_argument);
   EXPECT_THROW(SetAtPointer(s, "/sensors/noise_std_deg/x", 1), std::invalid_argument);
-  EXPECT_THROW(SetAtPointer(s, "no-slash", 1), std::exception);
+  EXPECT_THROW(SetAtPointer(s, "no-slash", 1), std::invalid_argument);
+  EXPECT_THROW(SetAtPointer(s, "/initial_pose/99999999999999999999999", 1), std::invalid_argument);
+}
+
+// Values that are each fine alone can be in each other's way in one sample: that is the campaign
+// file's fault, an InputError naming its field, not an internal error.
+TEST(CampaignPointers, ASampleWhoseValuesCollideIsAnInputErrorNamingTheField) {
+  Campaign campaign = ReadCampaign(SmallCampaign());
+  campaign.set.emplace_back("/initial_pose/0/x", 1);
+  try {
+    SampleScenario(campaign, 0, DrawSample(campaign, 0));
+    FAIL() << "nothing thrown";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), campaign.file + ": set./initial_pose/0/x: in exp2: 'x' goes "
+                                     "into a number, which has no members or elements");
+  }
 }
 
 // ---- Statistics, against values worked out by hand.
