@@ -35,6 +35,7 @@
 #include "bench/runner/experiment.h"
 #include "bench/runner/job_pool.h"
 #include "bench/runner/memory_budget.h"
+#include "controllers/common/parameters.h"
 
 namespace eodbench {
 namespace {
@@ -164,6 +165,14 @@ ModelCache& WorkerModels() {
   return cache;
 }
 
+// `row` as invalid, for `error`: the sample's own input was refused. Anything else a run throws
+// (a bug, std::bad_alloc) is not a row: it stops the sweep.
+RunRow InvalidRow(RunRow row, const std::exception& error) {
+  row.status = RowStatus::kInvalid;
+  row.reason = error.what();
+  return row;
+}
+
 }  // namespace
 
 Shard ParseShard(const std::string& text) {
@@ -208,10 +217,10 @@ RunRow RunCampaignRow(const Campaign& campaign, long long run, std::string* trac
                       EstimateRunMemory(prepared->scenario, controller->SignalNames().size(),
                                         trace_csv != nullptr),
                       1);
-  } catch (const std::exception& e) {
-    row.status = RowStatus::kInvalid;
-    row.reason = e.what();
-    return row;
+  } catch (const InputError& e) {  // this sample's scenario, as a file, would be refused
+    return InvalidRow(std::move(row), e);
+  } catch (const ParameterError& e) {  // the built-ins' and plugins' laws refuse a parameter
+    return InvalidRow(std::move(row), e);
   }
   std::vector<JointMetrics> metrics;
   // Without --traces only what the metrics need is kept (same metrics: TraceDetail).

@@ -64,7 +64,9 @@ SweepReport RunSweep(const SweepOptions& options);
 SweepReport MergeShards(const std::filesystem::path& out);
 
 // The row of run `run` of the campaign, computed as a sweep does (for tests and tools); with
-// `trace_csv`, also the run's trace (TraceCsv).
+// `trace_csv`, also the run's trace (TraceCsv). A sample whose scenario or parameters are
+// refused (InputError, ParameterError) is an invalid row saying why; anything else it throws
+// (a bug, std::bad_alloc) propagates and stops the sweep.
 RunRow RunCampaignRow(const Campaign& campaign, long long run, std::string* trace_csv = nullptr);
 
 }  // namespace eodbench

@@ -344,5 +344,59 @@ TEST(CampaignRun, ADrawTooBigForMemoryIsAnInvalidRow) {
   EXPECT_NE(row.reason.find("over the memory budget"), std::string::npos) << row.reason;
 }
 
+// A law of the catalog whose factory throws `error`.
+template <typename Error>
+ControlLawEntry ThrowingLaw(const std::string& name, const char* what) {
+  ControlLaw law;
+  law.name = name;
+  law.summary = "throws on make, for the tests";
+  law.defaults = [] { return ParameterList{}; };
+  law.make = [what](const ParameterList&, const ControllerContext&) -> std::unique_ptr<Controller> {
+    if constexpr (std::is_same_v<Error, std::bad_alloc>) {
+      throw std::bad_alloc();
+    } else {
+      throw Error(what);
+    }
+  };
+  return {std::move(law), {}};
+}
+
+// Only what the sample's input can be blamed for makes an invalid row: a ParameterError. A bug
+// (std::logic_error) or std::bad_alloc is no row; it stops the sweep, to be reported (exit 3).
+// In a child process (EXPECT_EXIT), whose catalog gets the throwing laws.
+TEST(CampaignRunDeathTest, OnlyRefusedInputMakesAnInvalidRow) {
+  const auto child = [] {
+    AppendToCatalog({ThrowingLaw<ParameterError>("test-parameter", "test-parameter: kp is bad"),
+                     ThrowingLaw<std::logic_error>("test-logic", "a bug"),
+                     ThrowingLaw<std::bad_alloc>("test-alloc", "")});
+    Campaign campaign = ReadCampaign(SmallCampaign());
+    const auto row_of = [&campaign](const std::string& law) {
+      campaign.controllers = {{law, law, nlohmann::json::object()}};
+      return RunCampaignRow(campaign, 0);
+    };
+    const RunRow refused = row_of("test-parameter");
+    if (refused.status != RowStatus::kInvalid || refused.reason != "test-parameter: kp is bad") {
+      std::fprintf(stderr, "no invalid row for a ParameterError: %s\n", refused.reason.c_str());
+      std::_Exit(1);
+    }
+    try {
+      row_of("test-logic");
+      std::fprintf(stderr, "a std::logic_error became a row\n");
+      std::_Exit(1);
+    } catch (const std::logic_error& e) {
+      std::fprintf(stderr, "propagated: %s\n", e.what());
+    }
+    try {
+      row_of("test-alloc");
+      std::fprintf(stderr, "a std::bad_alloc became a row\n");
+      std::_Exit(1);
+    } catch (const std::bad_alloc&) {
+      std::fprintf(stderr, "propagated: bad_alloc\n");
+    }
+    std::_Exit(0);
+  };
+  EXPECT_EXIT(child(), ::testing::ExitedWithCode(0), "propagated: a bug\npropagated: bad_alloc");
+}
+
 }  // namespace
 }  // namespace eodbench
