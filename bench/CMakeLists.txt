@@ -22,6 +22,7 @@ add_library(bench
   io/json_reader.cc
   io/output_set.cc
   io/streamed_file.cc
+  io/subprocess.cc
   io/temporaries.cc
   metrics/metrics.cc
   metrics/metrics_json.cc

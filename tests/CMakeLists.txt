@@ -133,11 +133,11 @@ add_test(NAME scripts.identification_figures
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(scripts.identification_figures PROPERTIES LABELS slow TIMEOUT 120)
 
-# The layers of bench/ (tests/bench/include_layers_test.py): each file includes its own layer or
-# lower ones only.
+# The layers of bench/ (tests/bench/layers_test.py): each file includes its own layer or lower
+# ones only, and only bench/io/subprocess.cc starts processes.
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
-add_test(NAME bench.include_layers
-         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/bench/include_layers_test.py
+add_test(NAME bench.layers
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/bench/layers_test.py
                  ${PROJECT_SOURCE_DIR})
 
 # The tests labelled slow (tests/slow_tests.cmake, read by ctest after the discovered tests):

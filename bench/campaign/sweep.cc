@@ -1,19 +1,12 @@
 #include "bench/campaign/sweep.h"
 
-#include <fcntl.h>
-#include <sys/prctl.h>
-#include <sys/stat.h>
-#include <sys/wait.h>
-#include <unistd.h>
+#include <unistd.h>  // off_t
 
 #include <algorithm>
 #include <atomic>
-#include <cerrno>
-#include <csignal>
 #include <charconv>
 #include <chrono>
 #include <cstdio>
-#include <cstring>
 #include <fstream>
 #include <map>
 #include <memory>
@@ -24,7 +17,6 @@
 #include "bench/campaign/results_folder.h"
 #include "bench/campaign/sampler.h"
 #include "bench/campaign/summary.h"
-#include "bench/io/data_files.h"
 #include "bench/io/files.h"
 #include "bench/io/format.h"
 #include "bench/io/input_error.h"
@@ -49,58 +41,10 @@ constexpr const char* kShardComplete = "complete.json";
 // How long a shard waits for DIR's lock while another shard claims DIR (milliseconds' work).
 constexpr std::chrono::milliseconds kClaimWait(60000);
 
-std::optional<fs::path> FigureScript() { return FindDataFile("scripts/campaign_figures.py"); }
-
-// Runs the figure script on runs.csv into DIR/figures (through a fresh temporary folder).
-bool DrawFigures(const fs::path& out, const Campaign& campaign) {
-  const std::optional<fs::path> script = FigureScript();
-  if (!script) {
-    std::fprintf(stderr, "eodbench sweep: scripts/campaign_figures.py not found (set "
-                         "EODBENCH_DATA_DIR): no figures\n");
-    return false;
-  }
-  const fs::path staging = CreateStagingFolder(out);
-  if (staging.empty()) throw std::runtime_error(out.string() + ": cannot create a folder: " + Errno());
-  const std::string staging_name = staging.string();
-  RegisteredTemporary guard(staging_name.c_str(), RegisteredTemporary::Kind::kFolder);
-  std::error_code ec;
-  const pid_t parent = ::getpid();
-  const pid_t child = ::fork();
-  if (child == 0) {
-    // Die with eodbench: a figure script outliving a killed sweep would write into a folder
-    // the resumed sweep has already cleaned.
-    ::prctl(PR_SET_PDEATHSIG, SIGKILL);
-    if (::getppid() != parent) std::_Exit(1);
-    const std::string runs = (out / "runs.csv").string(), dest = staging.string();
-    const std::string title = fs::path(campaign.file).filename().string();
-    const int null_fd = ::open("/dev/null", O_RDONLY);
-    if (null_fd >= 0) ::dup2(null_fd, STDIN_FILENO);
-    // Debian's python3 has python3-matplotlib; EODBENCH_PYTHON names another.
-    const char* env = std::getenv("EODBENCH_PYTHON");
-    std::error_code exists;
-    const std::string python =
-        env != nullptr ? env : (fs::exists("/usr/bin/python3", exists) ? "/usr/bin/python3" : "python3");
-    ::execlp(python.c_str(), python.c_str(), script->c_str(), "--runs", runs.c_str(), "--out",
-             dest.c_str(), "--title", title.c_str(), "--score", campaign.score.c_str(),
-             static_cast<char*>(nullptr));
-    std::_Exit(127);
-  }
-  int status = 0;
-  if (child < 0 || ::waitpid(child, &status, 0) < 0 || !WIFEXITED(status) ||
-      WEXITSTATUS(status) != 0) {
-    std::fprintf(stderr, "eodbench sweep: the figure script failed (python3 with matplotlib: "
-                         "apt-get install python3-matplotlib): no figures\n");
-    fs::remove_all(staging, ec);
-    return false;
-  }
-  fs::remove_all(out / "figures", ec);
-  fs::rename(staging, out / "figures");
-  guard.Release();
-  return true;
-}
-
-// runs.csv, summary.json, summary.md and the figures, from every run's row in `index`.
-bool Finalize(const fs::path& out, const Campaign& campaign, const RowIndex& index) {
+// runs.csv, summary.json, summary.md and the figures (if `figures` draws them), from every
+// run's row in `index`; whether the figures were drawn.
+bool Finalize(const fs::path& out, const Campaign& campaign, const RowIndex& index,
+              const FigureStep& figures) {
   StreamedFile runs(out / "runs.csv");
   runs.Write(RunRowHeader(campaign) + "\n");
   for (long long r = 0; r < campaign.Runs(); ++r) runs.Write(index.Text(r) + "\n");
@@ -109,7 +53,7 @@ bool Finalize(const fs::path& out, const Campaign& campaign, const RowIndex& ind
       campaign, [&](long long run) { return ParseRunRow(campaign, index.Text(run)); });
   WriteFileAtomically(out / "summary.json", SummaryJson(campaign, summary).dump(2) + "\n");
   WriteFileAtomically(out / "summary.md", SummaryMarkdown(campaign, summary));
-  return DrawFigures(out, campaign);
+  return figures ? figures(out, campaign) : false;
 }
 
 // done / total, runs per second and the time left, on one line of stderr.
@@ -316,14 +260,14 @@ SweepReport RunSweep(const SweepOptions& options) {
     WriteFileAtomically(work / kShardComplete, complete.dump(2) + "\n");
     fs::remove(work / kJournalFile, ec);
   } else {
-    report.figures = Finalize(options.out, campaign, finished);
+    report.figures = Finalize(options.out, campaign, finished, options.figures);
     fs::remove(work / kJournalFile, ec);
   }
   report.seconds = std::chrono::duration<double>(Clock::now() - start).count();
   return report;
 }
 
-SweepReport MergeShards(const fs::path& out) {
+SweepReport MergeShards(const fs::path& out, const FigureStep& figures) {
   const auto start = Clock::now();
   std::error_code ec;
   if (!fs::is_regular_file(out / kCampaignMetaFile, ec)) {
@@ -408,7 +352,7 @@ SweepReport MergeShards(const fs::path& out) {
   SweepReport report;
   report.runs = campaign.Runs();
   report.resumed = report.runs;
-  report.figures = Finalize(out, campaign, index);
+  report.figures = Finalize(out, campaign, index, figures);
   report.seconds = std::chrono::duration<double>(Clock::now() - start).count();
   return report;
 }

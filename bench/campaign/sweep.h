@@ -2,6 +2,7 @@
 #define EODBENCH_BENCH_CAMPAIGN_SWEEP_H_
 
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 
@@ -17,7 +18,8 @@ namespace eodbench {
 //   journal.tsv               rows as they finish, in any order (deleted when complete)
 //   runs.csv                  every row, in run order (run_row.h has the columns)
 //   summary.json, summary.md  the statistics (summary.h)
-//   figures/                  box plots per scenario (scripts/campaign_figures.py)
+//   figures/                  box plots per scenario (FigureStep: the CLI's runs
+//                             scripts/campaign_figures.py)
 //   traces/                   with --traces: each run's trace CSV
 //   shards/K-of-N/            with --shard K/N: journal.tsv, then rows.csv + complete.json
 //
@@ -37,6 +39,13 @@ struct Shard {
 // "K/N" with 0 <= K < N <= 100000; InputError naming --shard otherwise.
 Shard ParseShard(const std::string& text);
 
+// Draws DIR/figures from DIR/runs.csv (and campaign.file's name, campaign.score) once every row
+// is in, while the sweep still holds DIR, before the journal goes: a sweep killed while it runs
+// draws them again when resumed. Returns whether it drew them; a temporary it leaves in DIR is
+// one of bench/io/temporaries.h's, removed by the next sweep. The library starts no process:
+// the CLI's step runs the figure script (bench/cli/sweep_command.cc).
+using FigureStep = std::function<bool(const std::filesystem::path& out, const Campaign& campaign)>;
+
 struct SweepOptions {
   std::filesystem::path campaign;
   std::filesystem::path out;
@@ -44,6 +53,7 @@ struct SweepOptions {
   bool traces = false;
   std::optional<Shard> shard;
   bool progress = false;  // a progress line on stderr (when it is a terminal)
+  FigureStep figures;     // none: no figures
 };
 
 struct SweepReport {
@@ -60,8 +70,8 @@ struct SweepReport {
 SweepReport RunSweep(const SweepOptions& options);
 
 // Combines DIR/shards/*-of-N into the one-machine outputs. InputError naming the shard for a
-// missing, partial or foreign one; nothing is written then.
-SweepReport MergeShards(const std::filesystem::path& out);
+// missing, partial or foreign one; nothing is written then. `figures` as SweepOptions::figures.
+SweepReport MergeShards(const std::filesystem::path& out, const FigureStep& figures = {});
 
 // The row of run `run` of the campaign, computed as a sweep does (for tests and tools); with
 // `trace_csv`, also the run's trace (TraceCsv). A sample whose scenario or parameters are

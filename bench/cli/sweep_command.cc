@@ -2,14 +2,59 @@
 // shards of a Slurm job array (scripts/slurm/).
 #include <unistd.h>
 
+#include <cstdio>
+#include <cstdlib>
 #include <iostream>
+#include <optional>
+#include <stdexcept>
 
 #include "bench/campaign/sweep.h"
 #include "bench/cli/commands.h"
+#include "bench/io/data_files.h"
+#include "bench/io/files.h"
 #include "bench/io/format.h"
+#include "bench/io/subprocess.h"
+#include "bench/io/temporaries.h"
 
 namespace eodbench {
 namespace {
+
+namespace fs = std::filesystem;
+
+// The sweep's FigureStep: scripts/campaign_figures.py on DIR/runs.csv, into a fresh temporary
+// folder that becomes DIR/figures when the script succeeds. Without the script, or when it
+// fails (no matplotlib, say), one line on stderr and no figures.
+bool DrawFigures(const fs::path& out, const Campaign& campaign) {
+  const std::optional<fs::path> script = FindDataFile("scripts/campaign_figures.py");
+  if (!script) {
+    std::fprintf(stderr, "eodbench sweep: scripts/campaign_figures.py not found (set "
+                         "EODBENCH_DATA_DIR): no figures\n");
+    return false;
+  }
+  const fs::path staging = CreateStagingFolder(out);
+  if (staging.empty()) throw std::runtime_error(out.string() + ": cannot create a folder: " + Errno());
+  const std::string staging_name = staging.string();
+  RegisteredTemporary guard(staging_name.c_str(), RegisteredTemporary::Kind::kFolder);
+  // Debian's python3 has python3-matplotlib; EODBENCH_PYTHON names another.
+  const char* env = std::getenv("EODBENCH_PYTHON");
+  std::error_code ec;
+  const std::string python =
+      env != nullptr ? env : (fs::exists("/usr/bin/python3", ec) ? "/usr/bin/python3" : "python3");
+  const ProcessResult result =
+      RunProcess({python, script->string(), "--runs", (out / "runs.csv").string(), "--out",
+                  staging_name, "--title", fs::path(campaign.file).filename().string(),
+                  "--score", campaign.score});
+  if (!result.ok()) {
+    std::fprintf(stderr, "eodbench sweep: the figure script failed (python3 with matplotlib: "
+                         "apt-get install python3-matplotlib): no figures\n");
+    fs::remove_all(staging, ec);
+    return false;
+  }
+  fs::remove_all(out / "figures", ec);
+  fs::rename(staging, out / "figures");
+  guard.Release();
+  return true;
+}
 
 void Print(const SweepReport& r, const std::string& out, bool merged) {
   std::cout << (merged ? "merge: " : "sweep: ") << out << ": " << r.runs << " runs";
@@ -46,6 +91,7 @@ void AddSweepCommand(CLI::App& app) {
     SweepOptions options = args->options;
     if (!args->shard.empty()) options.shard = ParseShard(args->shard);
     options.progress = ::isatty(STDERR_FILENO) != 0;
+    options.figures = DrawFigures;
     Print(RunSweep(options), options.out.string(), false);
   });
 
@@ -53,7 +99,7 @@ void AddSweepCommand(CLI::App& app) {
   CLI::App* merge = app.add_subcommand(
       "merge", "Combine the shards of a campaign (sweep --shard K/N) into runs.csv and the summary");
   merge->add_option("--out", *out, "Results folder holding shards/")->required();
-  merge->callback([out] { Print(MergeShards(*out), out->string(), true); });
+  merge->callback([out] { Print(MergeShards(*out, DrawFigures), out->string(), true); });
 }
 
 }  // namespace eodbench

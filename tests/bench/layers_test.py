@@ -1,11 +1,13 @@
 #!/usr/bin/env python3
 """The rooms of bench/ are layered: a file includes its own layer or lower ones only.
 
-    python3 tests/bench/include_layers_test.py [SOURCE_DIR]
+    python3 tests/bench/layers_test.py [SOURCE_DIR]
 
 Reads every `#include "bench/..."` in bench/ and controllers/ and fails, naming file:line, for
 an include of a higher layer (controllers/ includes nothing of bench/), and for a folder of
-bench/ that is in no layer, so that a new room is placed on purpose. Exit 0 when clean.
+bench/ that is in no layer, so that a new room is placed on purpose. Also fails for a process
+started anywhere but in SPAWNERS: libraries do not fork, the CLI runs programs through
+bench/io/subprocess.h. Exit 0 when clean.
 """
 
 import pathlib
@@ -32,6 +34,11 @@ ALLOWED = {
     ("bench/plugin/plugin_api.h", "bench/tuning/tuning_box.h"),
 }
 
+# The files that may start a process: the one helper, and the video stream, which feeds ffmpeg
+# frames through a pipe while it renders.
+SPAWNERS = {"bench/io/subprocess.cc", "bench/render/video.cc"}
+
+SPAWN = re.compile(r"(?<![\w.])(?:::|std::)?(?:fork|vfork|posix_spawnp?|exec[lv]p?e?|system|popen)\s*\(")
 INCLUDE = re.compile(r'^\s*#\s*include\s*[<"]((?:bench|controllers)/[^">]+)[">]')
 SOURCES = {".h", ".cc", ".hpp", ".cpp", ".in"}
 
@@ -66,6 +73,10 @@ def main():
         if including not in layer_of:
             continue  # a folder in no layer: reported above
         for number, line in enumerate(path.read_text(encoding="utf-8").splitlines(), start=1):
+            code = line.split("//", 1)[0]
+            if relative not in SPAWNERS and SPAWN.search(code):
+                errors.append(f"{relative}:{number}: starts a process; run it through "
+                              f"bench/io/subprocess.h, from bench/cli/")
             match = INCLUDE.match(line)
             if not match:
                 continue
