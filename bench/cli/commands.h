@@ -19,7 +19,8 @@ class CheckFailed : public std::runtime_error {
 
 // Where a verb reports MuJoCo stopping a simulation (Translate<MujocoError>): of the model
 // `model` of the scenario in `scenario_file`, or of one of the --scenarios' models.
-inline InputWhere MujocoStopped(const std::string& scenario_file, const std::filesystem::path& model) {
+inline InputWhere MujocoStopped(const std::string& scenario_file,
+                                const std::filesystem::path& model) {
   return {scenario_file, "model", "MuJoCo stopped the simulation of " + model.string() + ": "};
 }
 inline InputWhere MujocoStoppedInOneOfTheScenarios() {

@@ -142,8 +142,8 @@ void WriteTables(const TablesArgs& args) {
   // BuildTables writes each trace as its run ends: into a staging folder, moved into place
   // with the rest of the set.
   if (args.traces) options.traces = outputs.StagingFolder(*args.traces);
-  const Tables tables = Translate<MujocoError>(MujocoStoppedInOneOfTheScenarios(),
-                                               [&] { return BuildTables(options, paper, prepared); });
+  const Tables tables = Translate<MujocoError>(
+      MujocoStoppedInOneOfTheScenarios(), [&] { return BuildTables(options, paper, prepared); });
   // Wall clock goes to timing.json, apart, so that tables.json is reproducible.
   outputs.Put(json_file, TablesJson(tables).dump(2) + "\n");
   outputs.Put(markdown_file, TablesMarkdown(tables));

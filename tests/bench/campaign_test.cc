@@ -344,9 +344,9 @@ TEST(CampaignRun, ADrawTooBigForMemoryIsAnInvalidRow) {
   EXPECT_NE(row.reason.find("over the memory budget"), std::string::npos) << row.reason;
 }
 
-// A law of the catalog whose factory throws `error`.
+// A law whose factory throws `Error`.
 template <typename Error>
-ControlLawEntry ThrowingLaw(const std::string& name, const char* what) {
+ControlLaw ThrowingLaw(const std::string& name, const char* what) {
   ControlLaw law;
   law.name = name;
   law.summary = "throws on make, for the tests";
@@ -358,7 +358,7 @@ ControlLawEntry ThrowingLaw(const std::string& name, const char* what) {
       throw Error(what);
     }
   };
-  return {std::move(law), {}};
+  return law;
 }
 
 // Only what the sample's input can be blamed for makes an invalid row: a ParameterError. A bug
@@ -366,16 +366,16 @@ ControlLawEntry ThrowingLaw(const std::string& name, const char* what) {
 // In a child process (EXPECT_EXIT), whose catalog gets the throwing laws.
 TEST(CampaignRunDeathTest, OnlyRefusedInputMakesAnInvalidRow) {
   const auto child = [] {
-    AppendToCatalog({ThrowingLaw<ParameterError>("test-parameter", "test-parameter: kp is bad"),
-                     ThrowingLaw<std::logic_error>("test-logic", "a bug"),
-                     ThrowingLaw<std::bad_alloc>("test-alloc", "")});
+    AppendToCatalog({{ThrowingLaw<ParameterError>("test-parameter", "test-parameter: bad"), {}},
+                     {ThrowingLaw<std::logic_error>("test-logic", "a bug"), {}},
+                     {ThrowingLaw<std::bad_alloc>("test-alloc", ""), {}}});
     Campaign campaign = ReadCampaign(SmallCampaign());
     const auto row_of = [&campaign](const std::string& law) {
       campaign.controllers = {{law, law, nlohmann::json::object()}};
       return RunCampaignRow(campaign, 0);
     };
     const RunRow refused = row_of("test-parameter");
-    if (refused.status != RowStatus::kInvalid || refused.reason != "test-parameter: kp is bad") {
+    if (refused.status != RowStatus::kInvalid || refused.reason != "test-parameter: bad") {
       std::fprintf(stderr, "no invalid row for a ParameterError: %s\n", refused.reason.c_str());
       std::_Exit(1);
     }

@@ -38,7 +38,8 @@ ALLOWED = {
 # frames through a pipe while it renders.
 SPAWNERS = {"bench/io/subprocess.cc", "bench/render/video.cc"}
 
-SPAWN = re.compile(r"(?<![\w.])(?:::|std::)?(?:fork|vfork|posix_spawnp?|exec[lv]p?e?|system|popen)\s*\(")
+SPAWN = re.compile(r"(?<![\w.])(?:::|std::)?"
+                   r"(?:fork|vfork|posix_spawnp?|exec[lv]p?e?|system|popen)\s*\(")
 INCLUDE = re.compile(r'^\s*#\s*include\s*[<"]((?:bench|controllers)/[^">]+)[">]')
 SOURCES = {".h", ".cc", ".hpp", ".cpp", ".in"}
 

@@ -39,7 +39,8 @@ TEST(RunProcess, NamesAProgramThatCannotStart) {
     EXPECT_FALSE(r.ok());
     EXPECT_EQ(r.failure, "/nonexistent/python3: cannot run it: No such file or directory");
     const ProcessResult in_path = RunProcess({"eodbench-no-such-program"}, output);
-    EXPECT_EQ(in_path.failure, "eodbench-no-such-program: cannot run it: No such file or directory");
+    EXPECT_EQ(in_path.failure,
+              "eodbench-no-such-program: cannot run it: No such file or directory");
   }
 }
 
