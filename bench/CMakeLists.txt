@@ -24,11 +24,15 @@ add_library(bench
   identify/identify.cc
   identify/identify_report.cc
   identify/prediction.cc
+  io/counter_random.cc
   io/csv.cc
+  io/data_files.cc
+  io/demand.cc
   io/files.cc
   io/json_reader.cc
   io/output_set.cc
   io/streamed_file.cc
+  io/subprocess.cc
   io/temporaries.cc
   metrics/metric_table.cc
   metrics/metrics.cc
@@ -44,7 +48,6 @@ add_library(bench
   report/thresholds.cc
   plant/plant.cc
   runner/controller_setup.cc
-  runner/data_files.cc
   runner/experiment.cc
   runner/batch.cc
   runner/job_pool.cc
@@ -56,6 +59,7 @@ add_library(bench
   runner/simulation.cc
   scenario/reference.cc
   scenario/scenario.cc
+  scenario/set_at_pointer.cc
   sensitivity/effects.cc
   sensitivity/report.cc
   sensitivity/study.cc

@@ -7,12 +7,12 @@
 
 #include "bench/catalog/control_laws.h"
 #include "bench/cli/commands.h"
+#include "bench/io/data_files.h"
 #include "bench/io/format.h"
 #include "bench/io/input_error.h"
 #include "bench/io/output_set.h"
-#include "bench/runner/data_files.h"
-#include "bench/runner/job_pool.h"
 #include "bench/runner/controller_setup.h"
+#include "bench/runner/job_pool.h"
 #include "bench/scenario/scenario.h"
 #include "bench/sensitivity/report.h"
 #include "bench/sensitivity/study.h"
@@ -120,13 +120,8 @@ void WriteSensitivity(const SensitivityArgs& args) {
   outputs.AddFolder(args.out, "--out");
   const size_t json_file = outputs.AddFile(args.out / "sensitivity.json", "--out");
   const size_t markdown_file = outputs.AddFile(args.out / "sensitivity.md", "--out");
-  Study study;
-  try {
-    study = RunStudy(options);
-  } catch (const MujocoError& e) {
-    throw InputError(kCommandLine, "--scenarios",
-                     std::string("MuJoCo stopped the simulation of one of the scenarios' models: ") + e.what());
-  }
+  const Study study = Translate<MujocoError>(MujocoStoppedInOneOfTheScenarios(),
+                                             [&] { return RunStudy(options); });
   outputs.Put(json_file, StudyJson(study).dump(2) + "\n");
   outputs.Put(markdown_file, StudyMarkdown(study));
   outputs.Commit();

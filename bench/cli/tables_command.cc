@@ -7,6 +7,7 @@
 
 #include "bench/catalog/control_laws.h"
 #include "bench/cli/commands.h"
+#include "bench/io/data_files.h"
 #include "bench/io/format.h"
 #include "bench/io/input_error.h"
 #include "bench/io/json_reader.h"
@@ -17,7 +18,6 @@
 #include "bench/report/thresholds.h"
 #include "bench/runner/experiment.h"
 #include "bench/runner/job_pool.h"
-#include "bench/runner/data_files.h"
 #include "bench/runner/memory_budget.h"
 
 namespace eodbench {
@@ -137,13 +137,8 @@ void WriteTables(const TablesArgs& args) {
   // BuildTables writes each trace as its run ends: into a staging folder, moved into place
   // with the rest of the set.
   if (args.traces) options.traces = outputs.StagingFolder(*args.traces);
-  Tables tables;
-  try {
-    tables = BuildTables(options, paper, prepared);
-  } catch (const MujocoError& e) {
-    throw InputError("command line", "--scenarios",
-                     std::string("MuJoCo stopped the simulation of one of the scenarios' models: ") + e.what());
-  }
+  const Tables tables = Translate<MujocoError>(
+      MujocoStoppedInOneOfTheScenarios(), [&] { return BuildTables(options, paper, prepared); });
   // Wall clock goes to timing.json, apart, so that tables.json is reproducible.
   outputs.Put(json_file, TablesJson(tables).dump(2) + "\n");
   outputs.Put(markdown_file, TablesMarkdown(tables));

@@ -4,11 +4,17 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <initializer_list>
 #include <numbers>
+#include <memory>
+#include <new>
 #include <optional>
+#include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include <unistd.h>
@@ -20,7 +26,11 @@
 #include "bench/campaign/statistics.h"
 #include "bench/campaign/summary.h"
 #include "bench/campaign/sweep.h"
+#include "bench/catalog/control_laws.h"
+#include "bench/io/input_error.h"
+#include "bench/io/counter_random.h"
 #include "bench/runner/experiment.h"
+#include "bench/scenario/set_at_pointer.h"
 #include "tests/bench/test_paths.h"
 
 namespace eodbench {
@@ -32,16 +42,24 @@ std::filesystem::path SmallCampaign() {
 
 // ---- Draws.
 
+// The draws themselves are part of every committed campaign and identification result: these are
+// Philox4x64-10's for (seed 3, index 17, "/payload_mass"), pinned bit for bit.
+TEST(CampaignDraws, StayTheSameBitForBit) {
+  const UniformPair u = CounterUniforms(3, 17, "/payload_mass");
+  EXPECT_EQ(u.u1, 0x1.c84e4a7bfc27cp-2);
+  EXPECT_EQ(u.u2, 0x1.04b4a04bb7694p-2);
+}
+
 TEST(CampaignDraws, AreAPureFunctionOfSeedSampleAndField) {
-  const UniformPair a = CampaignUniforms(3, 17, "/payload_mass");
-  const UniformPair b = CampaignUniforms(3, 17, "/payload_mass");
+  const UniformPair a = CounterUniforms(3, 17, "/payload_mass");
+  const UniformPair b = CounterUniforms(3, 17, "/payload_mass");
   EXPECT_EQ(a.u1, b.u1);
   EXPECT_EQ(a.u2, b.u2);
-  EXPECT_NE(a.u1, CampaignUniforms(3, 18, "/payload_mass").u1);
-  EXPECT_NE(a.u1, CampaignUniforms(4, 17, "/payload_mass").u1);
-  EXPECT_NE(a.u1, CampaignUniforms(3, 17, "/plant/drag_nm").u1);
+  EXPECT_NE(a.u1, CounterUniforms(3, 18, "/payload_mass").u1);
+  EXPECT_NE(a.u1, CounterUniforms(4, 17, "/payload_mass").u1);
+  EXPECT_NE(a.u1, CounterUniforms(3, 17, "/plant/drag_nm").u1);
   for (int i = 0; i < 1000; ++i) {
-    const UniformPair u = CampaignUniforms(1, i, "/x");
+    const UniformPair u = CounterUniforms(1, i, "/x");
     ASSERT_GE(u.u1, 0.0);
     ASSERT_LT(u.u1, 1.0);
     ASSERT_GE(u.u2, 0.0);
@@ -63,7 +81,7 @@ double KolmogorovSmirnov(std::vector<double> x, const std::function<double(doubl
 
 std::vector<double> Draws(const Distribution& d, int n, const char* field) {
   std::vector<double> x;
-  for (int i = 0; i < n; ++i) x.push_back(DrawValue(d, CampaignUniforms(5, i, field)).get<double>());
+  for (int i = 0; i < n; ++i) x.push_back(DrawValue(d, CounterUniforms(5, i, field)).get<double>());
   return x;
 }
 
@@ -123,7 +141,7 @@ TEST(CampaignDistributions, ChoicePicksEachValueEquallyOften) {
   d.kind = Distribution::Kind::kChoice;
   d.choices = {0, 1, 2, 3};
   std::vector<int> counts(4, 0);
-  for (int i = 0; i < kN; ++i) ++counts[DrawValue(d, CampaignUniforms(9, i, "/c")).get<int>()];
+  for (int i = 0; i < kN; ++i) ++counts[DrawValue(d, CounterUniforms(9, i, "/c")).get<int>()];
   // Binomial(4000, 1/4): sd 27.4; 4 sd either side.
   for (int c : counts) EXPECT_NEAR(c, kN / 4, 110);
 }
@@ -141,7 +159,22 @@ TEST(CampaignPointers, CreateObjectsExpandPerJointNumbersAndRefuseWhatIsInTheWay
   EXPECT_THROW(SetAtPointer(s, "/initial_pose/3", 1), std::invalid_argument);
   EXPECT_THROW(SetAtPointer(s, "/plant/drag_nm/1", 1), std::invalid_argument);
   EXPECT_THROW(SetAtPointer(s, "/sensors/noise_std_deg/x", 1), std::invalid_argument);
-  EXPECT_THROW(SetAtPointer(s, "no-slash", 1), std::exception);
+  EXPECT_THROW(SetAtPointer(s, "no-slash", 1), std::invalid_argument);
+  EXPECT_THROW(SetAtPointer(s, "/initial_pose/99999999999999999999999", 1), std::invalid_argument);
+}
+
+// Values that are each fine alone can be in each other's way in one sample: that is the campaign
+// file's fault, an InputError naming its field, not an internal error.
+TEST(CampaignPointers, ASampleWhoseValuesCollideIsAnInputErrorNamingTheField) {
+  Campaign campaign = ReadCampaign(SmallCampaign());
+  campaign.set.emplace_back("/initial_pose/0/x", 1);
+  try {
+    SampleScenario(campaign, 0, DrawSample(campaign, 0));
+    FAIL() << "nothing thrown";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), campaign.file + ": set./initial_pose/0/x: in exp2: 'x' goes "
+                                     "into a number, which has no members or elements");
+  }
 }
 
 // ---- Statistics, against values worked out by hand.
@@ -308,6 +341,64 @@ TEST(CampaignRun, ADrawTooBigForMemoryIsAnInvalidRow) {
   const RunRow row = RunCampaignRow(campaign, *too_big);  // one scenario, one controller
   EXPECT_EQ(row.status, RowStatus::kInvalid);
   EXPECT_NE(row.reason.find("over the memory budget"), std::string::npos) << row.reason;
+}
+
+// A law whose factory throws `Error`.
+template <typename Error>
+ControlLaw ThrowingLaw(const std::string& name, const char* what) {
+  ControlLaw law;
+  law.name = name;
+  law.summary = "throws on make, for the tests";
+  law.defaults = [] { return ParameterList{}; };
+  law.make = [what](const ParameterList&, const ControllerContext&) -> std::unique_ptr<Controller> {
+    if constexpr (std::is_same_v<Error, std::bad_alloc>) {
+      throw std::bad_alloc();
+    } else {
+      throw Error(what);
+    }
+  };
+  return law;
+}
+
+// Only what the sample's input can be blamed for makes an invalid row: a ParameterError. A bug
+// (std::logic_error) or std::bad_alloc is no row; it stops the sweep, to be reported (exit 3).
+// In a child process (EXPECT_EXIT), whose catalog gets the throwing laws.
+TEST(CampaignRunDeathTest, OnlyRefusedInputMakesAnInvalidRow) {
+  const auto child = [] {
+    AppendToCatalog({{ThrowingLaw<ParameterError>("test-parameter", "test-parameter: bad"), {}},
+                     {ThrowingLaw<std::logic_error>("test-logic", "a bug"), {}},
+                     {ThrowingLaw<std::bad_alloc>("test-alloc", ""), {}}});
+    Campaign campaign = ReadCampaign(SmallCampaign());
+    const auto row_of = [&campaign](const std::string& law) {
+      campaign.controllers = {{law, law, nlohmann::json::object()}};
+      return RunCampaignRow(campaign, 0);
+    };
+    const RunRow refused = row_of("test-parameter");
+    // MakeRunPlan names where the parameters came from: "<campaign>: controllers.<law>: ...".
+    const std::string expected = "controllers.test-parameter: test-parameter: bad";
+    if (refused.status != RowStatus::kInvalid ||
+        refused.reason.size() < expected.size() ||
+        refused.reason.compare(refused.reason.size() - expected.size(), expected.size(), expected) != 0) {
+      std::fprintf(stderr, "no invalid row for a ParameterError: %s\n", refused.reason.c_str());
+      std::_Exit(1);
+    }
+    try {
+      row_of("test-logic");
+      std::fprintf(stderr, "a std::logic_error became a row\n");
+      std::_Exit(1);
+    } catch (const std::logic_error& e) {
+      std::fprintf(stderr, "propagated: %s\n", e.what());
+    }
+    try {
+      row_of("test-alloc");
+      std::fprintf(stderr, "a std::bad_alloc became a row\n");
+      std::_Exit(1);
+    } catch (const std::bad_alloc&) {
+      std::fprintf(stderr, "propagated: bad_alloc\n");
+    }
+    std::_Exit(0);
+  };
+  EXPECT_EXIT(child(), ::testing::ExitedWithCode(0), "propagated: a bug\npropagated: bad_alloc");
 }
 
 }  // namespace
