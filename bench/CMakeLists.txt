@@ -23,6 +23,7 @@ add_library(bench
   metrics/metrics.cc
   metrics/metrics_json.cc
   metrics/trace_metrics.cc
+  plant/effect_table.cc
   plant/mujoco_model.cc
   plant/plant_model.cc
   plant/worm_gear.cc

@@ -7,6 +7,7 @@
 
 #include "bench/io/input_error.h"
 #include "bench/io/json_reader.h"
+#include "bench/plant/effect_table.h"
 #include "bench/scenario/scenario.h"
 #include "tests/bench/test_paths.h"
 
@@ -47,6 +48,32 @@ TEST_F(ScenarioSchema, TheRealArmScenariosSetEveryEffect) {
     EXPECT_GT(s.sensors.latency_samples, 0) << name;
     EXPECT_NE(s.plant.resistance_scale, Vec3::Ones()) << name;
   }
+}
+
+// The schema's copy of the effect table (bench/plant/effect_table.h): the same plant keys, and
+// every effect's legal range, for one number and for each of [q1, q2, q3].
+TEST_F(ScenarioSchema, GivesTheEffectTablesKeysAndLegalRanges) {
+  const nlohmann::json& plant = document_["properties"]["plant"]["properties"];
+  const nlohmann::json& sensors = document_["properties"]["sensors"]["oneOf"][1]["properties"];
+  size_t plant_keys = 0;
+  for (const EffectEntry& e : Effects()) {
+    const std::string key(e.key);
+    SCOPED_TRACE(e.Path());
+    const nlohmann::json range = {e.legal.min, e.legal.max};
+    if (e.section == EffectSection::kPlant) {
+      ++plant_keys;
+      ASSERT_TRUE(plant.contains(key));
+      const nlohmann::json& number = plant[key]["oneOf"][0];
+      const nlohmann::json& items = plant[key]["oneOf"][1]["items"];
+      EXPECT_EQ(nlohmann::json({number["minimum"], number["maximum"]}), range);
+      EXPECT_EQ(nlohmann::json({items["minimum"], items["maximum"]}), range);
+    } else {
+      ASSERT_TRUE(sensors.contains(key));
+      EXPECT_EQ(sensors[key]["type"], e.whole() ? "integer" : "number");
+      EXPECT_EQ(nlohmann::json({sensors[key]["minimum"], sensors[key]["maximum"]}), range);
+    }
+  }
+  EXPECT_EQ(plant.size(), plant_keys);
 }
 
 TEST_F(ScenarioSchema, SchemaAndReaderBothRejectTheSameMistakes) {
