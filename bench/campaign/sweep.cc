@@ -157,13 +157,6 @@ std::vector<long long> ShareOf(const Campaign& campaign, const std::optional<Sha
   return runs;
 }
 
-// The worker thread's compiled models: a campaign compiles each model (and each backlash
-// shape) once per thread, not once per run.
-ModelCache& WorkerModels() {
-  thread_local ModelCache cache;
-  return cache;
-}
-
 }  // namespace
 
 Shard ParseShard(const std::string& text) {

@@ -21,4 +21,9 @@ ModelPtr ModelCache::Backlash(const std::filesystem::path& mjcf, const Vec3& pla
   return it->second.Make(play_rad);
 }
 
+ModelCache& WorkerModels() {
+  thread_local ModelCache cache;
+  return cache;
+}
+
 }  // namespace eodbench

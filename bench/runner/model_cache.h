@@ -14,7 +14,7 @@ namespace eodbench {
 // and its backlash model once per shape (which joints have play) with the play set per run
 // (BacklashTemplate). What it hands out is bit for bit what compiling afresh would give, so a
 // run's result does not depend on what ran before it in the same worker. Not thread-safe:
-// one cache per thread (a campaign keeps one thread_local cache per worker).
+// one cache per thread (WorkerModels()).
 class ModelCache {
  public:
   // LoadModel(mjcf), compiled on first use. Throws as LoadModel does.
@@ -32,6 +32,10 @@ class ModelCache {
   std::map<std::pair<std::filesystem::path, BacklashShape>, BacklashTemplate> backlash_;
   int compiled_ = 0;
 };
+
+// The calling thread's cache (thread_local): campaigns and the identification compile each
+// model, and each backlash shape, once per worker thread rather than once per run.
+ModelCache& WorkerModels();
 
 }  // namespace eodbench
 
