@@ -60,16 +60,16 @@ StudyOptions MakeOptions(const SensitivityArgs& args) {
     }
   }
   if (args.effects.empty()) {
-    for (const Effect& e : Effects()) options.effects.push_back({&e, e.low, e.high});
+    for (const EffectEntry& e : Effects()) options.effects.push_back(PriorLevels(e.effect));
   } else {
     for (const std::string& key : args.effects) {
-      const Effect& e = FindEffect(key, kCommandLine, "--effects");
+      const Effect e = EffectOrThrow(key, kCommandLine, "--effects").effect;
       for (const EffectLevels& known : options.effects) {
-        if (known.effect == &e) {
+        if (known.effect == e) {
           throw InputError(kCommandLine, "--effects", "'" + key + "' is given twice; expected each effect once");
         }
       }
-      options.effects.push_back({&e, e.low, e.high});
+      options.effects.push_back(PriorLevels(e));
     }
   }
   for (const std::string& level : args.levels) {
@@ -79,14 +79,14 @@ StudyOptions MakeOptions(const SensitivityArgs& args) {
       throw InputError(kCommandLine, "--level", "expected KEY=LOW:HIGH, got '" + level + "'");
     }
     const std::string key = level.substr(0, eq);
-    const Effect& e = FindEffect(key, kCommandLine, "--level");
+    const Effect e = EffectOrThrow(key, kCommandLine, "--level").effect;
     const std::string field = "--level " + key;
     const double low = ParseLevelNumber(std::string_view(level).substr(eq + 1, colon - eq - 1), field, level);
     const double high = ParseLevelNumber(std::string_view(level).substr(colon + 1), field, level);
     CheckLevel(e, low, kCommandLine, field + " (low)");
     CheckLevel(e, high, kCommandLine, field + " (high)");
     auto it = std::find_if(options.effects.begin(), options.effects.end(),
-                           [&](const EffectLevels& l) { return l.effect == &e; });
+                           [&](const EffectLevels& l) { return l.effect == e; });
     if (it == options.effects.end()) {
       throw InputError(kCommandLine, "--level", "'" + key + "' is not among --effects; expected one of the studied effects");
     }

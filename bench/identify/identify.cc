@@ -12,43 +12,32 @@
 #include "bench/report/paper.h"
 #include "bench/runner/experiment.h"
 #include "bench/runner/job_pool.h"
+#include "bench/runner/model_cache.h"
 #include "bench/scenario/scenario.h"
 #include "bench/tuning/nelder_mead.h"
 
 namespace eodbench {
 namespace {
 
-// The legal ranges of the scenario keys (bench/scenario/scenario.h), which a bound may not
-// leave.
-constexpr std::array<FitBound, kFitDimensions> kLegal = {{
-    {kMinWormEfficiency, 1.0},
-    {0.0, kMaxDragNm},
-    {0.0, kMaxBacklashDeg},
-    {0.0, kMaxDeadbandV},
-    {kMinScale, kMaxScale},
-}};
-
 double Round(double value, int decimals) {
   const double scale = std::pow(10.0, decimals);
   return std::round(value * scale) / scale;
 }
 
-// Compiles the scenario's model once; every evaluation copies it.
+// Reads the scenario once; every evaluation writes its point into a copy (SetPoint) and takes
+// the compiled models, the backlash one included, from the worker thread's cache.
 class Evaluator {
  public:
   Evaluator(const std::filesystem::path& scenario_file, const FitNumbers& target)
-      : file_(scenario_file.string()),
-        folder_(scenario_file.parent_path()),
-        document_(ReadJsonFile(scenario_file)),
-        target_(target),
-        base_(PrepareScenario(scenario_file)) {
-    document_.erase("controllers");  // ABFTSMC with Table 3's gains, nothing else
+      : target_(target), base_(ReadScenario(scenario_file)) {
+    base_.controllers = nlohmann::json::object();  // ABFTSMC with Table 3's gains, nothing else
   }
 
   FitEvaluation operator()(const FitPoint& point) const {
     FitEvaluation e;
-    const Scenario scenario = ParseScenario(WithPoint(document_, point), file_, folder_);
-    const PreparedScenario prepared = PrepareScenario(scenario, *base_.model);
+    Scenario scenario = base_;
+    SetPoint(point, scenario.plant, scenario.sensors);
+    const PreparedScenario prepared = PrepareScenario(std::move(scenario), WorkerModels());
     BuiltController built = BuildController("abftsmc", prepared.scenario, prepared.Context(), {}, {});
     std::vector<JointMetrics> metrics;
     RunResult result;
@@ -63,7 +52,7 @@ class Evaluator {
     for (int j = 0; j < kJoints; ++j) {
       const JointTrackingMetrics& m = metrics[j].tracking;
       e.settled[j] = m.settling_time.has_value();
-      e.ours[j] = m.settling_time.value_or(scenario.duration);
+      e.ours[j] = m.settling_time.value_or(prepared.scenario.duration);
       e.ours[3 + j] = m.rmse_10s;
     }
     for (size_t k = 0; k < e.ours.size(); ++k) {
@@ -75,11 +64,8 @@ class Evaluator {
   }
 
  private:
-  std::string file_;
-  std::filesystem::path folder_;
-  nlohmann::json document_;
   FitNumbers target_;
-  PreparedScenario base_;
+  Scenario base_;  // its `source` stays the file as read: no evaluation writes a run report
 };
 
 void Say(const FitOptions& options, const std::string& line) {
@@ -93,7 +79,8 @@ std::vector<std::array<double, kFitDimensions>> LatinHypercube(int n, std::uint6
                                                                int latency) {
   std::vector<std::array<double, kFitDimensions>> points(n);
   for (int k = 0; k < kFitDimensions; ++k) {
-    const std::string field = "identify/d" + std::to_string(latency) + "/" + kFitKeys[k];
+    const std::string field =
+        "identify/d" + std::to_string(latency) + "/" + std::string(EffectInfo(kFitEffects[k]).key);
     std::vector<double> keys(n);
     std::vector<double> offsets(n);
     for (int i = 0; i < n; ++i) {
@@ -115,36 +102,55 @@ double FromUnit(const FitBound& b, double u) { return b.lower + u * (b.upper - b
 
 }  // namespace
 
+std::array<FitBound, kFitDimensions> PriorFitBounds() {
+  std::array<FitBound, kFitDimensions> bounds;
+  for (int k = 0; k < kFitDimensions; ++k) {
+    const EffectRange& prior = EffectInfo(kFitEffects[k]).prior;
+    bounds[k] = {prior.min, prior.max};
+  }
+  return bounds;
+}
+
+std::vector<int> PriorLatencyGrid() {
+  const EffectRange& prior = EffectInfo(kFitLatency).prior;
+  std::vector<int> grid;
+  for (int d = static_cast<int>(prior.min); d <= static_cast<int>(prior.max); ++d) grid.push_back(d);
+  return grid;
+}
+
 FitBounds ParseFitBounds(const nlohmann::json& json, const std::string& file) {
   FitBounds bounds;
   if (!json.is_object()) throw InputError(file, "", "expected a JSON object of bounds");
+  const EffectEntry& latency = EffectInfo(kFitLatency);
   for (const auto& item : json.items()) {
     // Not a structured binding: clang (the fuzz build) does not capture one in a lambda.
     const std::string& key = item.key();
     const nlohmann::json& value = item.value();
-    const auto it = std::find_if(kFitKeys.begin(), kFitKeys.end(),
-                                 [&](const char* k) { return key == k; });
-    if (it != kFitKeys.end()) {
-      const size_t k = static_cast<size_t>(it - kFitKeys.begin());
-      const std::string range = FormatRange(kLegal[k].lower, kLegal[k].upper, kFitUnits[k]);
+    const auto it = std::find_if(kFitEffects.begin(), kFitEffects.end(),
+                                 [&](Effect e) { return EffectInfo(e).key == key; });
+    if (it != kFitEffects.end()) {
+      const size_t k = static_cast<size_t>(it - kFitEffects.begin());
+      const EffectEntry& effect = EffectInfo(*it);
+      const std::string range = FormatRange(effect.legal.min, effect.legal.max, std::string(effect.unit));
       if (!value.is_array() || value.size() != 2 || !value[0].is_number() || !value[1].is_number()) {
         throw InputError(file, key, "expected [lower, upper] within " + range + ", got " + Describe(value));
       }
       const double lo = value[0].get<double>();
       const double hi = value[1].get<double>();
-      if (!(lo >= kLegal[k].lower && hi <= kLegal[k].upper && lo <= hi)) {
+      if (!(lo >= effect.legal.min && hi <= effect.legal.max && lo <= hi)) {
         throw InputError(file, key, "expected lower <= upper within " + range + ", got [" +
                                         FormatExact(lo) + ", " + FormatExact(hi) + "]");
       }
       bounds.continuous[k] = {lo, hi};
-    } else if (key == "latency_samples") {
-      const std::string range = "whole numbers in [0, " + std::to_string(kMaxLatencySamples) + "]";
+    } else if (key == latency.key) {
+      const std::string range =
+          "whole numbers in [" + FormatExact(latency.legal.min) + ", " + FormatExact(latency.legal.max) + "]";
       if (!value.is_array() || value.empty()) {
         throw InputError(file, key, "expected a non-empty array of " + range + ", got " + Describe(value));
       }
       bounds.latency.clear();
       for (const auto& d : value) {
-        if (!d.is_number_integer() || d.get<long long>() < 0 || d.get<long long>() > kMaxLatencySamples) {
+        if (!d.is_number_integer() || !latency.legal.Contains(static_cast<double>(d.get<long long>()))) {
           throw InputError(file, key, "expected " + range + ", got " + Describe(d));
         }
         bounds.latency.push_back(static_cast<int>(d.get<long long>()));
@@ -153,8 +159,8 @@ FitBounds ParseFitBounds(const nlohmann::json& json, const std::string& file) {
       bounds.latency.erase(std::unique(bounds.latency.begin(), bounds.latency.end()), bounds.latency.end());
     } else {
       std::string known;
-      for (const char* k : kFitKeys) known += std::string(k) + ", ";
-      throw InputError(file, key, "unknown key: expected one of " + known + "latency_samples");
+      for (Effect e : kFitEffects) known += std::string(EffectInfo(e).key) + ", ";
+      throw InputError(file, key, "unknown key: expected one of " + known + std::string(latency.key));
     }
   }
   return bounds;
@@ -185,9 +191,13 @@ FitNumbers PaperTarget(const std::filesystem::path& paper_file) {
 }
 
 nlohmann::json WithPoint(nlohmann::json document, const FitPoint& point) {
-  for (int k = 0; k < kFitDimensions; ++k) document["plant"][kFitKeys[k]] = point.x[k];
-  document["sensors"]["latency_samples"] = point.latency;
+  WritePoint(document, point);
   return document;
+}
+
+void SetPoint(const FitPoint& point, PlantEffects& plant, SensorConfig& sensors) {
+  for (int k = 0; k < kFitDimensions; ++k) SetEffect(kFitEffects[k], point.x[k], plant, sensors);
+  SetEffect(kFitLatency, point.latency, plant, sensors);
 }
 
 FitEvaluation EvaluatePoint(const std::filesystem::path& scenario_file, const FitNumbers& target,
@@ -312,7 +322,7 @@ FitResult FitRealArm(const std::filesystem::path& scenario_file, const FitNumber
   const int n = std::max(2, options.profile_points);
   for (int k = 0; k < kFitDimensions; ++k) {
     Profile p;
-    p.key = kFitKeys[k];
+    p.key = EffectInfo(kFitEffects[k]).key;
     const FitBound& b = bounds.continuous[k];
     const int count = b.lower < b.upper ? n : 1;
     for (int i = 0; i < count; ++i) {
@@ -324,7 +334,7 @@ FitResult FitRealArm(const std::filesystem::path& scenario_file, const FitNumber
     }
     r.profiles.push_back(p);
   }
-  Profile latency{"latency_samples", {}, {}, ""};
+  Profile latency{std::string(EffectInfo(kFitLatency).key), {}, {}, ""};
   for (int d : grid) {
     FitPoint q = r.best;
     q.latency = d;

@@ -32,15 +32,19 @@
 
 #include <nlohmann/json_fwd.hpp>
 
+#include "bench/plant/effect_table.h"
 #include "controllers/common/types.h"
 
 namespace eodbench {
 
-// The continuous parameters, in this order everywhere.
+// The continuous parameters, in this order everywhere, and the latency, searched on a grid of
+// whole samples. Their keys, units, legal and prior ranges are the effect table's
+// (bench/plant/effect_table.h).
 inline constexpr int kFitDimensions = 5;
-inline constexpr std::array<const char*, kFitDimensions> kFitKeys = {
-    "worm_efficiency", "drag_nm", "backlash_deg", "deadband_v", "resistance_scale"};
-inline constexpr std::array<const char*, kFitDimensions> kFitUnits = {"", "N m", "deg", "V", ""};
+inline constexpr std::array<Effect, kFitDimensions> kFitEffects = {
+    Effect::kWormEfficiency, Effect::kDragNm, Effect::kBacklashDeg, Effect::kDeadbandV,
+    Effect::kResistanceScale};
+inline constexpr Effect kFitLatency = Effect::kLatencySamples;
 // Decimals the fitted values are rounded to (and written with).
 inline constexpr std::array<int, kFitDimensions> kFitDecimals = {3, 2, 3, 3, 3};
 inline constexpr double kFailedObjective = 100.0;  // a diverged run
@@ -62,16 +66,15 @@ struct FitPoint {
 // scenario files already hold the fit.
 inline constexpr FitPoint kHandPickedProfile = {{0.4, 20.0, 1.0, 1.0, 1.2}, 2};
 
-// Where the fit searches. Defaults: the plausible ranges of models/README.md.
+// The defaults of FitBounds: the prior ranges of the fitted effects, and every whole number
+// of samples in the latency's.
+std::array<FitBound, kFitDimensions> PriorFitBounds();
+std::vector<int> PriorLatencyGrid();
+
+// Where the fit searches.
 struct FitBounds {
-  std::array<FitBound, kFitDimensions> continuous = {{
-      {0.3, 0.5},   // worm_efficiency: self-locking worm gearboxes
-      {5.0, 30.0},  // drag_nm: 1-8 % of the 400 N m stall torque
-      {0.5, 3.0},   // backlash_deg
-      {0.5, 2.0},   // deadband_v
-      {1.0, 1.4},   // resistance_scale: hot windings
-  }};
-  std::vector<int> latency = {1, 2, 3};  // sensors.latency_samples
+  std::array<FitBound, kFitDimensions> continuous = PriorFitBounds();
+  std::vector<int> latency = PriorLatencyGrid();  // sensors.latency_samples
 };
 
 // Reads a bounds file: {"worm_efficiency": [lo, hi], ..., "latency_samples": [d, ...]}, every
@@ -116,15 +119,29 @@ struct FitResult {
   FitEvaluation at_best;
   std::vector<double> best_per_latency;  // objective of each grid latency's search
   int evaluations = 0;           // simulations spent, profiles included
-  std::vector<Profile> profiles; // kFitKeys order, then latency_samples
+  std::vector<Profile> profiles; // kFitEffects order, then latency_samples
 };
 
 // The fit's target from the paper's exp1 ABFTSMC row. InputError naming `file` if a number
 // is missing or not positive.
 FitNumbers PaperTarget(const std::filesystem::path& paper_file);
 
-// `document` with the point's values written in (plant keys, sensors.latency_samples).
+// Writes the point's values into a scenario document (`Json`: nlohmann's json or ordered_json)
+// at their keys (plant.<key>, sensors.latency_samples): what --write-scenarios writes.
+template <class Json>
+void WritePoint(Json& document, const FitPoint& point) {
+  auto put = [&document](Effect effect, const Json& value) {
+    const EffectEntry& e = EffectInfo(effect);
+    document[std::string(EffectSectionKey(e.section))][std::string(e.key)] = value;
+  };
+  for (int k = 0; k < kFitDimensions; ++k) put(kFitEffects[k], point.x[k]);
+  put(kFitLatency, point.latency);
+}
+// `document` with the point's values written in.
 nlohmann::json WithPoint(nlohmann::json document, const FitPoint& point);
+
+// The point's values written into a scenario's effects (SetEffect).
+void SetPoint(const FitPoint& point, PlantEffects& plant, SensorConfig& sensors);
 
 // The fit on the scenario `scenario_file` (the real-arm exp1). ABFTSMC runs with its
 // defaults (Table 3): any "controllers" override in the file is ignored.

@@ -12,13 +12,31 @@ namespace {
 
 constexpr std::array<const char*, 6> kCellNames = {"settling q1", "settling q2", "settling q3",
                                                    "rmse_10s q1", "rmse_10s q2", "rmse_10s q3"};
-constexpr std::array<const char*, kFitDimensions> kPlausible = {"0.3–0.5", "5–30 N·m", "0.5–3°",
-                                                                "0.5–2 V", "1.0–1.4"};
+std::string Key(Effect effect) { return std::string(EffectInfo(effect).key); }
+
+// An effect's prior range as the docs write it: "5–30 N·m", "0.5–3°", "1–3" (samples); a
+// ratio's ends to the same decimals, "1.0–1.4".
+std::string PriorText(Effect effect) {
+  const EffectEntry& e = EffectInfo(effect);
+  std::string low = FormatExact(e.prior.min);
+  std::string high = FormatExact(e.prior.max);
+  if (e.unit.empty()) {
+    auto decimals = [](const std::string& s) {
+      const size_t dot = s.find('.');
+      return dot == std::string::npos ? 0 : static_cast<int>(s.size() - dot - 1);
+    };
+    const int d = std::max(decimals(low), decimals(high));
+    low = FormatFixed(e.prior.min, d);
+    high = FormatFixed(e.prior.max, d);
+  }
+  const std::string unit = e.unit == "N m" ? " N·m" : e.unit == "deg" ? "°" : e.unit == "V" ? " V" : "";
+  return low + "–" + high + unit;
+}
 
 nlohmann::json ValuesJson(const FitPoint& p) {
   nlohmann::json v = nlohmann::json::object();
-  for (int k = 0; k < kFitDimensions; ++k) v[kFitKeys[k]] = p.x[k];
-  v["latency_samples"] = p.latency;
+  for (int k = 0; k < kFitDimensions; ++k) v[Key(kFitEffects[k])] = p.x[k];
+  v[Key(kFitLatency)] = p.latency;
   return v;
 }
 
@@ -141,9 +159,9 @@ nlohmann::json IdentificationJson(const IdentifyProcedure& procedure, const FitR
                                   const PaperTables& paper) {
   nlohmann::json bounds = nlohmann::json::object();
   for (int k = 0; k < kFitDimensions; ++k) {
-    bounds[kFitKeys[k]] = {procedure.bounds.continuous[k].lower, procedure.bounds.continuous[k].upper};
+    bounds[Key(kFitEffects[k])] = {procedure.bounds.continuous[k].lower, procedure.bounds.continuous[k].upper};
   }
-  bounds["latency_samples"] = procedure.bounds.latency;
+  bounds[Key(kFitLatency)] = procedure.bounds.latency;
   nlohmann::json profiles = nlohmann::json::array();
   for (const Profile& p : fit.profiles) {
     profiles.push_back({{"key", p.key}, {"values", p.values}, {"objective", p.objective}, {"verdict", p.verdict}});
@@ -213,11 +231,11 @@ std::string RealArmMarkdown(const IdentifyProcedure& procedure, const FitResult&
         "|---|---|---|---|---|---|\n";
   for (int k = 0; k < kFitDimensions; ++k) {
     const FitBound& b = procedure.bounds.continuous[k];
-    md << "| `" << kFitKeys[k] << "` | " << kPlausible[k] << " | [" << FormatExact(b.lower) << ", "
+    md << "| `" << Key(kFitEffects[k]) << "` | " << PriorText(kFitEffects[k]) << " | [" << FormatExact(b.lower) << ", "
        << FormatExact(b.upper) << "] | " << FormatValue(k, fit.start.x[k]) << " | "
        << FormatValue(k, fit.best.x[k]) << " | " << fit.profiles[k].verdict << " |\n";
   }
-  md << "| `latency_samples` | 1–3 | {";
+  md << "| `" << Key(kFitLatency) << "` | " << PriorText(kFitLatency) << " | {";
   for (size_t g = 0; g < procedure.bounds.latency.size(); ++g) md << (g ? ", " : "") << procedure.bounds.latency[g];
   md << "} | " << fit.start.latency << " | " << fit.best.latency << " | "
      << fit.profiles.back().verdict << " |\n\n";

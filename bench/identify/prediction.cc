@@ -98,8 +98,7 @@ std::string FittedScenarioText(std::string_view text, const std::string& file, c
                                const std::map<std::string, nlohmann::json>& tuned) {
   ParseJsonText(text, file);  // the same errors as every other reader
   nlohmann::ordered_json d = nlohmann::ordered_json::parse(text);
-  for (int k = 0; k < kFitDimensions; ++k) d["plant"][kFitKeys[k]] = fit.x[k];
-  d["sensors"]["latency_samples"] = fit.latency;
+  WritePoint(d, fit);
   nlohmann::ordered_json controllers = nlohmann::ordered_json::object();
   for (const auto& [name, gains] : tuned) controllers[name] = nlohmann::ordered_json::parse(gains.dump());
   d["controllers"] = controllers;

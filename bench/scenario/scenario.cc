@@ -8,6 +8,7 @@
 #include "bench/io/format.h"
 #include "bench/io/input_error.h"
 #include "bench/io/json_reader.h"
+#include "bench/plant/effect_table.h"
 #include "bench/runner/data_files.h"
 
 namespace eodbench {
@@ -40,22 +41,18 @@ std::optional<Vec3> ReadPerJoint(JsonObjectReader& r, const std::string& key, do
   return Vec3::Constant(x);
 }
 
+// The `plant` object: every plant effect of the table (bench/plant/effect_table.h), each one
+// number or [q1, q2, q3] in its legal range.
 PlantEffects ReadPlant(const nlohmann::json& value, const std::string& file) {
   PlantEffects p;
   JsonObjectReader r(value, file, "plant");
-  auto per_joint = [&r](const char* key, Vec3& member, double min, double max, const char* unit) {
-    if (std::optional<Vec3> v = ReadPerJoint(r, key, min, max, unit)) member = *v;
-  };
-  per_joint("worm_efficiency", p.worm_efficiency, kMinWormEfficiency, 1.0, "");
-  p.drag_nm = ReadPerJoint(r, "drag_nm", 0.0, kMaxDragNm, "N m");
-  per_joint("backlash_deg", p.backlash_deg, 0.0, kMaxBacklashDeg, "deg");
-  per_joint("deadband_v", p.deadband_v, 0.0, kMaxDeadbandV, "V");
-  p.supply_v = ReadPerJoint(r, "supply_v", kMinSupplyV, kMaxSupplyV, "V");
-  per_joint("mass_scale", p.mass_scale, kMinScale, kMaxScale, "");
-  per_joint("kt_scale", p.kt_scale, kMinScale, kMaxScale, "");
-  per_joint("resistance_scale", p.resistance_scale, kMinScale, kMaxScale, "");
-  per_joint("rotor_inertia_scale", p.rotor_inertia_scale, kMinScale, kMaxScale, "");
-  per_joint("damping_scale", p.damping_scale, kMinScale, kMaxScale, "");
+  for (const EffectEntry& e : Effects()) {
+    if (e.section != EffectSection::kPlant) continue;
+    if (std::optional<Vec3> v = ReadPerJoint(r, std::string(e.key), e.legal.min, e.legal.max,
+                                             std::string(e.unit))) {
+      SetEffect(e.effect, *v, p);
+    }
+  }
   r.Finish();
   return p;
 }
@@ -101,7 +98,13 @@ SensorConfig ReadSensors(const nlohmann::json& value, const std::string& file,
   config.velocity_cutoff_hz = r.NumberOr("velocity_cutoff_hz", 15.0, 1e-3, nyquist, "Hz");
   config.noise_std_deg = r.NumberOr("noise_std_deg", 0.0, 0.0, 10.0, "deg");
   config.seed = static_cast<std::uint64_t>(r.IntegerOr("seed", 1, 0, 4294967295LL));
-  config.latency_samples = static_cast<int>(r.IntegerOr("latency_samples", 0, 0, kMaxLatencySamples));
+  // The sensing chain's effects of the table (bench/plant/effect_table.h): whole numbers.
+  for (const EffectEntry& e : Effects()) {
+    if (e.section != EffectSection::kSensors) continue;
+    config.*std::get<int SensorConfig::*>(e.field) = static_cast<int>(
+        r.IntegerOr(std::string(e.key), static_cast<long long>(e.off),
+                    static_cast<long long>(e.legal.min), static_cast<long long>(e.legal.max)));
+  }
   r.Finish();
   return config;
 }

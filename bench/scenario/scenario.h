@@ -22,19 +22,9 @@ inline constexpr double kMaxControlPeriod = 1.0;    // s
 inline constexpr double kMaxAbsAngle = 720.0;       // deg, initial pose and references
 inline constexpr double kMaxPayload = 50.0;         // kg
 inline constexpr double kMaxAbsVoltage = 1000.0;    // V, entries of a replayed schedule
-
-// Legal ranges of the real-arm effects (scenarios/README.md; the plausible ranges inside them
-// and where they come from are in models/README.md).
-inline constexpr double kMinWormEfficiency = 0.2;   // –; 1 is the ideal gear
-inline constexpr double kMaxDragNm = 200.0;         // N m; half the stall torque
-inline constexpr double kMaxBacklashDeg = 10.0;     // deg
-inline constexpr double kMaxDeadbandV = 6.0;        // V
-inline constexpr double kMinSupplyV = 6.0;          // V
-inline constexpr double kMaxSupplyV = 14.4;         // V, a lead-acid battery on charge
-inline constexpr double kMinScale = 0.5;            // –, mass, K_t, R, J_m, B_m
-inline constexpr double kMaxScale = 2.0;
-inline constexpr int kMaxLatencySamples = 20;       // samples
-inline constexpr double kMaxPulseTorqueNm = 2000.0; // N m, five stall torques
+inline constexpr double kMaxPulseTorqueNm = 2000.0; // N m, five stall torques, `disturbances`
+// The real-arm effects' (`plant`, `sensors.latency_samples`) are in their table,
+// bench/plant/effect_table.h.
 
 // One experiment, as read from scenarios/*.json. Angles in degrees, times in seconds.
 struct Scenario {

@@ -28,7 +28,7 @@ std::string WithUnit(double v, HeadlineMetric metric) {
   return Finite(v) ? n + " " + std::string(HeadlineMetricUnit(metric)) : n;
 }
 
-std::string Level(const Effect& effect, double value) {
+std::string Level(const EffectEntry& effect, double value) {
   if (effect.unit.empty()) return FormatExact(value);
   const std::string unit = effect.unit == "samples" && value == 1.0 ? "sample" : std::string(effect.unit);
   return FormatExact(value) + " " + unit;
@@ -106,7 +106,7 @@ Move LargestMove(const Study& study, size_t e) {
 
 std::string MoveSentence(const Study& study, const Move& m) {
   const StudyPlant& plant = study.plants[m.plant];
-  const Effect& effect = *study.effects[plant.effect].effect;
+  const EffectEntry& effect = EffectInfo(study.effects[plant.effect].effect);
   const RunScore& base = study.Run(0, m.scenario, m.controller);
   const RunScore& run = study.Run(m.plant, m.scenario, m.controller);
   const double v0 = Headline(base, m.metric), v = Headline(run, m.metric);
@@ -144,7 +144,7 @@ std::vector<std::string> StudyFindings(const Study& study) {
   const std::vector<Cell> cells = Cells(study);
   std::vector<std::string> unmoved;
   for (size_t e = 0; e < study.effects.size(); ++e) {
-    const Effect& effect = *study.effects[e].effect;
+    const EffectEntry& effect = EffectInfo(study.effects[e].effect);
     const Move move = LargestMove(study, e);
     // Runs that lose (or gain) a value: a joint that no longer settles, a diverged run.
     std::vector<std::string> lost;
@@ -224,7 +224,7 @@ std::vector<std::string> StudyFindings(const Study& study) {
           overall = std::max(overall, now);
           if (!Finite(b) || !Finite(now) || now / b <= widen) continue;
           widen = now / b;
-          const Effect& effect = *study.effects[study.plants[p].effect].effect;
+          const EffectEntry& effect = EffectInfo(study.effects[study.plants[p].effect].effect);
           widen_what = "`" + std::string(effect.key) + "` at " + Level(effect, study.plants[p].value) +
                        " on " + study.scenarios[cell.scenario] + " (" + Spread(b) + " → " +
                        Spread(now) + ")";
@@ -271,9 +271,10 @@ nlohmann::json StudyJson(const Study& study) {
   j["controllers"] = study.controllers;
   j["effects"] = nlohmann::json::array();
   for (const EffectLevels& e : study.effects) {
-    j["effects"].push_back({{"key", e.effect->key}, {"pointer", e.effect->pointer},
-                            {"unit", e.effect->unit}, {"off", e.effect->off}, {"low", e.low},
-                            {"high", e.high}, {"meaning", e.effect->meaning}});
+    const EffectEntry& effect = EffectInfo(e.effect);
+    j["effects"].push_back({{"key", effect.key}, {"pointer", effect.Pointer()},
+                            {"unit", effect.unit}, {"off", effect.off}, {"low", e.low},
+                            {"high", e.high}, {"meaning", effect.meaning}});
   }
   j["plants"] = nlohmann::json::array();
   j["results"] = nlohmann::json::array();
@@ -282,7 +283,7 @@ nlohmann::json StudyJson(const Study& study) {
     if (plant.effect < 0) {
       j["plants"].push_back({{"effect", nullptr}, {"end", nullptr}, {"value", nullptr}});
     } else {
-      j["plants"].push_back({{"effect", study.effects[plant.effect].effect->key},
+      j["plants"].push_back({{"effect", EffectInfo(study.effects[plant.effect].effect).key},
                              {"end", plant.high ? "high" : "low"},
                              {"value", plant.value}});
     }
@@ -359,7 +360,7 @@ std::string StudyMarkdown(const Study& study) {
   md += "| baseline | the ideal plant | – | – | – | " + largest_spread(0, SectionKind::kPaper) + " | " +
         largest_spread(0, SectionKind::kPrecision) + " |\n";
   for (size_t e = 0; e < study.effects.size(); ++e) {
-    const Effect& effect = *study.effects[e].effect;
+    const EffectEntry& effect = EffectInfo(study.effects[e].effect);
     for (bool high : {false, true}) {
       const size_t p = study.PlantOf(e, high);
       size_t changes = 0, flips = 0;
@@ -392,7 +393,7 @@ std::string StudyMarkdown(const Study& study) {
   }
 
   for (size_t e = 0; e < study.effects.size(); ++e) {
-    const Effect& effect = *study.effects[e].effect;
+    const EffectEntry& effect = EffectInfo(study.effects[e].effect);
     md += "\n## `" + std::string(effect.key) + "`: " + std::string(effect.meaning) + "\n\n";
     md += "Off: " + Level(effect, effect.off) + "; levels " + Level(effect, study.effects[e].low) +
           " and " + Level(effect, study.effects[e].high) +

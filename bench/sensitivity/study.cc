@@ -19,10 +19,15 @@ constexpr double kNone = std::numeric_limits<double>::infinity();
 
 std::string PlantLabel(const std::vector<EffectLevels>& effects, const StudyPlant& plant) {
   if (plant.effect < 0) return "baseline";
-  return std::string(effects[plant.effect].effect->key) + "=" + FormatExact(plant.value);
+  return std::string(EffectInfo(effects[plant.effect].effect).key) + "=" + FormatExact(plant.value);
 }
 
 }  // namespace
+
+EffectLevels PriorLevels(Effect effect) {
+  const EffectRange& prior = EffectInfo(effect).prior;
+  return {effect, prior.min, prior.max};
+}
 
 std::string_view HeadlineMetricKey(HeadlineMetric metric) {
   switch (metric) {
@@ -109,38 +114,35 @@ Study RunStudy(const StudyOptions& options) {
   study.effects = options.effects;
   study.plants.push_back({});
   for (size_t e = 0; e < options.effects.size(); ++e) {
+    const std::string key(EffectInfo(options.effects[e].effect).key);
+    CheckLevel(options.effects[e].effect, options.effects[e].low, "", "level " + key + " (low)");
+    CheckLevel(options.effects[e].effect, options.effects[e].high, "", "level " + key + " (high)");
     study.plants.push_back({static_cast<int>(e), false, options.effects[e].low});
     study.plants.push_back({static_cast<int>(e), true, options.effects[e].high});
   }
 
-  // Every plant of every scenario is read and checked before anything runs; the MJCF is
-  // compiled once per scenario.
+  // Every plant of every scenario is read and checked before anything runs; each MJCF, and
+  // each backlash shape, is compiled once.
   const size_t n_scenarios = options.scenarios.size();
   std::vector<PreparedScenario> prepared(study.plants.size() * n_scenarios);
+  ModelCache models;
   for (size_t s = 0; s < n_scenarios; ++s) {
     const StudyScenario& source = options.scenarios[s];
     const std::string file = source.path.string();
-    const nlohmann::json document = ReadJsonFile(source.path);
-    // The file as it is must be a valid scenario too: an effect out of range is a mistake in
-    // it even though the study strips it.
-    ParseScenario(document, file, source.path.parent_path());
-    const nlohmann::json stripped = StripEffects(document);
-    const Scenario base = ParseScenario(stripped, file, source.path.parent_path());
+    // The file as it is must be a valid scenario: an effect out of range is a mistake in it
+    // even though the study strips it.
+    const Scenario base = StripEffects(ReadScenario(source.path));
     if (std::find(study.scenarios.begin(), study.scenarios.end(), base.name) != study.scenarios.end()) {
       throw InputError(file, "name", "expected a name no other scenario of the study has, got '" +
                                          base.name + "' twice");
     }
     study.scenarios.push_back(base.name);
     study.kinds.push_back(source.kind);
-    const ModelPtr model = LoadModel(base.model);
     for (size_t p = 0; p < study.plants.size(); ++p) {
       const StudyPlant& plant = study.plants[p];
       Scenario scenario =
-          plant.effect < 0
-              ? base
-              : ParseScenario(WithEffect(stripped, *options.effects[plant.effect].effect, plant.value),
-                              file, source.path.parent_path());
-      prepared[p * n_scenarios + s] = PrepareScenario(std::move(scenario), *model);
+          plant.effect < 0 ? base : WithEffect(base, options.effects[plant.effect].effect, plant.value);
+      prepared[p * n_scenarios + s] = PrepareScenario(std::move(scenario), models);
     }
     for (const std::string& name : options.controllers) {
       BuildController(name, prepared[s].scenario, prepared[s].Context(), {}, {});

@@ -23,12 +23,14 @@ struct StudyScenario {
   SectionKind kind = SectionKind::kPaper;  // which headline metrics it is judged on
 };
 
-// One effect and its two levels (by default the ends of its plausible range).
+// One effect and its two levels (by default the ends of its prior range).
 struct EffectLevels {
-  const Effect* effect = nullptr;
+  Effect effect = Effect::kWormEfficiency;
   double low = 0.0;
   double high = 0.0;
 };
+// `effect` at the ends of its prior range.
+EffectLevels PriorLevels(Effect effect);
 
 struct StudyOptions {
   std::vector<StudyScenario> scenarios;    // in report order

@@ -12,6 +12,7 @@
 
 #include "bench/io/input_error.h"
 #include "bench/io/json_reader.h"
+#include "bench/plant/effect_table.h"
 #include "bench/runner/experiment.h"
 #include "bench/sensitivity/effects.h"
 #include "bench/sensitivity/report.h"
@@ -40,51 +41,72 @@ fs::path CutScenario(const char* name, double duration, const fs::path& dir) {
   return file;
 }
 
-EffectLevels Levels(std::string_view key) {
-  const Effect& e = FindEffect(key, "test", "effect");
-  return {&e, e.low, e.high};
+EffectLevels Levels(std::string_view key) { return PriorLevels(EffectOrThrow(key, "test", "effect").effect); }
+
+// Every setting of the effect table, and what stays beside it, bit for bit.
+void ExpectSameEffects(const Scenario& a, const Scenario& b) {
+  for (const EffectEntry& e : Effects()) {
+    EXPECT_EQ(EffectValue(e.effect, a.plant, a.sensors), EffectValue(e.effect, b.plant, b.sensors)) << e.key;
+  }
+  EXPECT_EQ(a.plant.disturbances.size(), b.plant.disturbances.size());
+  EXPECT_EQ(a.plant.payload_attach_at, b.plant.payload_attach_at);
+  EXPECT_EQ(a.payload_mass, b.payload_mass);
+  EXPECT_EQ(a.sensors.encoder_bits, b.sensors.encoder_bits);
+  EXPECT_EQ(a.sensors.noise_std_deg, b.sensors.noise_std_deg);
 }
 
+// The typed strip is the scenario file without its "plant" object and its latency.
 TEST(SensitivityEffects, StripRemovesThePlantAndTheLatencyAndKeepsTheTask) {
-  const nlohmann::json source = ReadJsonFile(ScenarioPath("precision/knocks"));
-  ASSERT_TRUE(source.contains("plant"));
-  const nlohmann::json stripped = StripEffects(source);
-  EXPECT_FALSE(stripped.contains("plant"));
-  EXPECT_FALSE(stripped["sensors"].contains("latency_samples"));
-  EXPECT_EQ(stripped["sensors"]["encoder_bits"], source["sensors"]["encoder_bits"]);
-  EXPECT_EQ(stripped["payload_mass"], source["payload_mass"]);
-  EXPECT_EQ(stripped["disturbances"], source["disturbances"]);
-  const Scenario parsed = ParseScenario(stripped, "knocks", ScenarioPath("precision/knocks").parent_path());
-  EXPECT_FALSE(parsed.plant.HasBacklash());
-  EXPECT_FALSE(parsed.plant.HasWormGear());
-  EXPECT_EQ(parsed.sensors.latency_samples, 0);
-  EXPECT_EQ(parsed.plant.disturbances.size(), 4u);
+  const fs::path path = ScenarioPath("precision/knocks");
+  const Scenario source = ReadScenario(path);
+  ASSERT_TRUE(source.plant.HasBacklash());
+  ASSERT_GT(source.sensors.latency_samples, 0);
+  const Scenario stripped = StripEffects(source);
+  EXPECT_FALSE(stripped.plant.HasBacklash());
+  EXPECT_FALSE(stripped.plant.HasWormGear());
+  EXPECT_EQ(stripped.sensors.latency_samples, 0);
+  EXPECT_EQ(stripped.plant.disturbances.size(), 4u);
+  nlohmann::json document = ReadJsonFile(path);
+  document.erase("plant");
+  document["sensors"].erase("latency_samples");
+  ExpectSameEffects(stripped, ParseScenario(document, "knocks", path.parent_path()));
 }
 
+// An effect written through the table is what a scenario file with that key on every joint
+// reads as.
 TEST(SensitivityEffects, EachEffectSetsItsOwnKeyOnEveryJoint) {
-  nlohmann::json base = StripEffects(ReadJsonFile(ScenarioPath("exp2")));
-  const auto folder = ScenarioPath("exp2").parent_path();
-  const Scenario backlash = ParseScenario(WithEffect(base, Levels("backlash_deg").effect[0], 3.0), "exp2", folder);
-  EXPECT_EQ(backlash.plant.backlash_deg, Vec3::Constant(3.0));
-  const Scenario latency = ParseScenario(WithEffect(base, Levels("latency_samples").effect[0], 2.0), "exp2", folder);
+  const fs::path path = ScenarioPath("real-arm/exp2");
+  const Scenario base = StripEffects(ReadScenario(path));
+  EXPECT_EQ(WithEffect(base, Effect::kBacklashDeg, 3.0).plant.backlash_deg, Vec3::Constant(3.0));
+  const Scenario latency = WithEffect(base, Effect::kLatencySamples, 2.0);
   EXPECT_EQ(latency.sensors.latency_samples, 2);
   EXPECT_FALSE(latency.plant.HasBacklash());
-  base["sensors"] = "realistic";  // the shorthand becomes an object
-  const Scenario shorthand = ParseScenario(WithEffect(base, Levels("latency_samples").effect[0], 1.0), "exp2", folder);
-  EXPECT_EQ(shorthand.sensors.latency_samples, 1);
-  for (const Effect& e : Effects()) {  // both ends of every range are legal scenario values
-    EXPECT_NO_THROW(ParseScenario(WithEffect(base, e, e.low), "exp2", folder)) << e.key;
-    EXPECT_NO_THROW(ParseScenario(WithEffect(base, e, e.high), "exp2", folder)) << e.key;
+  nlohmann::json stripped = ReadJsonFile(path);
+  stripped.erase("plant");
+  stripped["sensors"].erase("latency_samples");
+  for (const EffectEntry& e : Effects()) {
+    for (const double level : {e.prior.min, e.prior.max}) {
+      nlohmann::json document = stripped;
+      document[std::string(EffectSectionKey(e.section))][std::string(e.key)] =
+          e.whole() ? nlohmann::json(static_cast<long long>(level)) : nlohmann::json(level);
+      SCOPED_TRACE(e.Path() + " = " + std::to_string(level));
+      ExpectSameEffects(WithEffect(base, e.effect, level), ParseScenario(document, "exp2", path.parent_path()));
+    }
   }
 }
 
-TEST(SensitivityEffects, BadKeysAndLevelsAreInputErrors) {
-  EXPECT_THROW(FindEffect("backlash", "f", "--effects"), InputError);
-  const Effect& backlash = FindEffect("backlash_deg", "f", "--level");
-  EXPECT_NO_THROW(CheckLevel(backlash, 10.0, "f", "--level"));
-  EXPECT_THROW(CheckLevel(backlash, 10.5, "f", "--level"), InputError);
-  EXPECT_THROW(CheckLevel(backlash, std::nan(""), "f", "--level"), InputError);
-  EXPECT_THROW(CheckLevel(FindEffect("latency_samples", "f", "x"), 1.5, "f", "--level"), InputError);
+TEST(SensitivityStudy, AnIllegalLevelIsAnInputErrorBeforeAnythingRuns) {
+  StudyOptions options;
+  options.scenarios = {{ScenarioPath("exp2"), SectionKind::kPaper}};
+  options.controllers = {"pid"};
+  options.effects = {{Effect::kDeadbandV, 0.5, 7.0}};
+  try {
+    RunStudy(options);
+    FAIL() << "no InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("deadband_v (high): expected a number in [0, 6] V, got 7"),
+              std::string::npos) << e.what();
+  }
 }
 
 TEST(SensitivityRanking, TiesWithinTheToleranceAndReversedPairs) {

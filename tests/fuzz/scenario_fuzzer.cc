@@ -17,6 +17,7 @@
 #include <nlohmann/json.hpp>
 
 #include "bench/io/input_error.h"
+#include "bench/plant/effect_table.h"
 #include "bench/runner/controller_setup.h"
 #include "bench/scenario/scenario.h"
 #include "tests/controllers/test_plant.h"
@@ -38,17 +39,10 @@ void CheckAccepted(const Scenario& s) {
   auto within = [](const Vec3& v, double min, double max) {
     return v.allFinite() && v.minCoeff() >= min && v.maxCoeff() <= max;
   };
-  if (!within(p.worm_efficiency, kMinWormEfficiency, 1.0)) Finding("worm efficiency out of range");
-  if (p.drag_nm && !within(*p.drag_nm, 0.0, kMaxDragNm)) Finding("drag out of range");
-  if (!within(p.backlash_deg, 0.0, kMaxBacklashDeg)) Finding("backlash out of range");
-  if (!within(p.deadband_v, 0.0, kMaxDeadbandV)) Finding("deadband out of range");
-  if (p.supply_v && !within(*p.supply_v, kMinSupplyV, kMaxSupplyV)) Finding("supply out of range");
-  for (const Vec3* scale : {&p.mass_scale, &p.kt_scale, &p.resistance_scale,
-                            &p.rotor_inertia_scale, &p.damping_scale}) {
-    if (!within(*scale, kMinScale, kMaxScale)) Finding("a plant scale out of range");
-  }
-  if (s.sensors.latency_samples < 0 || s.sensors.latency_samples > kMaxLatencySamples) {
-    Finding("latency out of range");
+  for (const EffectEntry& e : Effects()) {
+    const std::optional<Vec3> v = EffectValue(e.effect, p, s.sensors);
+    if (v && !within(*v, e.legal.min, e.legal.max)) Finding(e.Path() + " out of range");
+    if (!v && !e.optional()) Finding(e.Path() + " absent");
   }
   for (const TorquePulse& pulse : p.disturbances) {
     if (pulse.joint < 0 || pulse.joint >= kJoints) Finding("pulse on no joint");

@@ -44,6 +44,24 @@ TEST(FitBounds, DefaultsAreThePlausibleRanges) {
   EXPECT_EQ(b.continuous[2].lower, 0.5);
   EXPECT_EQ(b.continuous[2].upper, 3.0);
   EXPECT_EQ(b.latency, (std::vector<int>{1, 2, 3}));
+  EXPECT_EQ(b.continuous[4].lower, 1.0);
+  EXPECT_EQ(b.continuous[4].upper, 1.4);
+}
+
+// What an evaluation runs on (SetPoint on the typed scenario) is what the scenario file with the
+// point written in (WithPoint, as --write-scenarios writes it) reads as.
+TEST(FitPoint, TypedPointEqualsThePointWrittenIntoTheFile) {
+  const FitPoint point{{0.333, 12.5, 0.75, 1.25, 1.111}, 3};
+  Scenario typed = ReadScenario(RealArmExp1());
+  SetPoint(point, typed.plant, typed.sensors);
+  const Scenario parsed = ParseScenario(WithPoint(ReadJsonFile(RealArmExp1()), point), "exp1.json",
+                                        RealArmExp1().parent_path());
+  for (const EffectEntry& e : Effects()) {
+    EXPECT_EQ(EffectValue(e.effect, typed.plant, typed.sensors),
+              EffectValue(e.effect, parsed.plant, parsed.sensors)) << e.key;
+  }
+  EXPECT_EQ(typed.plant.backlash_deg, Vec3::Constant(0.75));
+  EXPECT_EQ(typed.sensors.latency_samples, 3);
 }
 
 TEST(FitBounds, RefusesABoundOutsideTheLegalRangeNamingFileKeyAndRange) {
@@ -128,11 +146,11 @@ TEST(Identification, RecoversKnownValuesFromSyntheticNumbers) {
     for (size_t i = 0; i < p.values.size(); ++i) {
       profile += " " + std::to_string(p.values[i]) + ":" + std::to_string(p.objective[i]);
     }
-    SCOPED_TRACE(std::string(kFitKeys[k]) + " (" + p.verdict + "):" + profile);
+    SCOPED_TRACE(std::string(EffectInfo(kFitEffects[k]).key) + " (" + p.verdict + "):" + profile);
     if (p.verdict == "flat") continue;  // reported as not identifiable: no claim on the value
     ++informative;
     const double range = bounds.continuous[k].upper - bounds.continuous[k].lower;
-    EXPECT_NEAR(fit.best.x[k], truth.x[k], 0.15 * range) << kFitKeys[k];
+    EXPECT_NEAR(fit.best.x[k], truth.x[k], 0.15 * range) << EffectInfo(kFitEffects[k]).key;
   }
   EXPECT_GE(informative, 2) << "J at the fit " << fit.at_best.objective;
   EXPECT_EQ(fit.profiles[2].verdict, "held fixed");
