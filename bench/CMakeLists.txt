@@ -77,6 +77,7 @@ add_executable(eodbench
   cli/conform_command.cc
   cli/sensitivity_command.cc
   cli/identify_command.cc
+  cli/list_command.cc
 )
 target_link_libraries(eodbench PRIVATE bench conformance CLI11::CLI11)
 # The CLI's own units parse arguments and call the library, which does the work: -O1 in Release

@@ -26,6 +26,10 @@ void AddConformCommand(CLI::App& app);
 void AddSensitivityCommand(CLI::App& app);
 void AddIdentifyCommand(CLI::App& app);
 
+// Top-level flags that print a table and exit (throwing CLI::Success, which main.cc turns into
+// exit 0) instead of running a verb.
+void AddListEffectsFlag(CLI::App& app);  // --list-effects [--json] (bench/cli/list_command.cc)
+
 }  // namespace eodbench
 
 #endif  // EODBENCH_BENCH_CLI_COMMANDS_H_

@@ -50,6 +50,7 @@ int main(int argc, char** argv) {
   eodbench::AddConformCommand(app);
   eodbench::AddSensitivityCommand(app);
   eodbench::AddIdentifyCommand(app);
+  eodbench::AddListEffectsFlag(app);
   try {
     app.parse(argc, argv);
     // What the verb printed must have reached stdout: a full disk, /dev/full or a closed
@@ -58,6 +59,8 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::Success& e) {  // a listing flag printed what was asked
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     // A bad flag is bad input like any other: one line, exit 2.
