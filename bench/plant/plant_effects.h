@@ -19,8 +19,9 @@ struct TorquePulse {
 
 // How the true arm differs from the MJCF that the controllers' nominal model comes from.
 // Every member's default is "off": a default PlantEffects gives today's ideal plant, bit for
-// bit. The physics of each is in models/README.md; the scenario keys and their ranges are in
-// scenarios/README.md. Per-joint values are indexed q1, q2, q3.
+// bit. The physics of each is in models/README.md; each member's scenario key, unit, ranges
+// and off value are in the effect table, effect_table.h (which also lists the members outside
+// it). Per-joint values are indexed q1, q2, q3.
 struct PlantEffects {
   Vec3 worm_efficiency = Vec3::Ones();     // –, forward efficiency eta of the worm gearbox
   std::optional<Vec3> drag_nm;             // N m, Coulomb drag; absent: the MJCF's frictionloss
