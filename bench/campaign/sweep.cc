@@ -102,13 +102,6 @@ std::vector<long long> ShareOf(const Campaign& campaign, const std::optional<Sha
   return runs;
 }
 
-// The worker thread's compiled models: a campaign compiles each model (and each backlash
-// shape) once per thread, not once per run.
-ModelCache& WorkerModels() {
-  thread_local ModelCache cache;
-  return cache;
-}
-
 // `row` as invalid, for `error`: the sample's own input was refused. Anything else a run throws
 // (a bug, std::bad_alloc) is not a row: it stops the sweep.
 RunRow InvalidRow(RunRow row, const std::exception& error) {

@@ -36,7 +36,7 @@ int main(int argc, char** argv) {
     return Fail(std::string("eodbench: error: ") + e.what(), 2);
   }
   CLI::App app{"eodbench: benchmark robust trajectory-tracking controllers on the EOD-3 arm"};
-  app.require_subcommand(0, 1);  // one verb, or --list-laws
+  app.require_subcommand(0, 1);  // one verb, or --list-laws / --list-effects
   app.fallthrough();  // --plugin may come after the verb too
   std::vector<std::string> plugins;  // loaded above; declared so that CLI11 accepts and documents it
   app.add_option("--plugin", plugins,
@@ -46,8 +46,8 @@ int main(int argc, char** argv) {
   bool list_json = false;
   app.add_flag("--list-laws", list_laws,
                "List the control laws (built-ins, then plugins) and exit; with --json as JSON");
-  app.add_flag("--json", list_json, "With --list-laws: JSON (name, label, colour, paper role, "
-                                    "needs_schedule, summary, tuning box)");
+  app.add_flag("--json", list_json, "With --list-laws or --list-effects: print JSON instead of "
+                                    "a table");
   eodbench::AddRunCommand(app);
   eodbench::AddMetricsCommand(app);
   eodbench::AddTablesCommand(app);
@@ -57,6 +57,7 @@ int main(int argc, char** argv) {
   eodbench::AddConformCommand(app);
   eodbench::AddSensitivityCommand(app);
   eodbench::AddIdentifyCommand(app);
+  eodbench::AddListEffectsFlag(app);
   try {
     app.parse(argc, argv);
     if (list_laws) {
@@ -70,6 +71,8 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::Success& e) {  // a listing flag printed what was asked
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     // A bad flag is bad input like any other: one line, exit 2.

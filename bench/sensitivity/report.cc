@@ -29,7 +29,7 @@ std::string WithUnit(double v, Metric metric) {
   return Finite(v) ? n + " " + std::string(MetricInfoOf(metric).unit) : n;
 }
 
-std::string Level(const Effect& effect, double value) {
+std::string Level(const EffectEntry& effect, double value) {
   if (effect.unit.empty()) return FormatExact(value);
   const std::string unit = effect.unit == "samples" && value == 1.0 ? "sample" : std::string(effect.unit);
   return FormatExact(value) + " " + unit;
@@ -165,7 +165,7 @@ std::optional<SpreadFinding> SpreadOn(const Study& study, SectionKind kind, Metr
 
 // "`backlash_deg` at 3 deg"
 std::string EffectAt(const Study& study, size_t plant) {
-  const Effect& effect = *study.effects[study.plants[plant].effect].effect;
+  const EffectEntry& effect = EffectInfo(study.effects[study.plants[plant].effect].effect);
   return "`" + std::string(effect.key) + "` at " + Level(effect, study.plants[plant].value);
 }
 
@@ -180,7 +180,7 @@ std::string Text(const Study& study, const HeadlineMove& m) {
 }
 
 std::string Text(const Study& study, const EffectFinding& f) {
-  const Effect& effect = *study.effects[f.effect].effect;
+  const EffectEntry& effect = EffectInfo(study.effects[f.effect].effect);
   const auto level = [&](size_t plant) { return Level(effect, study.plants[plant].value); };
   std::string s = f.move ? Text(study, *f.move) + "."
                          : "`" + std::string(effect.key) + "` moves no finite headline metric by 0.1 % or more.";
@@ -216,8 +216,8 @@ std::string Text(const Study& study, const UnmovedFinding& f) {
   for (size_t k = 0; k < f.effects.size(); ++k) {
     const EffectLevels& e = study.effects[f.effects[k]];
     s += std::string(k == 0 ? "" : k + 1 == f.effects.size() ? " or " : ", ") + "`" +
-         std::string(e.effect->key) + "` (" + Level(*e.effect, e.low) + " to " +
-         Level(*e.effect, e.high) + ")";
+         std::string(EffectInfo(e.effect).key) + "` (" + Level(EffectInfo(e.effect), e.low) + " to " +
+         Level(EffectInfo(e.effect), e.high) + ")";
   }
   return s + ".";
 }
@@ -292,9 +292,10 @@ nlohmann::json StudyJson(const Study& study) {
   j["controllers"] = study.controllers;
   j["effects"] = nlohmann::json::array();
   for (const EffectLevels& e : study.effects) {
-    j["effects"].push_back({{"key", e.effect->key}, {"pointer", e.effect->pointer},
-                            {"unit", e.effect->unit}, {"off", e.effect->off}, {"low", e.low},
-                            {"high", e.high}, {"meaning", e.effect->meaning}});
+    const EffectEntry& effect = EffectInfo(e.effect);
+    j["effects"].push_back({{"key", effect.key}, {"pointer", effect.Pointer()},
+                            {"unit", effect.unit}, {"off", effect.off}, {"low", e.low},
+                            {"high", e.high}, {"meaning", effect.meaning}});
   }
   j["plants"] = nlohmann::json::array();
   j["results"] = nlohmann::json::array();
@@ -303,7 +304,7 @@ nlohmann::json StudyJson(const Study& study) {
     if (plant.effect < 0) {
       j["plants"].push_back({{"effect", nullptr}, {"end", nullptr}, {"value", nullptr}});
     } else {
-      j["plants"].push_back({{"effect", study.effects[plant.effect].effect->key},
+      j["plants"].push_back({{"effect", EffectInfo(study.effects[plant.effect].effect).key},
                              {"end", plant.high ? "high" : "low"},
                              {"value", plant.value}});
     }
@@ -381,7 +382,7 @@ std::string StudyMarkdown(const Study& study) {
   md += "| baseline | the ideal plant | – | – | – | " + largest_spread(0, SectionKind::kPaper) + " | " +
         largest_spread(0, SectionKind::kPrecision) + " |\n";
   for (size_t e = 0; e < study.effects.size(); ++e) {
-    const Effect& effect = *study.effects[e].effect;
+    const EffectEntry& effect = EffectInfo(study.effects[e].effect);
     for (bool high : {false, true}) {
       const size_t p = study.PlantOf(e, high);
       PlantChanges changes;
@@ -409,7 +410,7 @@ std::string StudyMarkdown(const Study& study) {
   }
 
   for (size_t e = 0; e < study.effects.size(); ++e) {
-    const Effect& effect = *study.effects[e].effect;
+    const EffectEntry& effect = EffectInfo(study.effects[e].effect);
     md += "\n## `" + std::string(effect.key) + "`: " + std::string(effect.meaning) + "\n\n";
     md += "Off: " + Level(effect, effect.off) + "; levels " + Level(effect, study.effects[e].low) +
           " and " + Level(effect, study.effects[e].high) +
