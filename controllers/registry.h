@@ -15,13 +15,12 @@ namespace eodbench {
 // own headers do not include this file. The list of laws is the bench's catalog
 // (bench/catalog/control_laws.cc), which adds what the bench needs to know of each.
 struct ControlLaw {
-  std::string name;     // CLI name, e.g. "pid"
-  std::string summary;  // one line for --help and the reports
+  std::string name;                         // CLI name, e.g. "pid"
+  std::string summary;                      // one line for --help and the reports
   std::function<ParameterList()> defaults;  // the documented defaults, as a list
   // builds from (possibly user-overridden) parameters; throws std::invalid_argument
   // (ParameterError for a bad parameter).
-  std::function<std::unique_ptr<Controller>(const ParameterList&, const ControllerContext&)>
-      make;
+  std::function<std::unique_ptr<Controller>(const ParameterList&, const ControllerContext&)> make;
 };
 
 // The ControlLaw of a law type `Law` with `Law::Parameters` (the aggregate, whose default

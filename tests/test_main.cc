@@ -5,12 +5,12 @@
 //  - EODBENCH_EXPECT_LAWS=N: the catalog must hold N closed-loop laws (the FifthLaw tests set
 //    it to 5), so that a plugin that did not load is not a green run over four;
 //  - a --gtest_filter that selects no test is a failure, not "0 tests, passed".
+#include <gtest/gtest.h>
+
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
 #include <string>
-
-#include <gtest/gtest.h>
 
 #include "bench/catalog/control_laws.h"
 #include "bench/catalog/plugins.h"
@@ -25,7 +25,8 @@ int main(int argc, char** argv) {
   if (const char* expected = std::getenv("EODBENCH_EXPECT_LAWS")) {
     const std::string names = eodbench::JoinNames(eodbench::ClosedLoopLawNames());
     if (std::to_string(eodbench::ClosedLoopLawNames().size()) != expected) {
-      std::fprintf(stderr, "EODBENCH_EXPECT_LAWS: expected %s closed-loop laws, the catalog has %s\n",
+      std::fprintf(stderr,
+                   "EODBENCH_EXPECT_LAWS: expected %s closed-loop laws, the catalog has %s\n",
                    expected, names.c_str());
       return 1;
     }

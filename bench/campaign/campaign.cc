@@ -56,9 +56,11 @@ Distribution ReadDistribution(const nlohmann::json& value, const std::string& fi
   int kinds = 0;
   for (const char* k : {"uniform", "loguniform", "normal", "choice"}) kinds += r.Has(k) ? 1 : 0;
   if (kinds != 1) {
-    throw InputError(file, field, "expected exactly one of \"uniform\": [a, b], \"loguniform\": "
-                                  "[a, b], \"normal\": [mean, std] (with optional \"clip\": "
-                                  "[low, high]) or \"choice\": [values], got " + Describe(value));
+    throw InputError(file, field,
+                     "expected exactly one of \"uniform\": [a, b], \"loguniform\": "
+                     "[a, b], \"normal\": [mean, std] (with optional \"clip\": "
+                     "[low, high]) or \"choice\": [values], got " +
+                         Describe(value));
   }
   if (const nlohmann::json* u = r.Optional("uniform")) {
     d.kind = Distribution::Kind::kUniform;
@@ -67,7 +69,8 @@ Distribution ReadDistribution(const nlohmann::json& value, const std::string& fi
   } else if (const nlohmann::json* l = r.Optional("loguniform")) {
     d.kind = Distribution::Kind::kLogUniform;
     std::tie(d.a, d.b) = ReadPair(*l, file, r.FieldPath("loguniform"), "a, b");
-    if (!(d.a > 0.0 && d.a <= d.b)) r.Fail("loguniform", "expected 0 < a <= b, got " + Describe(*l));
+    if (!(d.a > 0.0 && d.a <= d.b))
+      r.Fail("loguniform", "expected 0 < a <= b, got " + Describe(*l));
   } else if (const nlohmann::json* n = r.Optional("normal")) {
     d.kind = Distribution::Kind::kNormal;
     std::tie(d.a, d.b) = ReadPair(*n, file, r.FieldPath("normal"), "mean, std");
@@ -92,7 +95,8 @@ Distribution ReadDistribution(const nlohmann::json& value, const std::string& fi
     }
   }
   if (const nlohmann::json* clip = r.Optional("clip")) {
-    if (d.kind != Distribution::Kind::kNormal) r.Fail("clip", "only a normal distribution takes a clip");
+    if (d.kind != Distribution::Kind::kNormal)
+      r.Fail("clip", "only a normal distribution takes a clip");
     const auto [lo, hi] = ReadPair(*clip, file, r.FieldPath("clip"), "low, high");
     if (!(lo <= hi)) r.Fail("clip", "expected low <= high, got " + Describe(*clip));
     d.clip_low = lo;
@@ -120,8 +124,9 @@ std::vector<nlohmann::json> Extremes(const Distribution& d) {
 std::vector<CampaignController> ReadControllers(const nlohmann::json& value,
                                                 const std::string& file) {
   if (!value.is_array() || value.empty()) {
-    throw InputError(file, "controllers", "expected a non-empty array of names or {\"name\": "
-                                          "law, \"label\": text, \"params\": {...}}");
+    throw InputError(file, "controllers",
+                     "expected a non-empty array of names or {\"name\": "
+                     "law, \"label\": text, \"params\": {...}}");
   }
   std::vector<CampaignController> controllers;
   std::set<std::string> labels;
@@ -142,15 +147,17 @@ std::vector<CampaignController> ReadControllers(const nlohmann::json& value,
       r.Finish();
     }
     if (FindInCatalog(c.law) == nullptr) {
-      throw InputError(file, field, "unknown controller '" + c.law + "'; expected one of " +
-                                        CatalogNames());
+      throw InputError(file, field,
+                       "unknown controller '" + c.law + "'; expected one of " + CatalogNames());
     }
     if (c.label.empty() || c.label.find_first_of(",\"\n\r") != std::string::npos) {
       throw InputError(file, field, "expected a label without commas, quotes or line breaks");
     }
     if (!labels.insert(c.label).second) {
-      throw InputError(file, field, "the label '" + c.label + "' is used twice; give each "
-                                    "controller entry its own \"label\"");
+      throw InputError(file, field,
+                       "the label '" + c.label +
+                           "' is used twice; give each "
+                           "controller entry its own \"label\"");
     }
     controllers.push_back(std::move(c));
   }
@@ -165,7 +172,8 @@ void CheckScenario(const Campaign& campaign, size_t s, const nlohmann::json& doc
     const PreparedScenario prepared = PrepareScenario(
         ParseScenario(document, scenario.path.string(), scenario.path.parent_path()));
     // One run must fit the memory budget (values drawn together past it make invalid rows).
-    for (const CampaignController& c : campaign.controllers) MakeRunPlan(prepared, CampaignRequest(campaign, c));
+    for (const CampaignController& c : campaign.controllers)
+      MakeRunPlan(prepared, CampaignRequest(campaign, c));
   } catch (const InputError& e) {
     throw InputError(campaign.file, field, what + ": " + e.what());
   }
@@ -208,8 +216,10 @@ Campaign ReadCampaign(const fs::path& path) {
     s.path = folder / scenarios[k].get<std::string>();
     s.name = s.path.stem().string();
     if (!names.insert(s.name).second) {
-      throw InputError(file, field, "a second scenario called '" + s.name + "': results are "
-                                    "keyed by the file's stem, so stems must differ");
+      throw InputError(file, field,
+                       "a second scenario called '" + s.name +
+                           "': results are "
+                           "keyed by the file's stem, so stems must differ");
     }
     s.source = Translate<InputError>({file, field, ""}, [&] { return ReadJsonFile(s.path); });
     if (s.name.find_first_of(",\"\n\r") != std::string::npos) {
@@ -265,8 +275,7 @@ Campaign ReadCampaign(const fs::path& path) {
       }
     }
     if (!campaign.vary.empty()) {
-      CheckScenario(campaign, s, SampleScenario(campaign, s, base), "vary",
-                    "sample 0 of " + name);
+      CheckScenario(campaign, s, SampleScenario(campaign, s, base), "vary", "sample 0 of " + name);
     }
   }
 

@@ -3,11 +3,10 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "bench/metrics/metric_table.h"
 #include "bench/runner/run_plan.h"
@@ -23,8 +22,8 @@ namespace eodbench {
 struct Distribution {
   enum class Kind { kUniform, kLogUniform, kNormal, kChoice };
   Kind kind = Kind::kUniform;
-  double a = 0.0;  // uniform, loguniform: lower bound; normal: mean
-  double b = 0.0;  // uniform, loguniform: upper bound; normal: standard deviation
+  double a = 0.0;                   // uniform, loguniform: lower bound; normal: mean
+  double b = 0.0;                   // uniform, loguniform: upper bound; normal: standard deviation
   std::optional<double> clip_low;   // normal only
   std::optional<double> clip_high;  // normal only
   std::vector<nlohmann::json> choices;  // choice only: numbers or strings
@@ -40,19 +39,19 @@ struct VariedField {
 // One controller of a campaign: a law of the catalog under a label (unique in the campaign),
 // with optional parameter overrides on top of what `eodbench run` would use.
 struct CampaignController {
-  std::string label;   // the name in runs.csv and the summary
-  std::string law;     // a catalog name, e.g. "pid"
+  std::string label;                                     // the name in runs.csv and the summary
+  std::string law;                                       // a catalog name, e.g. "pid"
   nlohmann::json parameters = nlohmann::json::object();  // overrides, as --params
 };
 
 struct CampaignScenario {
-  std::string name;                  // the file's stem, unique in the campaign
-  std::filesystem::path path;        // as resolved against the campaign's folder
-  nlohmann::json source;             // the file as read
+  std::string name;            // the file's stem, unique in the campaign
+  std::filesystem::path path;  // as resolved against the campaign's folder
+  nlohmann::json source;       // the file as read
 };
 
 struct Campaign {
-  std::string file;         // as given, for messages
+  std::string file;  // as given, for messages
   std::string description;
   std::vector<CampaignScenario> scenarios;
   std::vector<CampaignController> controllers;

@@ -21,8 +21,8 @@ namespace {
 namespace fs = std::filesystem;
 
 std::string Crc(std::string_view text) {
-  const uLong crc = crc32(0L, reinterpret_cast<const Bytef*>(text.data()),
-                          static_cast<uInt>(text.size()));
+  const uLong crc =
+      crc32(0L, reinterpret_cast<const Bytef*>(text.data()), static_cast<uInt>(text.size()));
   char buffer[16];
   std::snprintf(buffer, sizeof buffer, "%08lx", static_cast<unsigned long>(crc));
   return buffer;

@@ -6,10 +6,9 @@
 
 #include <cerrno>
 #include <cstring>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <thread>
-
-#include <nlohmann/json.hpp>
 
 #include "bench/io/files.h"
 #include "bench/io/input_error.h"
@@ -35,8 +34,9 @@ FolderLock::FolderLock(const fs::path& folder, std::chrono::milliseconds wait) {
   }
   if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
     ::close(fd_);
-    throw InputError(folder.string(), "", "another eodbench is writing this folder (it holds "
-                                          ".lock); wait for it or use another --out");
+    throw InputError(folder.string(), "",
+                     "another eodbench is writing this folder (it holds "
+                     ".lock); wait for it or use another --out");
   }
 }
 
@@ -52,9 +52,9 @@ void ClaimFolder(const fs::path& out, const Campaign& campaign) {
                                  : "";
     if (hash != campaign.hash) {
       throw InputError(out.string(), kCampaignMetaFile,
-                       "this folder holds another campaign's results (hash " +
-                           hash.substr(0, 12) + "…, this campaign's is " +
-                           campaign.hash.substr(0, 12) + "…); use another --out");
+                       "this folder holds another campaign's results (hash " + hash.substr(0, 12) +
+                           "…, this campaign's is " + campaign.hash.substr(0, 12) +
+                           "…); use another --out");
     }
     return;
   }
@@ -69,18 +69,20 @@ void ClaimFolder(const fs::path& out, const Campaign& campaign) {
       const std::string name = entry.path().filename().string();
       if (name != ".lock" && TemporaryOwner(name) < 0) {
         if (fs::exists(meta, ec)) return ClaimFolder(out, campaign);  // arrived: check it
-        throw InputError(out.string(), "--out", "expected a new or empty folder (or one of this "
-                                                "campaign's), found other files in it");
+        throw InputError(out.string(), "--out",
+                         "expected a new or empty folder (or one of this "
+                         "campaign's), found other files in it");
       }
     }
   }
 }
 
 void WriteMeta(const fs::path& out, const Campaign& campaign) {
-  const nlohmann::json meta = {{"campaign", fs::absolute(campaign.file).lexically_normal().string()},
-                               {"hash", campaign.hash},
-                               {"runs", campaign.Runs()},
-                               {"eodbench", kVersion}};
+  const nlohmann::json meta = {
+      {"campaign", fs::absolute(campaign.file).lexically_normal().string()},
+      {"hash", campaign.hash},
+      {"runs", campaign.Runs()},
+      {"eodbench", kVersion}};
   WriteFileAtomically(out / kCampaignMetaFile, meta.dump(2) + "\n");
 }
 

@@ -20,7 +20,8 @@ std::vector<std::string_view> Split(std::string_view line) {
   size_t start = 0;
   while (true) {
     const size_t comma = line.find(',', start);
-    cells.push_back(line.substr(start, comma == std::string_view::npos ? line.npos : comma - start));
+    cells.push_back(
+        line.substr(start, comma == std::string_view::npos ? line.npos : comma - start));
     if (comma == std::string_view::npos) break;
     start = comma + 1;
   }
@@ -171,11 +172,10 @@ RunRow ParseRunRow(const Campaign& campaign, std::string_view line) {
     for (int j = 0; j < kJoints; ++j) row.metrics[m][j] = Number(cells[k++]);
   }
   row.reason = std::string(cells[k]);
-  const long long expected_run =
-      (row.sample * static_cast<long long>(campaign.scenarios.size()) +
-       static_cast<long long>(row.scenario)) *
-          static_cast<long long>(campaign.controllers.size()) +
-      static_cast<long long>(row.controller);
+  const long long expected_run = (row.sample * static_cast<long long>(campaign.scenarios.size()) +
+                                  static_cast<long long>(row.scenario)) *
+                                     static_cast<long long>(campaign.controllers.size()) +
+                                 static_cast<long long>(row.controller);
   if (row.run != expected_run || row.sample < 0 || row.sample >= campaign.samples) {
     throw std::invalid_argument("run " + std::to_string(row.run) +
                                 " does not match its sample, scenario and controller");

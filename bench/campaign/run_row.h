@@ -2,13 +2,12 @@
 #define EODBENCH_BENCH_CAMPAIGN_RUN_ROW_H_
 
 #include <array>
+#include <nlohmann/json_fwd.hpp>
 #include <optional>
 #include <span>
 #include <string>
 #include <string_view>
 #include <vector>
-
-#include <nlohmann/json_fwd.hpp>
 
 #include "bench/campaign/campaign.h"
 #include "bench/metrics/metric_table.h"

@@ -2,9 +2,8 @@
 #define EODBENCH_BENCH_CAMPAIGN_SAMPLER_H_
 
 #include <cstdint>
-#include <vector>
-
 #include <nlohmann/json_fwd.hpp>
+#include <vector>
 
 #include "bench/campaign/campaign.h"
 #include "bench/io/counter_random.h"

@@ -2,10 +2,9 @@
 #define EODBENCH_BENCH_CAMPAIGN_SUMMARY_H_
 
 #include <functional>
+#include <nlohmann/json_fwd.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json_fwd.hpp>
 
 #include "bench/campaign/campaign.h"
 #include "bench/campaign/run_row.h"
@@ -18,8 +17,8 @@ namespace eodbench {
 struct CampaignCell {
   std::size_t scenario = 0;
   std::size_t controller = 0;
-  long long runs = 0;      // samples
-  long long invalid = 0;   // samples whose scenario was refused (not counted below)
+  long long runs = 0;     // samples
+  long long invalid = 0;  // samples whose scenario was refused (not counted below)
   long long diverged = 0;
   long long failures = 0;  // diverged, or a joint unsettled or limit-cycling > 0.5 deg
   Share failure_share;     // failures / valid runs, with its 95 % interval

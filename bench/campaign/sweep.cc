@@ -49,8 +49,8 @@ bool Finalize(const fs::path& out, const Campaign& campaign, const RowIndex& ind
   runs.Write(RunRowHeader(campaign) + "\n");
   for (long long r = 0; r < campaign.Runs(); ++r) runs.Write(index.Text(r) + "\n");
   runs.Commit();
-  const CampaignSummary summary = Summarize(
-      campaign, [&](long long run) { return ParseRunRow(campaign, index.Text(run)); });
+  const CampaignSummary summary =
+      Summarize(campaign, [&](long long run) { return ParseRunRow(campaign, index.Text(run)); });
   WriteFileAtomically(out / "summary.json", SummaryJson(campaign, summary).dump(2) + "\n");
   WriteFileAtomically(out / "summary.md", SummaryMarkdown(campaign, summary));
   return figures ? figures(out, campaign) : false;
@@ -71,8 +71,8 @@ class Progress {
     const double seconds = std::chrono::duration<double>(now - start_).count();
     const double rate = seconds > 0 ? static_cast<double>(done - start_done_) / seconds : 0.0;
     const double left = rate > 0 ? static_cast<double>(total_ - done) / rate : 0.0;
-    std::fprintf(stderr, "\rsweep: %lld/%lld runs, %.1f runs/s, ETA %d:%02d   ", done, total_,
-                 rate, static_cast<int>(left) / 60, static_cast<int>(left) % 60);
+    std::fprintf(stderr, "\rsweep: %lld/%lld runs, %.1f runs/s, ETA %d:%02d   ", done, total_, rate,
+                 static_cast<int>(left) / 60, static_cast<int>(left) % 60);
     if (done == total_) std::fprintf(stderr, "\n");
   }
 
@@ -156,9 +156,9 @@ RunRow RunCampaignRow(const Campaign& campaign, long long run, std::string* trac
   }
   std::vector<JointMetrics> metrics;
   // Without --traces only what the metrics need is kept (same metrics: TraceDetail).
-  const RunResult result = SimulateAndScore(
-      *prepared, *controller, &metrics,
-      trace_csv != nullptr ? TraceDetail::kFull : TraceDetail::kMetrics);
+  const RunResult result =
+      SimulateAndScore(*prepared, *controller, &metrics,
+                       trace_csv != nullptr ? TraceDetail::kFull : TraceDetail::kMetrics);
   if (trace_csv != nullptr) *trace_csv = TraceCsv(result.trace);
   if (result.status != RunStatus::kOk) {
     row.status = RowStatus::kDiverged;
@@ -176,7 +176,8 @@ SweepReport RunSweep(const SweepOptions& options) {
   ClaimFolder(options.out, campaign);
   std::error_code ec;
   fs::create_directories(options.out, ec);
-  if (ec) throw InputError(options.out.string(), "--out", "cannot create the folder: " + ec.message());
+  if (ec)
+    throw InputError(options.out.string(), "--out", "cannot create the folder: " + ec.message());
   // A shard holds DIR's lock only while it claims DIR, then its own folder's: the shards of
   // one split run at once into one DIR (a Slurm job array starts them together).
   std::optional<FolderLock> lock;
@@ -235,7 +236,8 @@ SweepReport RunSweep(const SweepOptions& options) {
   if (!options.shard) ScanRunsCsv(options.out / "runs.csv", campaign, finished);
   ScanJournal(work / kJournalFile, campaign, finished);
   for (long long r : share) {
-    if (!finished.Has(r)) throw std::runtime_error("run " + std::to_string(r) + " is missing from the journal");
+    if (!finished.Has(r))
+      throw std::runtime_error("run " + std::to_string(r) + " is missing from the journal");
   }
   if (options.shard) {
     StreamedFile rows(work / kShardRows);
@@ -263,7 +265,8 @@ SweepReport MergeShards(const fs::path& out, const FigureStep& figures) {
   }
   const nlohmann::json meta = ReadJsonFile(out / kCampaignMetaFile);
   if (!meta.is_object() || !meta.contains("campaign") || !meta["campaign"].is_string()) {
-    throw InputError((out / kCampaignMetaFile).string(), "campaign", "expected the campaign file's path");
+    throw InputError((out / kCampaignMetaFile).string(), "campaign",
+                     "expected the campaign file's path");
   }
   const Campaign campaign = ReadCampaign(meta["campaign"].get<std::string>());
   if (!meta.contains("hash") || meta["hash"] != campaign.hash) {
@@ -300,14 +303,16 @@ SweepReport MergeShards(const fs::path& out, const FigureStep& figures) {
     const fs::path folder = ShardFolder(out, shard);
     const std::string where = folder.string();
     if (!std::binary_search(seen.begin(), seen.end(), k)) {
-      throw InputError(where, "", "shard " + std::to_string(k) + " of " + std::to_string(count) +
-                                      " is missing: run sweep --shard " + std::to_string(k) +
-                                      "/" + std::to_string(count));
+      throw InputError(where, "",
+                       "shard " + std::to_string(k) + " of " + std::to_string(count) +
+                           " is missing: run sweep --shard " + std::to_string(k) + "/" +
+                           std::to_string(count));
     }
     if (!fs::is_regular_file(folder / kShardComplete, ec)) {
-      throw InputError(where, "", "shard " + std::to_string(k) + " of " + std::to_string(count) +
-                                      " is partial (no complete.json): run its sweep again to "
-                                      "finish it");
+      throw InputError(where, "",
+                       "shard " + std::to_string(k) + " of " + std::to_string(count) +
+                           " is partial (no complete.json): run its sweep again to "
+                           "finish it");
     }
     const nlohmann::json complete = ReadJsonFile(folder / kShardComplete);
     if (!complete.is_object() || !complete.contains("hash") || complete["hash"] != campaign.hash) {

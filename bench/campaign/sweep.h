@@ -57,12 +57,12 @@ struct SweepOptions {
 };
 
 struct SweepReport {
-  long long runs = 0;        // in this sweep's share (the campaign, or the shard)
-  long long resumed = 0;     // found finished in the journal
-  long long computed = 0;    // run now
-  double seconds = 0.0;      // wall time
+  long long runs = 0;      // in this sweep's share (the campaign, or the shard)
+  long long resumed = 0;   // found finished in the journal
+  long long computed = 0;  // run now
+  double seconds = 0.0;    // wall time
   int jobs = 1;
-  bool figures = false;      // whether the figures were drawn
+  bool figures = false;  // whether the figures were drawn
 };
 
 // Runs (or resumes) the campaign into options.out. InputError (exit 2) for a bad campaign,

@@ -18,7 +18,8 @@ ControlLaw ReplayLaw() {
   law.name = "replay";
   law.summary = "applies a logged voltage schedule open loop (--voltages or the scenario's)";
   law.defaults = [] { return ParameterList{}; };
-  law.make = [](const ParameterList&, const ControllerContext& context) -> std::unique_ptr<Controller> {
+  law.make = [](const ParameterList&,
+                const ControllerContext& context) -> std::unique_ptr<Controller> {
     return std::make_unique<ReplayController>(
         std::vector<VoltageRow>(context.schedule.begin(), context.schedule.end()));
   };
@@ -36,23 +37,30 @@ std::vector<LawEntry> BuiltInLaws() {
        .tuning = {{"kp", 10.0, 3000.0, true, 300.0},
                   {"ki", 1.0, 1e4, true, 600.0},
                   {"kd", 0.05, 100.0, true, 5.0}},
-       .label = "PID", .colour = "#d62728", .paper = PaperRole::kBaseline},
+       .label = "PID",
+       .colour = "#d62728",
+       .paper = PaperRole::kBaseline},
       {.law = MakeControlLaw<RcsmcController>(
            "continuous terminal sliding mode + extended state observer, ref. [34]"),
        .tuning = {{"c", 1.0, 100.0, true, 10.0},
                   {"k1", 0.5, 200.0, true, 10.0},
                   {"k2", 0.05, 100.0, true, 2.0},
                   {"observer_bandwidth", 5.0, 300.0, true, 40.0}},
-       .label = "RCSMC", .colour = "#1f77b4", .paper = PaperRole::kBaseline},
+       .label = "RCSMC",
+       .colour = "#1f77b4",
+       .paper = PaperRole::kBaseline},
       {.law = MakeControlLaw<AbftsmcController>(
            "adaptive backstepping fast-terminal sliding mode, eqs. (14)-(32)"),
        .tuning = {{"learning_rate", 0.1, 1e4, true, 20.0}},
-       .label = "ABFTSMC", .colour = "#2ca02c", .paper = PaperRole::kProposed},
+       .label = "ABFTSMC",
+       .colour = "#2ca02c",
+       .paper = PaperRole::kProposed},
       // The worked example of controllers/README.md, not one of the paper's controllers.
       {.law = MakeControlLaw<ComputedTorqueController>(
            "computed-torque PD on the nominal model (README example)"),
        .tuning = {{"kp", 10.0, 5000.0, true, 400.0}, {"kd", 1.0, 200.0, true, 40.0}},
-       .label = "CTPD", .colour = "#9467bd"},
+       .label = "CTPD",
+       .colour = "#9467bd"},
       {.law = ReplayLaw(), .needs_schedule = true},
   };
   return laws;
@@ -84,7 +92,8 @@ void AppendToCatalog(std::vector<LawEntry> entries) {
   for (const LawEntry& e : entries) {
     const std::string& name = e.law.name;
     if (name.empty()) throw std::invalid_argument("a law without a name");
-    if (FindInCatalog(name) != nullptr || std::find(names.begin(), names.end(), name) != names.end()) {
+    if (FindInCatalog(name) != nullptr ||
+        std::find(names.begin(), names.end(), name) != names.end()) {
       throw std::invalid_argument("a second law called '" + name + "'");
     }
     if (!e.law.make) throw std::invalid_argument("law '" + name + "' has no factory (make)");

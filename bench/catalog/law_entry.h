@@ -16,9 +16,9 @@ enum class PaperRole { kNone, kBaseline, kProposed };
 // list) and plugins (bench/plugin/plugin_api.h) fill the same struct. Header-only, so that a
 // plugin needs no eodbench library but controllers.
 struct LawEntry {
-  ControlLaw law{};    // name, one-line summary, defaults and factory (controllers/registry.h)
-  TuningBox tuning{};  // what `eodbench tune` may search; empty: nothing
-  std::string label{};  // the name in tables and figure legends; empty: law.name
+  ControlLaw law{};      // name, one-line summary, defaults and factory (controllers/registry.h)
+  TuningBox tuning{};    // what `eodbench tune` may search; empty: nothing
+  std::string label{};   // the name in tables and figure legends; empty: law.name
   std::string colour{};  // "#rrggbb", the law's colour in every figure; empty: the figures pick one
   PaperRole paper = PaperRole::kNone;
   // Built from a voltage schedule (ControllerContext::schedule) rather than closed-loop

@@ -40,9 +40,10 @@ std::vector<std::string> LoadPlugin(const std::filesystem::path& library) {
   using Entry = const EodbenchPlugin* (*)();
   auto entry = reinterpret_cast<Entry>(::dlsym(handle, "eodbench_plugin_v1"));
   if (entry == nullptr) {
-    throw InputError(file, "--plugin", "no eodbench_plugin_v1 entry point: not an eodbench "
-                                       "plugin, or one for another ABI (define it with "
-                                       "EODBENCH_PLUGIN, bench/plugin/plugin_api.h)");
+    throw InputError(file, "--plugin",
+                     "no eodbench_plugin_v1 entry point: not an eodbench "
+                     "plugin, or one for another ABI (define it with "
+                     "EODBENCH_PLUGIN, bench/plugin/plugin_api.h)");
   }
   const EodbenchPlugin* record = entry();
   if (record == nullptr) throw InputError(file, "--plugin", "eodbench_plugin_v1() returned null");
@@ -54,10 +55,12 @@ std::vector<std::string> LoadPlugin(const std::filesystem::path& library) {
                          "; rebuild it against this version's package");
   }
   if (record->law_size != sizeof(LawEntry) || record->registry_size != sizeof(PluginRegistry)) {
-    throw InputError(file, "--plugin", "built against other eodbench headers (type sizes "
-                                       "differ); rebuild it against this version's package");
+    throw InputError(file, "--plugin",
+                     "built against other eodbench headers (type sizes "
+                     "differ); rebuild it against this version's package");
   }
-  if (record->register_laws == nullptr) throw InputError(file, "--plugin", "no registration function");
+  if (record->register_laws == nullptr)
+    throw InputError(file, "--plugin", "no registration function");
   const std::string name = record->name != nullptr ? record->name : "";
   Collector collector;
   try {
@@ -65,7 +68,8 @@ std::vector<std::string> LoadPlugin(const std::filesystem::path& library) {
   } catch (const std::exception& e) {
     throw InputError(file, "--plugin", "its registration threw: " + std::string(e.what()));
   } catch (...) {
-    throw InputError(file, "--plugin", "its registration threw something that is not a std::exception");
+    throw InputError(file, "--plugin",
+                     "its registration threw something that is not a std::exception");
   }
   if (collector.laws.empty()) throw InputError(file, "--plugin", "it registered no control law");
   std::vector<std::string> names;
@@ -97,7 +101,8 @@ std::vector<std::filesystem::path> PluginPathLibraries() {
     size_t start = 0;
     while (start <= list.size()) {
       const size_t colon = list.find(':', start);
-      const std::string item = list.substr(start, colon == std::string::npos ? colon : colon - start);
+      const std::string item =
+          list.substr(start, colon == std::string::npos ? colon : colon - start);
       if (!item.empty()) libraries.emplace_back(item);
       if (colon == std::string::npos) break;
       start = colon + 1;

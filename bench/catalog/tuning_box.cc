@@ -22,8 +22,8 @@ void ValidateTuningBox(const TuningBox& box, const ParameterList& parameters) {
       if (box[i].name == t.name) throw std::invalid_argument(at + "given twice; expected once");
     }
     if (!(std::isfinite(t.lower) && std::isfinite(t.upper) && t.lower < t.upper)) {
-      throw std::invalid_argument(at + "expected finite lower < upper, got [" + FormatExact(t.lower) +
-                                  ", " + FormatExact(t.upper) + "]");
+      throw std::invalid_argument(at + "expected finite lower < upper, got [" +
+                                  FormatExact(t.lower) + ", " + FormatExact(t.upper) + "]");
     }
     if (t.lower < p->min || t.upper > p->max) {
       throw std::invalid_argument(at + "expected a box within the parameter's range " +

@@ -1,11 +1,10 @@
 #ifndef EODBENCH_BENCH_CLI_COMMANDS_H_
 #define EODBENCH_BENCH_CLI_COMMANDS_H_
 
+#include <CLI/CLI.hpp>
 #include <filesystem>
 #include <stdexcept>
 #include <string>
-
-#include <CLI/CLI.hpp>
 
 #include "bench/io/input_error.h"
 

@@ -22,15 +22,18 @@ void AddConformCommand(CLI::App& app) {
   };
   auto args = std::make_shared<Args>();
   CLI::App* conform = app.add_subcommand(
-      "conform", "Check control laws against the controller contract (default: the plugins' "
-                 "laws, else every law); prints a pass/fail table, exit 1 if any check fails");
+      "conform",
+      "Check control laws against the controller contract (default: the plugins' "
+      "laws, else every law); prints a pass/fail table, exit 1 if any check fails");
   conform->add_option("--controller", args->controllers, "Laws to check (repeatable)");
-  conform->add_option("--model", args->model, "MJCF of the nominal model (default: models/eod3.xml)");
+  conform->add_option("--model", args->model,
+                      "MJCF of the nominal model (default: models/eod3.xml)");
   conform->add_option("--period", args->period, "Control period, s")->check(CLI::Range(1e-4, 1.0));
   conform->callback([args] {
     std::vector<std::string> names = args->controllers;
     if (names.empty()) {
-      for (const LoadedPlugin& p : LoadedPlugins()) names.insert(names.end(), p.laws.begin(), p.laws.end());
+      for (const LoadedPlugin& p : LoadedPlugins())
+        names.insert(names.end(), p.laws.begin(), p.laws.end());
     }
     if (names.empty()) {
       names = ClosedLoopLawNames();
@@ -48,8 +51,10 @@ void AddConformCommand(CLI::App& app) {
     for (const std::string& name : names) {
       const LawEntry& entry = CatalogEntryOrThrow(name, "--controller");
       if (entry.needs_schedule) {
-        throw InputError("--controller", name, "plays a voltage schedule; conform checks closed-loop "
-                                               "laws (" + JoinNames(ClosedLoopLawNames()) + ")");
+        throw InputError("--controller", name,
+                         "plays a voltage schedule; conform checks closed-loop "
+                         "laws (" +
+                             JoinNames(ClosedLoopLawNames()) + ")");
       }
       for (const ConformanceResult& r : CheckConformance(entry.law, context)) {
         failures += r.passed ? 0 : 1;

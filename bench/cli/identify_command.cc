@@ -32,31 +32,51 @@ void AddIdentifyCommand(CLI::App& app) {
       "identify",
       "Fit the real-arm profile's effects so that ABFTSMC on exp1 matches the paper's Tables 4-5, "
       "then predict every other cell of Tables 4-9 out of sample");
-  cmd->add_option("--scenarios", args->scenarios, "Folder with the real-arm exp1.json, exp2.json, exp3.json")->capture_default_str();
+  cmd->add_option("--scenarios", args->scenarios,
+                  "Folder with the real-arm exp1.json, exp2.json, exp3.json")
+      ->capture_default_str();
   cmd->add_option("--paper", args->paper, "The paper's tables")->capture_default_str();
-  cmd->add_option("--out", args->out, "Folder for identification.json and real-arm.md")->capture_default_str();
+  cmd->add_option("--out", args->out, "Folder for identification.json and real-arm.md")
+      ->capture_default_str();
   cmd->add_option("--bounds", args->bounds,
-                  "JSON file of search bounds ({\"worm_efficiency\": [lo, hi], ..., \"latency_samples\": [1, 2]}); "
+                  "JSON file of search bounds ({\"worm_efficiency\": [lo, hi], ..., "
+                  "\"latency_samples\": [1, 2]}); "
                   "default: the plausible ranges");
-  cmd->add_option("--starts", args->fit.starts, "Latin-hypercube points per latency")->capture_default_str()->check(CLI::Range(1, 1000));
-  cmd->add_option("--budget", args->fit.budget, "Nelder-Mead simulations per latency")->capture_default_str()->check(CLI::Range(0, 100000));
+  cmd->add_option("--starts", args->fit.starts, "Latin-hypercube points per latency")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 1000));
+  cmd->add_option("--budget", args->fit.budget, "Nelder-Mead simulations per latency")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 100000));
   cmd->add_option("--seed", args->fit.seed, "Search seed")->capture_default_str();
-  cmd->add_option("--profile-points", args->fit.profile_points, "Points per parameter profile")->capture_default_str()->check(CLI::Range(2, 1000));
-  cmd->add_option("--tune-budget", args->tune_budget, "Simulations per re-tuned controller (as tune --budget)")->capture_default_str()->check(CLI::Range(1, 100000));
-  cmd->add_option("--tune-seed", args->tune_seed, "Seed of the re-tuning (as tune --seed)")->capture_default_str();
-  cmd->add_option("--jobs", args->fit.jobs, "Worker threads (0: one per core); results do not depend on it")->capture_default_str()->check(CLI::Range(0, 1024));
-  cmd->add_flag("--fit-only", args->fit_only, "Fit and profile only: no re-tuning, no out-of-sample cells");
-  cmd->add_flag("--write-scenarios", args->write_scenarios,
-                "Also write the fitted values and the re-tuned gains into the --scenarios files (run once, "
-                "then commit them)");
+  cmd->add_option("--profile-points", args->fit.profile_points, "Points per parameter profile")
+      ->capture_default_str()
+      ->check(CLI::Range(2, 1000));
+  cmd->add_option("--tune-budget", args->tune_budget,
+                  "Simulations per re-tuned controller (as tune --budget)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 100000));
+  cmd->add_option("--tune-seed", args->tune_seed, "Seed of the re-tuning (as tune --seed)")
+      ->capture_default_str();
+  cmd->add_option("--jobs", args->fit.jobs,
+                  "Worker threads (0: one per core); results do not depend on it")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 1024));
+  cmd->add_flag("--fit-only", args->fit_only,
+                "Fit and profile only: no re-tuning, no out-of-sample cells");
+  cmd->add_flag(
+      "--write-scenarios", args->write_scenarios,
+      "Also write the fitted values and the re-tuned gains into the --scenarios files (run once, "
+      "then commit them)");
   cmd->callback([args] {
     const auto began = std::chrono::steady_clock::now();
     if (args->write_scenarios && args->fit_only) {
       throw InputError("--write-scenarios", "", "needs the re-tuned gains: not with --fit-only");
     }
     // Every input is read and checked before the first simulation.
-    const std::array<std::filesystem::path, 3> files = {
-        args->scenarios / "exp1.json", args->scenarios / "exp2.json", args->scenarios / "exp3.json"};
+    const std::array<std::filesystem::path, 3> files = {args->scenarios / "exp1.json",
+                                                        args->scenarios / "exp2.json",
+                                                        args->scenarios / "exp3.json"};
     for (const auto& f : files) PrepareScenario(f);
     const PaperTables paper = ReadPaperTables(args->paper);
     const FitNumbers target = PaperTarget(args->paper);
@@ -105,12 +125,13 @@ void AddIdentifyCommand(CLI::App& app) {
     outputs.Put(md_out, RealArmMarkdown(procedure, fit, prediction, paper));
     if (args->write_scenarios) {
       for (size_t i = 0; i < files.size(); ++i) {
-        outputs.Put(scenario_out[i], FittedScenarioText(scenario_text[i], files[i].string(), fit.best,
-                                                        prediction->tuned));
+        outputs.Put(scenario_out[i], FittedScenarioText(scenario_text[i], files[i].string(),
+                                                        fit.best, prediction->tuned));
       }
     }
     outputs.Commit();
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
     std::cout << "identify: J " << FormatFixed(fit.at_start.objective, 4) << " -> "
               << FormatFixed(fit.at_best.objective, 4) << " in " << fit.evaluations
               << " simulations (+" << (prediction ? prediction->evaluations : 0)

@@ -2,9 +2,8 @@
 // people and for scripts (.ci/run asks it where each identified value lives in a scenario).
 #include <iomanip>
 #include <iostream>
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "bench/cli/commands.h"
 #include "bench/io/files.h"

@@ -1,10 +1,9 @@
 // eodbench: one binary, one verb per job. Exit codes: 0 ok, 1 a check failed, 2 bad input (or an
 // output that could not be written), 3 an internal error (a bug: please report it).
+#include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
 #include <iostream>
-
-#include <CLI/CLI.hpp>
 
 #include "bench/catalog/control_laws.h"
 #include "bench/catalog/plugins.h"
@@ -37,8 +36,9 @@ int main(int argc, char** argv) {
   }
   CLI::App app{"eodbench: benchmark robust trajectory-tracking controllers on the EOD-3 arm"};
   app.require_subcommand(0, 1);  // one verb, or --list-laws / --list-effects
-  app.fallthrough();  // --plugin may come after the verb too
-  std::vector<std::string> plugins;  // loaded above; declared so that CLI11 accepts and documents it
+  app.fallthrough();             // --plugin may come after the verb too
+  std::vector<std::string>
+      plugins;  // loaded above; declared so that CLI11 accepts and documents it
   app.add_option("--plugin", plugins,
                  "Load a controller plugin (a shared library, bench/plugin/plugin_api.h) before "
                  "anything else; repeatable. EODBENCH_PLUGIN_PATH=a.so:b.so does the same");
@@ -46,8 +46,9 @@ int main(int argc, char** argv) {
   bool list_json = false;
   app.add_flag("--list-laws", list_laws,
                "List the control laws (built-ins, then plugins) and exit; with --json as JSON");
-  app.add_flag("--json", list_json, "With --list-laws or --list-effects: print JSON instead of "
-                                    "a table");
+  app.add_flag("--json", list_json,
+               "With --list-laws or --list-effects: print JSON instead of "
+               "a table");
   eodbench::AddRunCommand(app);
   eodbench::AddMetricsCommand(app);
   eodbench::AddTablesCommand(app);

@@ -28,12 +28,14 @@ void AddMetricsCommand(CLI::App& app) {
   CLI::App* command = app.add_subcommand(
       "metrics", "Compute the tracking and control metrics of a trace CSV; JSON on stdout");
   // No CLI::ExistingFile check: a missing file must be an InputError (exit 2) naming it.
-  command->add_option("--trace", options->trace,
-                      "Trace CSV with columns t,qd1,qd2,qd3,q1,q2,q3 (deg) and optionally "
-                      "u1,u2,u3 (V) and sample")
+  command
+      ->add_option("--trace", options->trace,
+                   "Trace CSV with columns t,qd1,qd2,qd3,q1,q2,q3 (deg) and optionally "
+                   "u1,u2,u3 (V) and sample")
       ->required();
-  command->add_option("--voltage-limit", options->settings.control.voltage_limit,
-                      "Voltage at which a command counts as saturated (V)")
+  command
+      ->add_option("--voltage-limit", options->settings.control.voltage_limit,
+                   "Voltage at which a command counts as saturated (V)")
       ->capture_default_str();
 
   command->callback([options] {

@@ -132,7 +132,8 @@ void Render(const RenderOptions& options) {
   if (options.video && options.video->extension().empty()) {
     throw InputError("", "--video",
                      "expected a file name with the container's extension (run.mp4, run.mkv, "
-                     "...), got '" + options.video->string() + "'");
+                     "...), got '" +
+                         options.video->string() + "'");
   }
   if (!(options.fps > 0.0 && options.fps <= kMaxFps)) {
     throw InputError("", "--fps",
@@ -165,9 +166,8 @@ void Render(const RenderOptions& options) {
   }
   std::vector<RunPlan> built;
   for (const std::string& name : options.controllers) {
-    built.push_back(MakeRunPlan(prepared, {.law = name,
-                                           .params_file = options.params,
-                                           .voltages_file = options.voltages}));
+    built.push_back(MakeRunPlan(
+        prepared, {.law = name, .params_file = options.params, .voltages_file = options.voltages}));
   }
   std::optional<fs::path> ffmpeg;
   if (options.video) {
@@ -203,7 +203,8 @@ void Render(const RenderOptions& options) {
     if (!sequence_mode) {
       const auto start = std::chrono::steady_clock::now();
       std::optional<VideoStream> video;
-      if (ffmpeg) video.emplace(*ffmpeg, *options.video, options.width, options.height, options.fps);
+      if (ffmpeg)
+        video.emplace(*ffmpeg, *options.video, options.width, options.height, options.fps);
       const size_t frames =
           WriteRunFrames(renderer, result.trace, {scenario.name, controller.name}, options.fps,
                          {.folder = options.out, .video = video ? &*video : nullptr});
@@ -236,8 +237,8 @@ void Render(const RenderOptions& options) {
 // cannot drift from them.
 std::string DefaultCameraHelp() {
   const CameraView view;
-  std::string text = "; default " + FormatExact(view.azimuth) + "," +
-                     FormatExact(view.elevation) + "," + FormatExact(view.distance);
+  std::string text = "; default " + FormatExact(view.azimuth) + "," + FormatExact(view.elevation) +
+                     "," + FormatExact(view.distance);
   for (double x : view.lookat) text += "," + FormatExact(x);
   return text;
 }

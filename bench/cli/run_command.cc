@@ -59,7 +59,8 @@ void Run(const RunOptions& options) {
   std::ostream& summary = outputs.WritesToStdout() ? std::cerr : std::cout;
   summary << stem << ": " << RunStatusName(result.status);
   if (result.status != RunStatus::kOk) {
-    summary << " at t = " << FormatExact(result.failure_time) << " s (" << result.failure_reason << ")";
+    summary << " at t = " << FormatExact(result.failure_time) << " s (" << result.failure_reason
+            << ")";
   }
   for (const JointMetrics& m : metrics) {
     summary << "  q" << m.tracking.joint << " rmse " << FormatSignificant(m.tracking.rmse, 6)
@@ -84,7 +85,8 @@ void AddRunCommand(CLI::App& app) {
   run->add_option("--trace", options->trace,
                   "Write the per-step trace CSV here (a FIFO, /dev/stdout or a device is "
                   "written directly)");
-  run->add_option("--model", options->model, "MJCF to simulate instead of the scenario's \"model\"");
+  run->add_option("--model", options->model,
+                  "MJCF to simulate instead of the scenario's \"model\"");
   run->add_option("--out", options->out, "Write DIR/<scenario>-<controller>.json here");
   run->callback([options] { Run(*options); });
 }

@@ -34,11 +34,13 @@ struct SensitivityArgs {
   std::vector<fs::path> precision_scenarios;
 };
 
-double ParseLevelNumber(std::string_view text, const std::string& field, const std::string& option) {
+double ParseLevelNumber(std::string_view text, const std::string& field,
+                        const std::string& option) {
   double v = 0.0;
   const auto r = std::from_chars(text.data(), text.data() + text.size(), v);
   if (text.empty() || r.ec != std::errc() || r.ptr != text.data() + text.size()) {
-    throw InputError(kCommandLine, field, "expected KEY=LOW:HIGH with two numbers, got '" + option + "'");
+    throw InputError(kCommandLine, field,
+                     "expected KEY=LOW:HIGH with two numbers, got '" + option + "'");
   }
   return v;
 }
@@ -54,8 +56,9 @@ StudyOptions MakeOptions(const SensitivityArgs& args) {
     CatalogEntryOrThrow(options.controllers[i], "--controllers");
     for (size_t k = 0; k < i; ++k) {
       if (options.controllers[k] == options.controllers[i]) {
-        throw InputError(kCommandLine, "--controllers",
-                         "'" + options.controllers[i] + "' is given twice; expected each controller once");
+        throw InputError(
+            kCommandLine, "--controllers",
+            "'" + options.controllers[i] + "' is given twice; expected each controller once");
       }
     }
   }
@@ -66,7 +69,8 @@ StudyOptions MakeOptions(const SensitivityArgs& args) {
       const Effect e = EffectOrThrow(key, kCommandLine, "--effects").effect;
       for (const EffectLevels& known : options.effects) {
         if (known.effect == e) {
-          throw InputError(kCommandLine, "--effects", "'" + key + "' is given twice; expected each effect once");
+          throw InputError(kCommandLine, "--effects",
+                           "'" + key + "' is given twice; expected each effect once");
         }
       }
       options.effects.push_back(PriorLevels(e));
@@ -81,14 +85,16 @@ StudyOptions MakeOptions(const SensitivityArgs& args) {
     const std::string key = level.substr(0, eq);
     const Effect e = EffectOrThrow(key, kCommandLine, "--level").effect;
     const std::string field = "--level " + key;
-    const double low = ParseLevelNumber(std::string_view(level).substr(eq + 1, colon - eq - 1), field, level);
+    const double low =
+        ParseLevelNumber(std::string_view(level).substr(eq + 1, colon - eq - 1), field, level);
     const double high = ParseLevelNumber(std::string_view(level).substr(colon + 1), field, level);
     CheckLevel(e, low, kCommandLine, field + " (low)");
     CheckLevel(e, high, kCommandLine, field + " (high)");
     auto it = std::find_if(options.effects.begin(), options.effects.end(),
                            [&](const EffectLevels& l) { return l.effect == e; });
     if (it == options.effects.end()) {
-      throw InputError(kCommandLine, "--level", "'" + key + "' is not among --effects; expected one of the studied effects");
+      throw InputError(kCommandLine, "--level",
+                       "'" + key + "' is not among --effects; expected one of the studied effects");
     }
     it->low = low;
     it->high = high;
@@ -99,11 +105,14 @@ StudyOptions MakeOptions(const SensitivityArgs& args) {
     bool paper_taken = false;
     for (const TablesSection& section : DefaultSections("scenarios")) {
       if (section.kind == SectionKind::kPaper && std::exchange(paper_taken, true)) continue;
-      for (const fs::path& path : section.scenarios) options.scenarios.push_back({HereOrDataFile(path), section.kind});
+      for (const fs::path& path : section.scenarios)
+        options.scenarios.push_back({HereOrDataFile(path), section.kind});
     }
   } else {
-    for (const fs::path& p : args.paper_scenarios) options.scenarios.push_back({p, SectionKind::kPaper});
-    for (const fs::path& p : args.precision_scenarios) options.scenarios.push_back({p, SectionKind::kPrecision});
+    for (const fs::path& p : args.paper_scenarios)
+      options.scenarios.push_back({p, SectionKind::kPaper});
+    for (const fs::path& p : args.precision_scenarios)
+      options.scenarios.push_back({p, SectionKind::kPrecision});
   }
   return options;
 }
@@ -120,8 +129,8 @@ void WriteSensitivity(const SensitivityArgs& args) {
   outputs.AddFolder(args.out, "--out");
   const size_t json_file = outputs.AddFile(args.out / "sensitivity.json", "--out");
   const size_t markdown_file = outputs.AddFile(args.out / "sensitivity.md", "--out");
-  const Study study = Translate<MujocoError>(MujocoStoppedInOneOfTheScenarios(),
-                                             [&] { return RunStudy(options); });
+  const Study study =
+      Translate<MujocoError>(MujocoStoppedInOneOfTheScenarios(), [&] { return RunStudy(options); });
   outputs.Put(json_file, StudyJson(study).dump(2) + "\n");
   outputs.Put(markdown_file, StudyMarkdown(study));
   outputs.Commit();
@@ -129,7 +138,8 @@ void WriteSensitivity(const SensitivityArgs& args) {
             << study.runs.size() << " runs, " << FormatExact(study.physics_steps)
             << " physics steps on " << study.jobs << (study.jobs == 1 ? " thread" : " threads")
             << " in " << FormatFixed(study.wall_seconds, 1) << " s"
-            << (study.failures.empty() ? "" : "; " + std::to_string(study.failures.size()) + " diverged")
+            << (study.failures.empty() ? ""
+                                       : "; " + std::to_string(study.failures.size()) + " diverged")
             << ")\n";
 }
 
@@ -138,21 +148,28 @@ void WriteSensitivity(const SensitivityArgs& args) {
 void AddSensitivityCommand(CLI::App& app) {
   auto args = std::make_shared<SensitivityArgs>();
   CLI::App* cmd = app.add_subcommand(
-      "sensitivity", "Each real-arm effect alone at both ends of its plausible range, every controller, "
-                     "against the ideal plant; writes sensitivity.json and sensitivity.md");
+      "sensitivity",
+      "Each real-arm effect alone at both ends of its plausible range, every controller, "
+      "against the ideal plant; writes sensitivity.json and sensitivity.md");
   cmd->add_option("--out", args->out, "Output folder")->capture_default_str();
-  cmd->add_option("--jobs", args->jobs, "Worker threads (default: all cores); results do not depend on it")
+  cmd->add_option("--jobs", args->jobs,
+                  "Worker threads (default: all cores); results do not depend on it")
       ->check(CLI::Range(0, 256));
-  cmd->add_option("--controllers", args->controllers, "Controllers (default: every registered control law)")
+  cmd->add_option("--controllers", args->controllers,
+                  "Controllers (default: every registered control law)")
       ->delimiter(',');
-  cmd->add_option("--effects", args->effects, "Effects to study (default: all; bench/sensitivity/README.md)")
+  cmd->add_option("--effects", args->effects,
+                  "Effects to study (default: all; bench/sensitivity/README.md)")
       ->delimiter(',');
   cmd->add_option("--level", args->levels,
-                  "KEY=LOW:HIGH: study effect KEY at these two levels instead of its plausible range; repeatable");
+                  "KEY=LOW:HIGH: study effect KEY at these two levels instead of its plausible "
+                  "range; repeatable");
   cmd->add_option("--paper-scenarios", args->paper_scenarios,
-                  "Scenarios judged on rmse_10s and settling (default, with no scenario given: scenarios/exp1-3)");
-  cmd->add_option("--precision-scenarios", args->precision_scenarios,
-                  "Scenarios judged on steady RMSE and limit cycle (default: scenarios/precision/*)");
+                  "Scenarios judged on rmse_10s and settling (default, with no scenario given: "
+                  "scenarios/exp1-3)");
+  cmd->add_option(
+      "--precision-scenarios", args->precision_scenarios,
+      "Scenarios judged on steady RMSE and limit cycle (default: scenarios/precision/*)");
   cmd->callback([args] { WriteSensitivity(*args); });
 }
 

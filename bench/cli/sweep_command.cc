@@ -27,12 +27,14 @@ namespace fs = std::filesystem;
 bool DrawFigures(const fs::path& out, const Campaign& campaign) {
   const std::optional<fs::path> script = FindDataFile("scripts/campaign_figures.py");
   if (!script) {
-    std::fprintf(stderr, "eodbench sweep: scripts/campaign_figures.py not found (set "
-                         "EODBENCH_DATA_DIR): no figures\n");
+    std::fprintf(stderr,
+                 "eodbench sweep: scripts/campaign_figures.py not found (set "
+                 "EODBENCH_DATA_DIR): no figures\n");
     return false;
   }
   const fs::path staging = CreateStagingFolder(out);
-  if (staging.empty()) throw std::runtime_error(out.string() + ": cannot create a folder: " + Errno());
+  if (staging.empty())
+    throw std::runtime_error(out.string() + ": cannot create a folder: " + Errno());
   const std::string staging_name = staging.string();
   RegisteredTemporary guard(staging_name.c_str(), RegisteredTemporary::Kind::kFolder);
   // Debian's python3 has python3-matplotlib; EODBENCH_PYTHON names another.
@@ -42,11 +44,12 @@ bool DrawFigures(const fs::path& out, const Campaign& campaign) {
       env != nullptr ? env : (fs::exists("/usr/bin/python3", ec) ? "/usr/bin/python3" : "python3");
   const ProcessResult result =
       RunProcess({python, script->string(), "--runs", (out / "runs.csv").string(), "--out",
-                  staging_name, "--title", fs::path(campaign.file).filename().string(),
-                  "--score", std::string(MetricKey(campaign.score))});
+                  staging_name, "--title", fs::path(campaign.file).filename().string(), "--score",
+                  std::string(MetricKey(campaign.score))});
   if (!result.ok()) {
-    std::fprintf(stderr, "eodbench sweep: the figure script failed (python3 with matplotlib: "
-                         "apt-get install python3-matplotlib): no figures\n");
+    std::fprintf(stderr,
+                 "eodbench sweep: the figure script failed (python3 with matplotlib: "
+                 "apt-get install python3-matplotlib): no figures\n");
     fs::remove_all(staging, ec);
     return false;
   }
@@ -59,11 +62,13 @@ bool DrawFigures(const fs::path& out, const Campaign& campaign) {
 void Print(const SweepReport& r, const std::string& out, bool merged) {
   std::cout << (merged ? "merge: " : "sweep: ") << out << ": " << r.runs << " runs";
   if (!merged) {
-    std::cout << " (" << r.resumed << " already done, " << r.computed << " run now on "
-              << r.jobs << (r.jobs == 1 ? " thread" : " threads") << ")";
+    std::cout << " (" << r.resumed << " already done, " << r.computed << " run now on " << r.jobs
+              << (r.jobs == 1 ? " thread" : " threads") << ")";
   }
   std::cout << " in " << FormatFixed(r.seconds, 1) << " s"
-            << (r.figures ? "" : merged || r.computed + r.resumed == r.runs ? "; no figures" : "")
+            << (r.figures                                    ? ""
+                : merged || r.computed + r.resumed == r.runs ? "; no figures"
+                                                             : "")
             << "\n";
 }
 
@@ -76,13 +81,15 @@ void AddSweepCommand(CLI::App& app) {
   };
   auto args = std::make_shared<Args>();
   CLI::App* sweep = app.add_subcommand(
-      "sweep", "Run a robustness campaign (Monte Carlo over scenario fields) into a folder; "
-               "resumes where it stopped");
+      "sweep",
+      "Run a robustness campaign (Monte Carlo over scenario fields) into a folder; "
+      "resumes where it stopped");
   sweep->add_option("--campaign", args->options.campaign, "Campaign JSON (campaigns/*.json)")
       ->required();
   sweep->add_option("--out", args->options.out, "Results folder")->required();
-  sweep->add_option("--jobs", args->options.jobs,
-                    "Worker threads (default: one per core); results do not depend on it")
+  sweep
+      ->add_option("--jobs", args->options.jobs,
+                   "Worker threads (default: one per core); results do not depend on it")
       ->check(CLI::Range(0, 256));
   sweep->add_flag("--traces", args->options.traces, "Also write every run's trace CSV");
   sweep->add_option("--shard", args->shard,
@@ -97,7 +104,8 @@ void AddSweepCommand(CLI::App& app) {
 
   auto out = std::make_shared<std::filesystem::path>();
   CLI::App* merge = app.add_subcommand(
-      "merge", "Combine the shards of a campaign (sweep --shard K/N) into runs.csv and the summary");
+      "merge",
+      "Combine the shards of a campaign (sweep --shard K/N) into runs.csv and the summary");
   merge->add_option("--out", *out, "Results folder holding shards/")->required();
   merge->callback([out] { Print(MergeShards(*out, DrawFigures), out->string(), true); });
 }

@@ -30,7 +30,7 @@ struct TablesArgs {
   int jobs = 0;
   std::vector<fs::path> scenarios;  // empty: DefaultSections
   std::vector<std::string> controllers;
-  std::optional<fs::path> paper;    // empty: reports/paper.json here or in the data folder
+  std::optional<fs::path> paper;  // empty: reports/paper.json here or in the data folder
   std::optional<fs::path> traces;
   std::vector<std::string> params;  // NAME=FILE
   std::optional<fs::path> model;    // instead of every scenario's own
@@ -44,7 +44,8 @@ std::map<std::string, fs::path> ParamsByController(const std::vector<std::string
     if (eq == std::string::npos || eq == 0 || eq + 1 == item.size()) {
       throw InputError("command line", "--params",
                        "expected NAME=FILE (a controller and its parameter file, as run --params "
-                       "reads), got '" + item + "'");
+                       "reads), got '" +
+                           item + "'");
     }
     const std::string name = item.substr(0, eq);
     if (!params.emplace(name, item.substr(eq + 1)).second) {
@@ -102,9 +103,9 @@ void WriteTables(const TablesArgs& args) {
   // Given scenarios make a paper section when each stands for one of the paper's experiments,
   // else a precision section.
   if (!args.scenarios.empty()) {
-    const bool all_paper = std::all_of(prepared.begin(), prepared.end(), [&](const PreparedScenario& p) {
-      return paper.Find(p.scenario.paper) != nullptr;
-    });
+    const bool all_paper = std::all_of(
+        prepared.begin(), prepared.end(),
+        [&](const PreparedScenario& p) { return paper.Find(p.scenario.paper) != nullptr; });
     if (!all_paper) options.sections.front().kind = SectionKind::kPrecision;
   }
   outputs.AddFolder(args.out, "--out");
@@ -145,7 +146,8 @@ void WriteTables(const TablesArgs& args) {
   outputs.Put(timing_file, TimingJson(tables).dump(2) + "\n");
   outputs.Commit();
 
-  std::string threads_used = std::to_string(tables.jobs) + (tables.jobs == 1 ? " thread" : " threads");
+  std::string threads_used =
+      std::to_string(tables.jobs) + (tables.jobs == 1 ? " thread" : " threads");
   if (args.jobs > tables.jobs) {
     threads_used += " (--jobs " + std::to_string(args.jobs) + " asks for more than the " +
                     std::to_string(runs) + (runs == 1 ? " run" : " runs") + ")";
@@ -157,7 +159,9 @@ void WriteTables(const TablesArgs& args) {
   for (const SectionResult& section : tables.sections) {
     std::cout << section.title << ":\n";
     for (const ClaimVerdict& claim : section.claims) {
-      std::cout << (!claim.holds ? "  n/a   " : *claim.holds ? "  holds " : "  FAILS ")
+      std::cout << (!claim.holds   ? "  n/a   "
+                    : *claim.holds ? "  holds "
+                                   : "  FAILS ")
                 << claim.text << "\n";
     }
   }
@@ -167,22 +171,32 @@ void WriteTables(const TablesArgs& args) {
 
 void AddTablesCommand(CLI::App& app) {
   auto args = std::make_shared<TablesArgs>();
-  CLI::App* tables = app.add_subcommand(
-      "tables", "Every experiment x every controller; writes tables.json, tables.md and timing.json beside the paper's values");
+  CLI::App* tables = app.add_subcommand("tables",
+                                        "Every experiment x every controller; writes tables.json, "
+                                        "tables.md and timing.json beside the paper's values");
   tables->add_option("--out", args->out, "Output folder")->capture_default_str();
-  tables->add_option("--jobs", args->jobs, "Worker threads (default: all cores, at most one per run); results do not depend on it")
+  tables
+      ->add_option(
+          "--jobs", args->jobs,
+          "Worker threads (default: all cores, at most one per run); results do not depend on it")
       ->check(CLI::Range(0, 256));
-  tables->add_option("--scenarios", args->scenarios,
-                     "Scenario files, in report order, as one section (their names must differ; "
-                     "default: scenarios/exp1-3, scenarios/real-arm/exp1-3 and scenarios/precision/*, "
-                     "here or in the data folder)");
-  tables->add_option("--controllers", args->controllers, "Controllers (default: every registered control law)");
-  tables->add_option("--paper", args->paper, "The paper's values (default: reports/paper.json, here or in the data folder)");
+  tables->add_option(
+      "--scenarios", args->scenarios,
+      "Scenario files, in report order, as one section (their names must differ; "
+      "default: scenarios/exp1-3, scenarios/real-arm/exp1-3 and scenarios/precision/*, "
+      "here or in the data folder)");
+  tables->add_option("--controllers", args->controllers,
+                     "Controllers (default: every registered control law)");
+  tables->add_option(
+      "--paper", args->paper,
+      "The paper's values (default: reports/paper.json, here or in the data folder)");
   tables->add_option("--traces", args->traces, "Also write every run's trace CSV into this folder");
-  tables->add_option("--model", args->model, "MJCF to simulate in every scenario instead of its \"model\"");
-  tables->add_option("--params", args->params,
-                     "NAME=FILE: parameter overrides for controller NAME (a JSON file as run --params "
-                     "reads, e.g. tune --out's), applied in every scenario; repeatable, one per controller");
+  tables->add_option("--model", args->model,
+                     "MJCF to simulate in every scenario instead of its \"model\"");
+  tables->add_option(
+      "--params", args->params,
+      "NAME=FILE: parameter overrides for controller NAME (a JSON file as run --params "
+      "reads, e.g. tune --out's), applied in every scenario; repeatable, one per controller");
   tables->callback([args] { WriteTables(*args); });
 
   struct ThresholdsArgs {
@@ -193,11 +207,13 @@ void AddTablesCommand(CLI::App& app) {
     bool merge = false;
   };
   auto th = std::make_shared<ThresholdsArgs>();
-  CLI::App* make = app.add_subcommand("thresholds", "Derive regression thresholds from measured tables (reports/README.md)");
+  CLI::App* make = app.add_subcommand(
+      "thresholds", "Derive regression thresholds from measured tables (reports/README.md)");
   make->add_option("--results", th->results, "tables.json to derive from")->capture_default_str();
   make->add_option("--out", th->out, "thresholds file to write")->capture_default_str();
   // Checked by MakeThresholds: CLI::Range lets NaN through.
-  make->add_option("--relative", th->rule.relative, "Relative margin, in [0, 10]")->capture_default_str();
+  make->add_option("--relative", th->rule.relative, "Relative margin, in [0, 10]")
+      ->capture_default_str();
   make->add_option("--controllers", th->controllers,
                    "Only these controllers' bounds (default: every controller of the results)");
   make->add_flag("--merge", th->merge,
@@ -206,7 +222,8 @@ void AddTablesCommand(CLI::App& app) {
   make->callback([th] {
     if (th->merge && th->controllers.empty()) {
       throw InputError("command line", "--merge",
-                       "expected --controllers too: the controllers whose bounds to put into " + th->out.string());
+                       "expected --controllers too: the controllers whose bounds to put into " +
+                           th->out.string());
     }
     CheckUniqueControllers(th->controllers);
     OutputSet outputs;
@@ -214,9 +231,12 @@ void AddTablesCommand(CLI::App& app) {
     nlohmann::json existing;
     if (th->merge) existing = ReadJsonFile(th->out);  // read before the output replaces it
     const size_t file = outputs.AddFile(th->out, "--out");
-    nlohmann::json thresholds = MakeThresholds(ReadJsonFile(th->results), th->rule, th->results.string());
-    if (!th->controllers.empty()) thresholds = SelectControllers(thresholds, th->controllers, "--controllers");
-    if (th->merge) thresholds = MergeThresholds(existing, thresholds, th->controllers, th->out.string());
+    nlohmann::json thresholds =
+        MakeThresholds(ReadJsonFile(th->results), th->rule, th->results.string());
+    if (!th->controllers.empty())
+      thresholds = SelectControllers(thresholds, th->controllers, "--controllers");
+    if (th->merge)
+      thresholds = MergeThresholds(existing, thresholds, th->controllers, th->out.string());
     outputs.Put(file, thresholds.dump(2) + "\n");
     outputs.Commit();
     (outputs.WritesToStdout() ? std::cerr : std::cout)
@@ -246,7 +266,8 @@ void AddTablesCommand(CLI::App& app) {
         UngatedRuns(thresholds, tables, ch->thresholds.string(), ch->results.string());
     std::string report;
     if (!ungated.empty()) {
-      report = "check: " + std::to_string(ungated.size()) + " run(s) without thresholds, not checked" +
+      report = "check: " + std::to_string(ungated.size()) +
+               " run(s) without thresholds, not checked" +
                (ch->require_all ? " (--require-all: a failure)" : "") + ":";
       for (const std::string& u : ungated) report += "\n  " + u;
       report += "\n  (eodbench thresholds --controllers NAME --merge adds a controller's bounds)\n";

@@ -4,9 +4,9 @@
 
 #include "bench/cli/commands.h"
 #include "bench/io/input_error.h"
+#include "bench/io/json_reader.h"
 #include "bench/io/output_set.h"
 #include "bench/runner/controller_setup.h"
-#include "bench/io/json_reader.h"
 #include "bench/runner/memory_budget.h"
 #include "bench/tuning/box_overrides.h"
 #include "bench/tuning/tuner.h"
@@ -15,7 +15,8 @@ namespace eodbench {
 namespace {
 
 // "NAME=VALUE" -> {NAME, VALUE}; InputError naming `flag` and the form expected.
-std::pair<std::string, std::string> SplitAssignment(const std::string& item, const std::string& flag,
+std::pair<std::string, std::string> SplitAssignment(const std::string& item,
+                                                    const std::string& flag,
                                                     const std::string& form) {
   const size_t eq = item.find('=');
   if (eq == std::string::npos || eq == 0 || eq + 1 == item.size()) {
@@ -24,7 +25,8 @@ std::pair<std::string, std::string> SplitAssignment(const std::string& item, con
   return {item.substr(0, eq), item.substr(eq + 1)};
 }
 
-nlohmann::json NumberText(const std::string& text, const std::string& flag, const std::string& item) {
+nlohmann::json NumberText(const std::string& text, const std::string& flag,
+                          const std::string& item) {
   size_t used = 0;
   double x = 0;
   try {
@@ -33,7 +35,8 @@ nlohmann::json NumberText(const std::string& text, const std::string& flag, cons
     used = 0;
   }
   if (used != text.size() || text.empty()) {
-    throw InputError("command line", flag, "expected a number in '" + item + "', got '" + text + "'");
+    throw InputError("command line", flag,
+                     "expected a number in '" + item + "', got '" + text + "'");
   }
   return x;
 }
@@ -41,9 +44,11 @@ nlohmann::json NumberText(const std::string& text, const std::string& flag, cons
 // The box `tune` searches: the law's own, then --box FILE, then each --bound and --start.
 TuningBox SearchBox(const LawEntry& entry, const ParameterList& parameters,
                     const std::optional<std::filesystem::path>& box_file,
-                    const std::vector<std::string>& bounds, const std::vector<std::string>& starts) {
+                    const std::vector<std::string>& bounds,
+                    const std::vector<std::string>& starts) {
   TuningBox box = entry.tuning;
-  if (box_file) box = OverrideTuningBox(box, ReadJsonFile(*box_file), box_file->string(), parameters);
+  if (box_file)
+    box = OverrideTuningBox(box, ReadJsonFile(*box_file), box_file->string(), parameters);
   nlohmann::json cli = nlohmann::json::object();
   for (const std::string& item : bounds) {
     const auto [name, range] = SplitAssignment(item, "--bound", "NAME=LOWER:UPPER");
@@ -58,7 +63,8 @@ TuningBox SearchBox(const LawEntry& entry, const ParameterList& parameters,
     const auto [name, value] = SplitAssignment(item, "--start", "NAME=VALUE");
     cli[name]["start"] = NumberText(value, "--start", item);
   }
-  if (!cli.empty()) box = OverrideTuningBox(box, cli, "command line (--bound, --start)", parameters);
+  if (!cli.empty())
+    box = OverrideTuningBox(box, cli, "command line (--bound, --start)", parameters);
   return box;
 }
 
@@ -79,9 +85,13 @@ void AddTuneCommand(CLI::App& app) {
   auto args = std::make_shared<Args>();
   CLI::App* tune = app.add_subcommand(
       "tune", "Tune a controller's gains by the common procedure (seeded Nelder-Mead on exp1)");
-  tune->add_option("--controller", args->controller, "A control law of the catalog: " + CatalogNames())->required();
+  tune->add_option("--controller", args->controller,
+                   "A control law of the catalog: " + CatalogNames())
+      ->required();
   tune->add_option("--scenario", args->scenario, "Scenario to tune on")->capture_default_str();
-  tune->add_option("--budget", args->options.budget, "Simulations")->capture_default_str()->check(CLI::Range(1, 100000));
+  tune->add_option("--budget", args->options.budget, "Simulations")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 100000));
   tune->add_option("--seed", args->options.seed, "Search seed")->capture_default_str();
   tune->add_option("--params", args->params,
                    "JSON file of parameter overrides to start from (as for run --params)");
@@ -91,18 +101,22 @@ void AddTuneCommand(CLI::App& app) {
                    "JSON file changing the tuning box: {\"kp\": {\"lower\": 10, \"upper\": 5000, "
                    "\"start\": 400, \"log\": true}, ...}; a parameter not in the box joins it "
                    "with lower, upper and start");
-  tune->add_option("--bound", args->bounds, "NAME=LOWER:UPPER: that parameter's box (after --box); repeatable");
-  tune->add_option("--start", args->starts, "NAME=VALUE: where the search of that parameter starts; repeatable");
+  tune->add_option("--bound", args->bounds,
+                   "NAME=LOWER:UPPER: that parameter's box (after --box); repeatable");
+  tune->add_option("--start", args->starts,
+                   "NAME=VALUE: where the search of that parameter starts; repeatable");
   tune->callback([args] {
     // Everything is read and checked before the first simulation: the inputs, the output
     // path, the memory of one run (the runs come one after another).
     const PreparedScenario prepared = PrepareScenario(args->scenario, args->model);
     const Scenario& scenario = prepared.scenario;
     const LawEntry& entry = CatalogEntryOrThrow(args->controller, "--controller");
-    const RunPlan start = MakeRunPlan(prepared, {.law = entry.law.name, .params_file = args->params});
+    const RunPlan start =
+        MakeRunPlan(prepared, {.law = entry.law.name, .params_file = args->params});
     args->options.box = SearchBox(entry, start.parameters, args->box, args->bounds, args->starts);
     OutputSet outputs;
-    for (const auto& input : {std::optional(args->scenario), std::optional(scenario.model), args->params, args->box}) {
+    for (const auto& input :
+         {std::optional(args->scenario), std::optional(scenario.model), args->params, args->box}) {
       if (input) outputs.AddInput(*input);
     }
     std::optional<size_t> out;
@@ -114,7 +128,11 @@ void AddTuneCommand(CLI::App& app) {
     nlohmann::json box = nlohmann::json::array();
     for (const TunedParameter& t : *args->options.box) {
       tuned[t.name] = FindParameter(r.parameters, t.name)->value[0];
-      box.push_back({{"name", t.name}, {"lower", t.lower}, {"upper", t.upper}, {"log", t.log}, {"start", t.start}});
+      box.push_back({{"name", t.name},
+                     {"lower", t.lower},
+                     {"upper", t.upper},
+                     {"log", t.log},
+                     {"start", t.start}});
     }
     const std::vector<std::string> warnings = TuningWarnings(r, *args->options.box);
     nlohmann::json report = {{"controller", entry.law.name},

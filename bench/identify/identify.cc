@@ -114,7 +114,8 @@ std::array<FitBound, kFitDimensions> PriorFitBounds() {
 std::vector<int> PriorLatencyGrid() {
   const EffectRange& prior = EffectInfo(kFitLatency).prior;
   std::vector<int> grid;
-  for (int d = static_cast<int>(prior.min); d <= static_cast<int>(prior.max); ++d) grid.push_back(d);
+  for (int d = static_cast<int>(prior.min); d <= static_cast<int>(prior.max); ++d)
+    grid.push_back(d);
   return grid;
 }
 
@@ -131,36 +132,44 @@ FitBounds ParseFitBounds(const nlohmann::json& json, const std::string& file) {
     if (it != kFitEffects.end()) {
       const size_t k = static_cast<size_t>(it - kFitEffects.begin());
       const EffectEntry& effect = EffectInfo(*it);
-      const std::string range = FormatRange(effect.legal.min, effect.legal.max, std::string(effect.unit));
-      if (!value.is_array() || value.size() != 2 || !value[0].is_number() || !value[1].is_number()) {
-        throw InputError(file, key, "expected [lower, upper] within " + range + ", got " + Describe(value));
+      const std::string range =
+          FormatRange(effect.legal.min, effect.legal.max, std::string(effect.unit));
+      if (!value.is_array() || value.size() != 2 || !value[0].is_number() ||
+          !value[1].is_number()) {
+        throw InputError(file, key,
+                         "expected [lower, upper] within " + range + ", got " + Describe(value));
       }
       const double lo = value[0].get<double>();
       const double hi = value[1].get<double>();
       if (!(lo >= effect.legal.min && hi <= effect.legal.max && lo <= hi)) {
-        throw InputError(file, key, "expected lower <= upper within " + range + ", got [" +
-                                        FormatExact(lo) + ", " + FormatExact(hi) + "]");
+        throw InputError(file, key,
+                         "expected lower <= upper within " + range + ", got [" + FormatExact(lo) +
+                             ", " + FormatExact(hi) + "]");
       }
       bounds.continuous[k] = {lo, hi};
     } else if (key == latency.key) {
-      const std::string range =
-          "whole numbers in [" + FormatExact(latency.legal.min) + ", " + FormatExact(latency.legal.max) + "]";
+      const std::string range = "whole numbers in [" + FormatExact(latency.legal.min) + ", " +
+                                FormatExact(latency.legal.max) + "]";
       if (!value.is_array() || value.empty()) {
-        throw InputError(file, key, "expected a non-empty array of " + range + ", got " + Describe(value));
+        throw InputError(file, key,
+                         "expected a non-empty array of " + range + ", got " + Describe(value));
       }
       bounds.latency.clear();
       for (const auto& d : value) {
-        if (!d.is_number_integer() || !latency.legal.Contains(static_cast<double>(d.get<long long>()))) {
+        if (!d.is_number_integer() ||
+            !latency.legal.Contains(static_cast<double>(d.get<long long>()))) {
           throw InputError(file, key, "expected " + range + ", got " + Describe(d));
         }
         bounds.latency.push_back(static_cast<int>(d.get<long long>()));
       }
       std::sort(bounds.latency.begin(), bounds.latency.end());
-      bounds.latency.erase(std::unique(bounds.latency.begin(), bounds.latency.end()), bounds.latency.end());
+      bounds.latency.erase(std::unique(bounds.latency.begin(), bounds.latency.end()),
+                           bounds.latency.end());
     } else {
       std::string known;
       for (Effect e : kFitEffects) known += std::string(EffectInfo(e).key) + ", ";
-      throw InputError(file, key, "unknown key: expected one of " + known + std::string(latency.key));
+      throw InputError(file, key,
+                       "unknown key: expected one of " + known + std::string(latency.key));
     }
   }
   return bounds;
@@ -174,7 +183,8 @@ FitNumbers PaperTarget(const std::filesystem::path& paper_file) {
   const PaperTables paper = ReadPaperTables(paper_file);
   const PaperExperiment* exp1 = paper.Find("exp1");
   if (exp1 == nullptr) {
-    throw InputError(paper_file.string(), "experiments.exp1", "expected the paper's exp1 (Tables 4-5)");
+    throw InputError(paper_file.string(), "experiments.exp1",
+                     "expected the paper's exp1 (Tables 4-5)");
   }
   FitNumbers target{};
   for (int j = 0; j < kJoints; ++j) {
@@ -182,7 +192,8 @@ FitNumbers PaperTarget(const std::filesystem::path& paper_file) {
     const auto rmse = exp1->rmse.at("abftsmc")[j];
     const std::string field = "experiments.exp1.*.abftsmc[" + std::to_string(j) + "]";
     if (!settling || !(*settling > 0.0) || !rmse || !(*rmse > 0.0)) {
-      throw InputError(paper_file.string(), field, "expected a positive settling time and RMSE to fit on");
+      throw InputError(paper_file.string(), field,
+                       "expected a positive settling time and RMSE to fit on");
     }
     target[j] = *settling;
     target[3 + j] = *rmse;
@@ -244,7 +255,8 @@ FitResult FitRealArm(const std::filesystem::path& scenario_file, const FitNumber
   r.start = kHandPickedProfile;
   r.at_start = evaluate(r.start);
   r.evaluations += 1;
-  Say(options, "identify: at the hand-picked mid-range values J = " + FormatFixed(r.at_start.objective, 4));
+  Say(options,
+      "identify: at the hand-picked mid-range values J = " + FormatFixed(r.at_start.objective, 4));
 
   // 1. Latin hypercube per latency, all in parallel.
   std::vector<FitPoint> lhs;
@@ -264,7 +276,8 @@ FitResult FitRealArm(const std::filesystem::path& scenario_file, const FitNumber
 
   // 2. Nelder-Mead per latency from its best start, one job per latency.
   std::vector<SearchDimension> box;
-  for (int k : free) box.push_back({bounds.continuous[k].lower, bounds.continuous[k].upper, SearchScale::kLinear});
+  for (int k : free)
+    box.push_back({bounds.continuous[k].lower, bounds.continuous[k].upper, SearchScale::kLinear});
   std::vector<FitPoint> searched(grid.size());
   std::vector<double> searched_value(grid.size());
   RunJobs(grid.size(), JobThreads(threads, grid.size()), [&](size_t g) {
@@ -302,8 +315,8 @@ FitResult FitRealArm(const std::filesystem::path& scenario_file, const FitNumber
     if (searched_value[g] < searched_value[winner]) winner = g;
   }
   for (size_t g = 0; g < grid.size(); ++g) {
-    Say(options, "identify: latency " + std::to_string(grid[g]) + " samples: best J = " +
-                     FormatFixed(searched_value[g], 4));
+    Say(options, "identify: latency " + std::to_string(grid[g]) +
+                     " samples: best J = " + FormatFixed(searched_value[g], 4));
   }
 
   // 3. Rounded to the files' precision, and scored there.
@@ -347,7 +360,8 @@ FitResult FitRealArm(const std::filesystem::path& scenario_file, const FitNumber
   RunJobs(profile_points.size(), JobThreads(threads, profile_points.size()),
           [&](size_t i) { profile_values[i] = evaluate(profile_points[i]).objective; });
   r.evaluations += static_cast<int>(profile_points.size());
-  for (size_t i = 0; i < profile_points.size(); ++i) r.profiles[owner[i]].objective.push_back(profile_values[i]);
+  for (size_t i = 0; i < profile_points.size(); ++i)
+    r.profiles[owner[i]].objective.push_back(profile_values[i]);
   for (size_t k = 0; k < r.profiles.size(); ++k) {
     Profile& p = r.profiles[k];
     const double at = k < kFitDimensions ? r.best.x[k] : r.best.latency;

@@ -26,11 +26,10 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <nlohmann/json_fwd.hpp>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json_fwd.hpp>
 
 #include "bench/plant/effect_table.h"
 #include "controllers/common/types.h"
@@ -87,11 +86,11 @@ FitBounds ParseFitBounds(const nlohmann::json& json, const std::string& file);
 using FitNumbers = std::array<double, 6>;
 
 struct FitEvaluation {
-  bool ok = false;                         // false: the run diverged
+  bool ok = false;  // false: the run diverged
   double objective = kFailedObjective;
-  FitNumbers ours{};                       // settling: the duration if never settled
-  std::array<bool, kJoints> settled{};     // whether joint j settled at all
-  FitNumbers log_ratio{};                  // log(ours / paper)
+  FitNumbers ours{};                    // settling: the duration if never settled
+  std::array<bool, kJoints> settled{};  // whether joint j settled at all
+  FitNumbers log_ratio{};               // log(ours / paper)
 };
 
 // One parameter's profile: the objective along its range, the others held at the fit.
@@ -103,23 +102,23 @@ struct Profile {
 };
 
 struct FitOptions {
-  int starts = 16;          // Latin-hypercube points per latency
-  int budget = 80;          // Nelder-Mead evaluations per latency
+  int starts = 16;  // Latin-hypercube points per latency
+  int budget = 80;  // Nelder-Mead evaluations per latency
   std::uint64_t seed = 1;
-  int jobs = 0;             // worker threads (0: one per core); results do not depend on it
-  int profile_points = 9;   // per continuous parameter
+  int jobs = 0;            // worker threads (0: one per core); results do not depend on it
+  int profile_points = 9;  // per continuous parameter
   std::function<void(const std::string&)> progress;  // one line per stage (optional)
 };
 
 struct FitResult {
   FitNumbers target{};
-  FitPoint start;                // kHandPickedProfile
+  FitPoint start;  // kHandPickedProfile
   FitEvaluation at_start;
-  FitPoint best;                 // rounded to kFitDecimals
+  FitPoint best;  // rounded to kFitDecimals
   FitEvaluation at_best;
   std::vector<double> best_per_latency;  // objective of each grid latency's search
-  int evaluations = 0;           // simulations spent, profiles included
-  std::vector<Profile> profiles; // kFitEffects order, then latency_samples
+  int evaluations = 0;                   // simulations spent, profiles included
+  std::vector<Profile> profiles;         // kFitEffects order, then latency_samples
 };
 
 // The fit's target from the paper's exp1 ABFTSMC row. InputError naming `file` if a number

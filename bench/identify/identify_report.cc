@@ -29,7 +29,10 @@ std::string PriorText(Effect effect) {
     low = FormatFixed(e.prior.min, d);
     high = FormatFixed(e.prior.max, d);
   }
-  const std::string unit = e.unit == "N m" ? " N·m" : e.unit == "deg" ? "°" : e.unit == "V" ? " V" : "";
+  const std::string unit = e.unit == "N m"   ? " N·m"
+                           : e.unit == "deg" ? "°"
+                           : e.unit == "V"   ? " V"
+                                             : "";
   return low + "–" + high + unit;
 }
 
@@ -43,12 +46,8 @@ nlohmann::json ValuesJson(const FitPoint& p) {
 nlohmann::json EvaluationJson(const FitPoint& p, const FitEvaluation& e) {
   nlohmann::json settled = nlohmann::json::array();
   for (bool s : e.settled) settled.push_back(s);
-  return {{"values", ValuesJson(p)},
-          {"ok", e.ok},
-          {"objective", e.objective},
-          {"ours", e.ours},
-          {"settled", settled},
-          {"log_ratio", e.log_ratio}};
+  return {{"values", ValuesJson(p)}, {"ok", e.ok},         {"objective", e.objective},
+          {"ours", e.ours},          {"settled", settled}, {"log_ratio", e.log_ratio}};
 }
 
 nlohmann::json Optional(const std::optional<double>& v) {
@@ -75,9 +74,13 @@ nlohmann::json ClaimsJson(const std::vector<ClaimVerdict>& claims) {
 nlohmann::json SummaryJson(const std::vector<TableSummary>& summaries) {
   nlohmann::json a = nlohmann::json::array();
   for (const TableSummary& s : summaries) {
-    a.push_back({{"table", s.table}, {"experiment", s.experiment}, {"cells", s.cells},
-                 {"settling_mismatch", s.settling_mismatch}, {"median_abs_log_ratio", s.median_abs},
-                 {"worst_abs_log_ratio", s.worst_abs}, {"worst_cell", s.worst_cell}});
+    a.push_back({{"table", s.table},
+                 {"experiment", s.experiment},
+                 {"cells", s.cells},
+                 {"settling_mismatch", s.settling_mismatch},
+                 {"median_abs_log_ratio", s.median_abs},
+                 {"worst_abs_log_ratio", s.worst_abs},
+                 {"worst_cell", s.worst_cell}});
   }
   return a;
 }
@@ -96,11 +99,14 @@ std::string Bar(double value, double top) {
   return std::string(static_cast<size_t>(n), '#');
 }
 
-std::string FormatValue(int k, double v) { return FormatFixed(v, k < kFitDimensions ? kFitDecimals[k] : 0); }
+std::string FormatValue(int k, double v) {
+  return FormatFixed(v, k < kFitDimensions ? kFitDecimals[k] : 0);
+}
 
 void CellsTable(std::ostringstream& md, const std::vector<CellComparison>& cells,
                 const std::string& experiment) {
-  md << "| controller | metric | joint | paper | ours | log(ours/paper) | |\n|---|---|---|---|---|---|---|\n";
+  md << "| controller | metric | joint | paper | ours | log(ours/paper) | "
+        "|\n|---|---|---|---|---|---|---|\n";
   for (const CellComparison& c : cells) {
     if (c.experiment != experiment) continue;
     md << "| " << c.controller << " | " << MetricKey(c.metric) << " | q" << c.joint << " | "
@@ -119,8 +125,8 @@ void ClaimsTable(std::ostringstream& md, const std::vector<ClaimVerdict>& claims
 }
 
 int Holding(const std::vector<ClaimVerdict>& claims) {
-  return static_cast<int>(std::count_if(claims.begin(), claims.end(),
-                                        [](const ClaimVerdict& v) { return v.holds.value_or(false); }));
+  return static_cast<int>(std::count_if(
+      claims.begin(), claims.end(), [](const ClaimVerdict& v) { return v.holds.value_or(false); }));
 }
 
 }  // namespace
@@ -144,8 +150,8 @@ std::vector<TableSummary> SummarizeTables(const std::vector<CellComparison>& cel
         const double v = std::abs(*c.log_ratio);
         if (v > s.worst_abs || a.empty()) {
           s.worst_abs = v;
-          s.worst_cell =
-              c.controller + " q" + std::to_string(c.joint) + " " + std::string(MetricKey(c.metric));
+          s.worst_cell = c.controller + " q" + std::to_string(c.joint) + " " +
+                         std::string(MetricKey(c.metric));
         }
         a.push_back(v);
       }
@@ -167,56 +173,65 @@ nlohmann::json IdentificationJson(const IdentifyProcedure& procedure, const FitR
                                   const PaperTables& paper) {
   nlohmann::json bounds = nlohmann::json::object();
   for (int k = 0; k < kFitDimensions; ++k) {
-    bounds[Key(kFitEffects[k])] = {procedure.bounds.continuous[k].lower, procedure.bounds.continuous[k].upper};
+    bounds[Key(kFitEffects[k])] = {procedure.bounds.continuous[k].lower,
+                                   procedure.bounds.continuous[k].upper};
   }
   bounds[Key(kFitLatency)] = procedure.bounds.latency;
   nlohmann::json profiles = nlohmann::json::array();
   for (const Profile& p : fit.profiles) {
-    profiles.push_back({{"key", p.key}, {"values", p.values}, {"objective", p.objective}, {"verdict", p.verdict}});
+    profiles.push_back(
+        {{"key", p.key}, {"values", p.values}, {"objective", p.objective}, {"verdict", p.verdict}});
   }
   nlohmann::json j = {
       {"procedure",
        {{"scenario", procedure.scenario},
         {"paper", procedure.paper},
         {"controller", "abftsmc"},
-        {"objective", "sum over q1-q3 of log^2(settling_time / paper) + log^2(rmse_10s / paper); a "
-                      "joint that never settles scores the run's duration; a diverged run scores " +
-                          FormatExact(kFailedObjective)},
-        {"method", "per latency of the grid: seeded Latin hypercube of `starts` points, then seeded "
-                   "Nelder-Mead of `budget` evaluations (with restarts) from the best; the best over "
-                   "the grid, rounded to the scenario files' decimals"},
+        {"objective",
+         "sum over q1-q3 of log^2(settling_time / paper) + log^2(rmse_10s / paper); a "
+         "joint that never settles scores the run's duration; a diverged run scores " +
+             FormatExact(kFailedObjective)},
+        {"method",
+         "per latency of the grid: seeded Latin hypercube of `starts` points, then seeded "
+         "Nelder-Mead of `budget` evaluations (with restarts) from the best; the best over "
+         "the grid, rounded to the scenario files' decimals"},
         {"bounds", bounds},
         {"starts", procedure.options.starts},
         {"budget", procedure.options.budget},
         {"seed", procedure.options.seed},
         {"profile_points", procedure.options.profile_points},
         {"evaluations", fit.evaluations}}},
-      {"target", {{"settling_time", std::vector<double>(fit.target.begin(), fit.target.begin() + 3)},
-                  {"rmse_10s", std::vector<double>(fit.target.begin() + 3, fit.target.end())}}},
+      {"target",
+       {{"settling_time", std::vector<double>(fit.target.begin(), fit.target.begin() + 3)},
+        {"rmse_10s", std::vector<double>(fit.target.begin() + 3, fit.target.end())}}},
       {"before", EvaluationJson(fit.start, fit.at_start)},
       {"fit", EvaluationJson(fit.best, fit.at_best)},
       {"objective_per_latency", nlohmann::json::object()},
       {"profiles", profiles},
   };
   for (size_t g = 0; g < procedure.bounds.latency.size(); ++g) {
-    j["objective_per_latency"][std::to_string(procedure.bounds.latency[g])] = fit.best_per_latency[g];
+    j["objective_per_latency"][std::to_string(procedure.bounds.latency[g])] =
+        fit.best_per_latency[g];
   }
   if (prediction) {
     nlohmann::json cells = nlohmann::json::array();
     for (const CellComparison& c : prediction->cells) cells.push_back(CellJson(c));
     nlohmann::json steps = nlohmann::json::array();
     for (const CellComparison& c : prediction->paper_steps) steps.push_back(CellJson(c));
-    j["retuned"] = {{"procedure", {{"budget", procedure.tune_budget}, {"seed", procedure.tune_seed},
-                                   {"scenario", "the fitted exp1"}}},
+    j["retuned"] = {{"procedure",
+                     {{"budget", procedure.tune_budget},
+                      {"seed", procedure.tune_seed},
+                      {"scenario", "the fitted exp1"}}},
                     {"gains", prediction->tuned},
                     {"objective", prediction->tuned_objective}};
     j["out_of_sample"] = {{"cells", cells},
                           {"summary", SummaryJson(SummarizeTables(prediction->cells, paper))},
                           {"claims", ClaimsJson(prediction->claims)}};
-    j["paper_size_steps"] = {{"steps_deg", kPaperSizeSteps},
-                             {"cells", steps},
-                             {"summary", SummaryJson(SummarizeTables(prediction->paper_steps, paper))},
-                             {"claims", ClaimsJson(prediction->claims_paper_steps)}};
+    j["paper_size_steps"] = {
+        {"steps_deg", kPaperSizeSteps},
+        {"cells", steps},
+        {"summary", SummaryJson(SummarizeTables(prediction->paper_steps, paper))},
+        {"claims", ClaimsJson(prediction->claims_paper_steps)}};
   }
   return j;
 }
@@ -231,27 +246,33 @@ std::string RealArmMarkdown(const IdentifyProcedure& procedure, const FitResult&
      << "ABFTSMC, with the paper's Table 3 gains, runs on `" << procedure.scenario
      << "`. Six plant values are fitted so that its settling times and 10 s RMSEs match the "
         "paper's Tables 4-5 ABFTSMC row: J = Σ log²(ours / paper) over those six numbers. "
-     << "Method: for each latency of the grid, a seeded Latin hypercube of " << procedure.options.starts
-     << " points, then " << procedure.options.budget << " Nelder-Mead evaluations from the best; seed "
-     << procedure.options.seed << ", " << fit.evaluations << " simulations in all (profiles included).\n\n";
+     << "Method: for each latency of the grid, a seeded Latin hypercube of "
+     << procedure.options.starts << " points, then " << procedure.options.budget
+     << " Nelder-Mead evaluations from the best; seed " << procedure.options.seed << ", "
+     << fit.evaluations << " simulations in all (profiles included).\n\n";
 
-  md << "## Fitted values\n\n| parameter | plausible range | searched | before | fitted | profile |\n"
+  md << "## Fitted values\n\n| parameter | plausible range | searched | before | fitted | profile "
+        "|\n"
         "|---|---|---|---|---|---|\n";
   for (int k = 0; k < kFitDimensions; ++k) {
     const FitBound& b = procedure.bounds.continuous[k];
-    md << "| `" << Key(kFitEffects[k]) << "` | " << PriorText(kFitEffects[k]) << " | [" << FormatExact(b.lower) << ", "
-       << FormatExact(b.upper) << "] | " << FormatValue(k, fit.start.x[k]) << " | "
-       << FormatValue(k, fit.best.x[k]) << " | " << fit.profiles[k].verdict << " |\n";
+    md << "| `" << Key(kFitEffects[k]) << "` | " << PriorText(kFitEffects[k]) << " | ["
+       << FormatExact(b.lower) << ", " << FormatExact(b.upper) << "] | "
+       << FormatValue(k, fit.start.x[k]) << " | " << FormatValue(k, fit.best.x[k]) << " | "
+       << fit.profiles[k].verdict << " |\n";
   }
   md << "| `" << Key(kFitLatency) << "` | " << PriorText(kFitLatency) << " | {";
-  for (size_t g = 0; g < procedure.bounds.latency.size(); ++g) md << (g ? ", " : "") << procedure.bounds.latency[g];
+  for (size_t g = 0; g < procedure.bounds.latency.size(); ++g)
+    md << (g ? ", " : "") << procedure.bounds.latency[g];
   md << "} | " << fit.start.latency << " | " << fit.best.latency << " | "
      << fit.profiles.back().verdict << " |\n\n";
   md << "J: " << FormatFixed(fit.at_start.objective, 4) << " at the previous hand-picked values, "
-     << FormatFixed(fit.at_best.objective, 4) << " at the fit. Every other plant key keeps its "
+     << FormatFixed(fit.at_best.objective, 4)
+     << " at the fit. Every other plant key keeps its "
         "value (supply, K_t, masses, rotor inertia, damping).\n\n";
 
-  md << "## Residuals of the six fitted numbers\n\n| number | paper | before | fitted | log(fitted/paper) |\n"
+  md << "## Residuals of the six fitted numbers\n\n| number | paper | before | fitted | "
+        "log(fitted/paper) |\n"
         "|---|---|---|---|---|\n";
   for (size_t i = 0; i < kCellNames.size(); ++i) {
     auto show = [&](const FitEvaluation& e) {
@@ -259,17 +280,22 @@ std::string RealArmMarkdown(const IdentifyProcedure& procedure, const FitResult&
       if (i < 3 && !e.settled[i]) s += " (never settled)";
       return s;
     };
-    md << "| " << kCellNames[i] << " | " << FormatFixed(fit.target[i], 3) << " | " << show(fit.at_start)
-       << " | " << show(fit.at_best) << " | " << FormatFixed(fit.at_best.log_ratio[i], 3) << " |\n";
+    md << "| " << kCellNames[i] << " | " << FormatFixed(fit.target[i], 3) << " | "
+       << show(fit.at_start) << " | " << show(fit.at_best) << " | "
+       << FormatFixed(fit.at_best.log_ratio[i], 3) << " |\n";
   }
   md << "\n";
 
-  md << "## Profiles\n\nEach parameter swept over its searched range with the others held at the fit. "
-        "A parameter is *identified* when J rises by at least max(" << FormatExact(kProfileRise)
-     << ", " << FormatExact(kProfileRelativeRise) << " × J at the fit) on both sides of the fit; *flat* when it rises by less on both sides (the data do not "
+  md << "## Profiles\n\nEach parameter swept over its searched range with the others held at the "
+        "fit. "
+        "A parameter is *identified* when J rises by at least max("
+     << FormatExact(kProfileRise) << ", " << FormatExact(kProfileRelativeRise)
+     << " × J at the fit) on both sides of the fit; *flat* when it rises by less on both sides "
+        "(the data do not "
         "determine it); *at its bound* when the fit sits on a bound (the data would go further). "
         "The same profiles as a figure (`scripts/identification_figures.py`, run by "
-        "`scripts/reproduce.sh`):\n\n![identification profiles](figures/identification-profiles.png)\n\n";
+        "`scripts/reproduce.sh`):\n\n![identification "
+        "profiles](figures/identification-profiles.png)\n\n";
   for (size_t k = 0; k < fit.profiles.size(); ++k) {
     const Profile& p = fit.profiles[k];
     const double at = k < kFitDimensions ? fit.best.x[k] : fit.best.latency;
@@ -280,7 +306,8 @@ std::string RealArmMarkdown(const IdentifyProcedure& procedure, const FitResult&
       v.resize(std::max<size_t>(v.size(), 8), ' ');
       std::string jv = FormatFixed(p.objective[i], 3);
       jv.resize(std::max<size_t>(jv.size(), 8), ' ');
-      md << v << " J " << jv << " " << Bar(p.objective[i], top) << (p.values[i] == at ? "  <- fit" : "") << "\n";
+      md << v << " J " << jv << " " << Bar(p.objective[i], top)
+         << (p.values[i] == at ? "  <- fit" : "") << "\n";
     }
     md << "```\n\n";
   }
@@ -289,19 +316,25 @@ std::string RealArmMarkdown(const IdentifyProcedure& procedure, const FitResult&
     md << "The out-of-sample prediction was not run (--fit-only).\n";
     return md.str();
   }
-  md << "## Out of sample\n\nPID and RCSMC were re-tuned on the fitted exp1 by the common procedure "
-        "(`eodbench tune`: the same boxes, " << procedure.tune_budget << " simulations, seed "
-     << procedure.tune_seed << "); ABFTSMC keeps Table 3's gains.\n\n| controller | gains | J of the tuning |\n|---|---|---|\n";
+  md << "## Out of sample\n\nPID and RCSMC were re-tuned on the fitted exp1 by the common "
+        "procedure "
+        "(`eodbench tune`: the same boxes, "
+     << procedure.tune_budget << " simulations, seed " << procedure.tune_seed
+     << "); ABFTSMC keeps Table 3's gains.\n\n| controller | gains | J of the tuning "
+        "|\n|---|---|---|\n";
   for (const auto& [name, gains] : prediction->tuned) {
-    md << "| " << name << " | `" << gains.dump() << "` | " << FormatFixed(prediction->tuned_objective.at(name), 2) << " |\n";
+    md << "| " << name << " | `" << gains.dump() << "` | "
+       << FormatFixed(prediction->tuned_objective.at(name), 2) << " |\n";
   }
-  md << "\nPer paper table, |log(ours/paper)| over its out-of-sample cells (the paper's RMSE is our "
+  md << "\nPer paper table, |log(ours/paper)| over its out-of-sample cells (the paper's RMSE is "
+        "our "
         "rmse_10s, its IAE our iae_paper = √∫₀¹⁰e²dt):\n\n"
         "| table | experiment | cells | median | worst | worst cell | settled on one side only |\n"
         "|---|---|---|---|---|---|---|\n";
   for (const TableSummary& s : SummarizeTables(prediction->cells, paper)) {
-    md << "| " << s.table << " | " << s.experiment << " | " << s.cells << " | " << FormatFixed(s.median_abs, 3)
-       << " | " << FormatFixed(s.worst_abs, 3) << " | " << s.worst_cell << " | " << s.settling_mismatch << " |\n";
+    md << "| " << s.table << " | " << s.experiment << " | " << s.cells << " | "
+       << FormatFixed(s.median_abs, 3) << " | " << FormatFixed(s.worst_abs, 3) << " | "
+       << s.worst_cell << " | " << s.settling_mismatch << " |\n";
   }
   md << "\n";
   for (const char* e : {"exp1", "exp2", "exp3"}) {
@@ -316,15 +349,21 @@ std::string RealArmMarkdown(const IdentifyProcedure& procedure, const FitResult&
 
   md << "## Sensitivity: exp2 and exp3 with steps of the paper's apparent size\n\n"
      << "The paper does not give exp2's steps; its own 10 s RMSEs and settling times suggest steps "
-        "of about " << FormatExact(kPaperSizeSteps[0]) << "°, " << FormatExact(kPaperSizeSteps[1]) << "° and "
-     << FormatExact(kPaperSizeSteps[2]) << "° on q1-q3 (a slew-limited step of e0 adds about e0³/(3·18) "
-        "deg²·s to ∫e²). Here the first two steps of exp2 and exp3 (the ones inside the 10 s window) "
-        "are resized to that, in our directions; the later steps, and the scenarios themselves, are "
-        "unchanged.\n\n| table | experiment | cells | median | worst | worst cell | settled on one side only |\n"
+        "of about "
+     << FormatExact(kPaperSizeSteps[0]) << "°, " << FormatExact(kPaperSizeSteps[1]) << "° and "
+     << FormatExact(kPaperSizeSteps[2])
+     << "° on q1-q3 (a slew-limited step of e0 adds about e0³/(3·18) "
+        "deg²·s to ∫e²). Here the first two steps of exp2 and exp3 (the ones inside the 10 s "
+        "window) "
+        "are resized to that, in our directions; the later steps, and the scenarios themselves, "
+        "are "
+        "unchanged.\n\n| table | experiment | cells | median | worst | worst cell | settled on one "
+        "side only |\n"
         "|---|---|---|---|---|---|---|\n";
   for (const TableSummary& s : SummarizeTables(prediction->paper_steps, paper)) {
-    md << "| " << s.table << " | " << s.experiment << " | " << s.cells << " | " << FormatFixed(s.median_abs, 3)
-       << " | " << FormatFixed(s.worst_abs, 3) << " | " << s.worst_cell << " | " << s.settling_mismatch << " |\n";
+    md << "| " << s.table << " | " << s.experiment << " | " << s.cells << " | "
+       << FormatFixed(s.median_abs, 3) << " | " << FormatFixed(s.worst_abs, 3) << " | "
+       << s.worst_cell << " | " << s.settling_mismatch << " |\n";
   }
   md << "\nClaims with these steps: " << Holding(prediction->claims_paper_steps) << " of "
      << prediction->claims_paper_steps.size() << " hold.\n\n";

@@ -4,10 +4,9 @@
 // reports/identification.json and reports/real-arm.md, from a fit and its predictions.
 // Nothing in them depends on the thread count or the clock.
 
+#include <nlohmann/json_fwd.hpp>
 #include <optional>
 #include <string>
-
-#include <nlohmann/json_fwd.hpp>
 
 #include "bench/identify/identify.h"
 #include "bench/identify/prediction.h"
@@ -19,7 +18,7 @@ struct IdentifyProcedure {
   std::string scenario;  // the fitted scenario file, as given
   std::string paper;     // paper.json, as given
   FitBounds bounds;
-  FitOptions options;    // starts, budget, seed, profile_points
+  FitOptions options;  // starts, budget, seed, profile_points
   int tune_budget = 150;
   std::uint64_t tune_seed = 1;
 };
@@ -28,11 +27,11 @@ struct IdentifyProcedure {
 struct TableSummary {
   int table = 0;
   std::string experiment;
-  int cells = 0;            // cells with a log ratio
+  int cells = 0;              // cells with a log ratio
   int settling_mismatch = 0;  // one side settled, the other did not
   double median_abs = 0.0;
   double worst_abs = 0.0;
-  std::string worst_cell;   // e.g. "pid q3 rmse_10s"
+  std::string worst_cell;  // e.g. "pid q3 rmse_10s"
 };
 std::vector<TableSummary> SummarizeTables(const std::vector<CellComparison>& cells,
                                           const PaperTables& paper);

@@ -90,14 +90,17 @@ std::string FittedScenarioText(std::string_view text, const std::string& file, c
   nlohmann::ordered_json d = nlohmann::ordered_json::parse(text);
   WritePoint(d, fit);
   nlohmann::ordered_json controllers = nlohmann::ordered_json::object();
-  for (const auto& [name, gains] : tuned) controllers[name] = nlohmann::ordered_json::parse(gains.dump());
+  for (const auto& [name, gains] : tuned)
+    controllers[name] = nlohmann::ordered_json::parse(gains.dump());
   d["controllers"] = controllers;
   std::string description = d.value("description", std::string());
   const size_t cut = description.find(" on the real arm");
   if (cut != std::string::npos) description.resize(cut);
-  d["description"] = description + " on the real arm: the effects identified against the paper's "
-                     "exp1 ABFTSMC row, PID and RCSMC re-tuned on the fitted exp1 (eodbench identify; "
-                     "reports/real-arm.md).";
+  d["description"] =
+      description +
+      " on the real arm: the effects identified against the paper's "
+      "exp1 ABFTSMC row, PID and RCSMC re-tuned on the fitted exp1 (eodbench identify; "
+      "reports/real-arm.md).";
   return d.dump(2) + "\n";
 }
 
@@ -115,16 +118,17 @@ nlohmann::json WithPaperSizeSteps(nlohmann::json document) {
   return document;
 }
 
-Prediction PredictRealArm(const std::array<std::filesystem::path, 3>& scenarios, const FitPoint& fit,
-                          const PaperTables& paper, const PredictionOptions& options) {
+Prediction PredictRealArm(const std::array<std::filesystem::path, 3>& scenarios,
+                          const FitPoint& fit, const PaperTables& paper,
+                          const PredictionOptions& options) {
   Prediction r;
   std::array<nlohmann::json, 3> documents;
   for (size_t i = 0; i < scenarios.size(); ++i) documents[i] = ReadJsonFile(scenarios[i]);
 
   // 1. Re-tune PID and RCSMC on the fitted exp1 from a clean slate (no overrides), one job each.
   {
-    const Scenario exp1 = ParseScenario(FittedScenario(documents[0], fit, {}), scenarios[0].string(),
-                                        scenarios[0].parent_path());
+    const Scenario exp1 = ParseScenario(FittedScenario(documents[0], fit, {}),
+                                        scenarios[0].string(), scenarios[0].parent_path());
     const PreparedScenario prepared = PrepareScenario(exp1);
     std::array<TuningResult, kRetuned.size()> results;
     TuningOptions tuning;
@@ -163,7 +167,8 @@ Prediction PredictRealArm(const std::array<std::filesystem::path, 3>& scenarios,
     }
   }
   std::vector<RunScore> scores(cases.size());
-  RunJobs(cases.size(), JobThreads(options.jobs, cases.size()), [&](size_t i) { scores[i] = Score(cases[i]); });
+  RunJobs(cases.size(), JobThreads(options.jobs, cases.size()),
+          [&](size_t i) { scores[i] = Score(cases[i]); });
   r.evaluations += static_cast<int>(cases.size());
   ScoreTable table;
   ScoreTable table_steps;

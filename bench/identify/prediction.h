@@ -11,12 +11,11 @@
 #include <filesystem>
 #include <functional>
 #include <map>
+#include <nlohmann/json_fwd.hpp>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
-
-#include <nlohmann/json_fwd.hpp>
 
 #include "bench/identify/identify.h"
 #include "bench/report/claims.h"
@@ -31,15 +30,15 @@ inline constexpr std::array<double, 3> kPaperSizeSteps = {14.0, 10.0, 10.0};
 
 // One cell of Tables 4-9: ours beside the paper's.
 struct CellComparison {
-  std::string experiment;  // "exp1"
-  std::string controller;  // "abftsmc"
+  std::string experiment;                 // "exp1"
+  std::string controller;                 // "abftsmc"
   Metric metric = Metric::kSettlingTime;  // of kPaperColumns: rmse_10s is the paper's RMSE,
                                           // iae_paper its IAE
-  int joint = 1;           // 1-based
-  std::optional<double> ours;   // empty: never settled (or the run diverged)
-  std::optional<double> paper;  // empty: the paper's dash
-  bool in_sample = false;       // one of the six fitted numbers
-  std::optional<double> log_ratio;  // log(ours / paper) when both exist
+  int joint = 1;                          // 1-based
+  std::optional<double> ours;             // empty: never settled (or the run diverged)
+  std::optional<double> paper;            // empty: the paper's dash
+  bool in_sample = false;                 // one of the six fitted numbers
+  std::optional<double> log_ratio;        // log(ours / paper) when both exist
 };
 
 struct PredictionOptions {
@@ -52,9 +51,9 @@ struct PredictionOptions {
 struct Prediction {
   std::map<std::string, nlohmann::json> tuned;  // "pid", "rcsmc" -> tuned gains (--params form)
   std::map<std::string, double> tuned_objective;
-  std::vector<CellComparison> cells;        // every cell of Tables 4-9
-  std::vector<CellComparison> paper_steps;  // exp2/exp3 with kPaperSizeSteps
-  std::vector<ClaimVerdict> claims;         // on the fitted profile
+  std::vector<CellComparison> cells;             // every cell of Tables 4-9
+  std::vector<CellComparison> paper_steps;       // exp2/exp3 with kPaperSizeSteps
+  std::vector<ClaimVerdict> claims;              // on the fitted profile
   std::vector<ClaimVerdict> claims_paper_steps;  // the same, exp2/exp3 with paper-size steps
   int evaluations = 0;
 };
@@ -74,8 +73,9 @@ nlohmann::json WithPaperSizeSteps(nlohmann::json document);
 
 // `scenarios` = {exp1, exp2, exp3} of the real-arm profile, each with "paper" naming its
 // paper experiment.
-Prediction PredictRealArm(const std::array<std::filesystem::path, 3>& scenarios, const FitPoint& fit,
-                          const PaperTables& paper, const PredictionOptions& options);
+Prediction PredictRealArm(const std::array<std::filesystem::path, 3>& scenarios,
+                          const FitPoint& fit, const PaperTables& paper,
+                          const PredictionOptions& options);
 
 }  // namespace eodbench
 

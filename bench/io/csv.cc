@@ -11,7 +11,8 @@ namespace {
 
 std::string_view Trim(std::string_view s) {
   while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
-  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r')) s.remove_suffix(1);
+  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r'))
+    s.remove_suffix(1);
   return s;
 }
 
@@ -20,7 +21,8 @@ std::vector<std::string_view> SplitCells(std::string_view line) {
   size_t start = 0;
   while (true) {
     const size_t comma = line.find(',', start);
-    cells.push_back(Trim(line.substr(start, comma == std::string_view::npos ? line.npos : comma - start)));
+    cells.push_back(
+        Trim(line.substr(start, comma == std::string_view::npos ? line.npos : comma - start)));
     if (comma == std::string_view::npos) break;
     start = comma + 1;
   }
@@ -74,16 +76,17 @@ CsvTable CsvTable::Parse(std::string_view text, const std::string& file) {
       const auto result = std::from_chars(cell.data(), cell.data() + cell.size(), value);
       if (cell.empty() || result.ec != std::errc() || result.ptr != cell.data() + cell.size() ||
           !std::isfinite(value)) {
-        throw InputError(file, "line " + std::to_string(line_number) + ", column '" +
-                                   table.header_[c] + "'",
-                         "expected a finite number, got '" + std::string(cell) + "'");
+        throw InputError(
+            file, "line " + std::to_string(line_number) + ", column '" + table.header_[c] + "'",
+            "expected a finite number, got '" + std::string(cell) + "'");
       }
       table.columns_[c].push_back(value);
     }
     ++table.rows_;
   }
   if (!have_header) throw InputError(file, "", "expected a header row, the file has none");
-  if (table.rows_ == 0) throw InputError(file, "", "expected at least one data row after the header");
+  if (table.rows_ == 0)
+    throw InputError(file, "", "expected at least one data row after the header");
   return table;
 }
 

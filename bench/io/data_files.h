@@ -9,7 +9,8 @@ namespace eodbench {
 
 // Where eodbench finds its own data files (models/, scenarios/, campaigns/, scripts/), in
 // order: $EODBENCH_DATA_DIR, <dir of the binary>/../share/eodbench (an installed eodbench,
-// wherever its prefix), the configured install folder, and the source tree it was built from. A file exists in the first that has it.
+// wherever its prefix), the configured install folder, and the source tree it was built from. A
+// file exists in the first that has it.
 std::vector<std::filesystem::path> DataDirectories();
 
 // `relative` (e.g. "models/eod3.xml") in the first data directory that has it, or nothing.

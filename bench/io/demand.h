@@ -11,11 +11,11 @@
 // reports with exit code 2; a failed demand is a bug.
 //
 //   EODBENCH_DEMAND(trace.HasEveryColumn(), "TraceCsv needs a TraceDetail::kFull trace");
-#define EODBENCH_DEMAND(condition, message)                                              \
-  do {                                                                                   \
-    if (!(condition)) {                                                                  \
-      ::eodbench::demand_internal::Fail(__FILE__, __LINE__, #condition, (message));      \
-    }                                                                                    \
+#define EODBENCH_DEMAND(condition, message)                                         \
+  do {                                                                              \
+    if (!(condition)) {                                                             \
+      ::eodbench::demand_internal::Fail(__FILE__, __LINE__, #condition, (message)); \
+    }                                                                               \
   } while (false)
 
 namespace eodbench::demand_internal {

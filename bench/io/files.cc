@@ -78,7 +78,8 @@ void CheckInputFile(const std::filesystem::path& path, std::uintmax_t max_bytes,
                          " (inputs are read from regular files only)");
   }
   if (static_cast<std::uintmax_t>(st.st_size) > max_bytes) {
-    throw InputError(path.string(), "", TooLarge(static_cast<std::uintmax_t>(st.st_size), max_bytes));
+    throw InputError(path.string(), "",
+                     TooLarge(static_cast<std::uintmax_t>(st.st_size), max_bytes));
   }
   if (::access(path.c_str(), R_OK) != 0) {
     throw InputError(path.string(), "", std::string("cannot read: ") + std::strerror(errno));
@@ -92,7 +93,8 @@ std::string ReadTextFile(const std::filesystem::path& path, std::uintmax_t max_b
   if (fd.get() < 0) Unreachable(path, errno, "file");
   struct stat st {};
   if (::fstat(fd.get(), &st) != 0 || !S_ISREG(st.st_mode)) {
-    throw InputError(path.string(), "", "expected a regular file, found " + DescribeFileType(st.st_mode));
+    throw InputError(path.string(), "",
+                     "expected a regular file, found " + DescribeFileType(st.st_mode));
   }
   std::string contents;
   contents.reserve(static_cast<size_t>(st.st_size));
@@ -105,7 +107,8 @@ std::string ReadTextFile(const std::filesystem::path& path, std::uintmax_t max_b
     }
     if (n == 0) break;
     if (contents.size() + static_cast<size_t>(n) > max_bytes) {
-      throw InputError(path.string(), "", TooLarge(contents.size() + static_cast<size_t>(n), max_bytes));
+      throw InputError(path.string(), "",
+                       TooLarge(contents.size() + static_cast<size_t>(n), max_bytes));
     }
     contents.append(buffer, static_cast<size_t>(n));
   }
@@ -137,9 +140,10 @@ void FlushStdout() {
     const int error = errno;
     std::cout.clear();
     std::clearerr(stdout);
-    const std::string reason = g_stdout_was_closed ? "it is closed"
-                               : error != 0        ? std::strerror(error)
-                                                   : "output lost (a full disk or device, or a reader that went away)";
+    const std::string reason =
+        g_stdout_was_closed ? "it is closed"
+        : error != 0        ? std::strerror(error)
+                            : "output lost (a full disk or device, or a reader that went away)";
     throw OutputError("stdout", "", "cannot write: " + reason);
   }
 }

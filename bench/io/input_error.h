@@ -12,7 +12,8 @@ namespace eodbench {
 // Bad input from a user: a file that is missing or malformed, a field out of range, an
 // unknown name. The CLI prints what() on one line and exits with code 2, having written
 // nothing. The message always names the file, the field and what was expected:
-//   "scenarios/exp2.json: control_period: expected a whole multiple of timestep (0.001 s), got 0.0015"
+//   "scenarios/exp2.json: control_period: expected a whole multiple of timestep (0.001 s), got
+//   0.0015"
 class InputError : public std::runtime_error {
  public:
   InputError(const std::string& file, const std::string& field, const std::string& expected)

@@ -29,8 +29,9 @@ class StrictJson {
   bool operator()(int depth, nlohmann::json::parse_event_t event, nlohmann::json& parsed) {
     using Event = nlohmann::json::parse_event_t;
     if (depth >= kMaxJsonDepth) {  // depth counts from 0
-      throw InputError(file_, "", "expected JSON nested at most " + std::to_string(kMaxJsonDepth) +
-                                      " levels deep");
+      throw InputError(
+          file_, "",
+          "expected JSON nested at most " + std::to_string(kMaxJsonDepth) + " levels deep");
     }
     switch (event) {
       case Event::object_start:
@@ -62,8 +63,8 @@ class StrictJson {
     bool object;
     std::string path;
     std::set<std::string> keys;
-    std::string key;   // the member being read
-    size_t index;      // the next element of an array
+    std::string key;  // the member being read
+    size_t index;     // the next element of an array
   };
 
   static std::string Join(const std::string& path, const std::string& key) {
@@ -106,8 +107,9 @@ nlohmann::json ParseJsonText(std::string_view text, const std::string& file) {
                      "expected valid JSON (" + std::string(e.what()) + ")");
   } catch (const nlohmann::json::out_of_range& e) {
     // A number literal too large for a double (1e400) is out_of_range.406, not a parse_error.
-    throw InputError(file, "", "expected valid JSON with numbers a double can hold (" +
-                                   std::string(e.what()) + ")");
+    throw InputError(
+        file, "",
+        "expected valid JSON with numbers a double can hold (" + std::string(e.what()) + ")");
   }
 }
 
@@ -117,22 +119,23 @@ std::string Describe(const nlohmann::json& value) {
   return s;
 }
 
-double CheckedNumber(const nlohmann::json& value, const std::string& file,
-                     const std::string& field, double min, double max, const std::string& unit) {
+double CheckedNumber(const nlohmann::json& value, const std::string& file, const std::string& field,
+                     double min, double max, const std::string& unit) {
   if (!value.is_number()) {
-    throw InputError(file, field, "expected a number in " + FormatRange(min, max, unit) + ", got " +
-                                      Describe(value));
+    throw InputError(
+        file, field,
+        "expected a number in " + FormatRange(min, max, unit) + ", got " + Describe(value));
   }
   const double x = value.get<double>();
   if (!std::isfinite(x) || x < min || x > max) {
-    throw InputError(file, field, "expected a number in " + FormatRange(min, max, unit) + ", got " +
-                                      Describe(value));
+    throw InputError(
+        file, field,
+        "expected a number in " + FormatRange(min, max, unit) + ", got " + Describe(value));
   }
   return x;
 }
 
-JsonObjectReader::JsonObjectReader(const nlohmann::json& value, std::string file,
-                                   std::string path)
+JsonObjectReader::JsonObjectReader(const nlohmann::json& value, std::string file, std::string path)
     : value_(value), file_(std::move(file)), path_(std::move(path)) {
   if (!value_.is_object()) {
     throw InputError(file_, path_.empty() ? std::string("top level") : path_,
@@ -171,8 +174,8 @@ double JsonObjectReader::Number(const std::string& key, double min, double max,
   return CheckedNumber(Required(key), file_, FieldPath(key), min, max, unit);
 }
 
-double JsonObjectReader::NumberOr(const std::string& key, double fallback, double min,
-                                  double max, const std::string& unit) {
+double JsonObjectReader::NumberOr(const std::string& key, double fallback, double min, double max,
+                                  const std::string& unit) {
   const nlohmann::json* v = Optional(key);
   return v == nullptr ? fallback : CheckedNumber(*v, file_, FieldPath(key), min, max, unit);
 }

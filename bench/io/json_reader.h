@@ -3,13 +3,12 @@
 
 #include <filesystem>
 #include <initializer_list>
+#include <nlohmann/json_fwd.hpp>
 #include <optional>
 #include <set>
 #include <string>
 #include <string_view>
 #include <vector>
-
-#include <nlohmann/json_fwd.hpp>
 
 namespace eodbench {
 
@@ -66,8 +65,8 @@ class JsonObjectReader {
 };
 
 // Checks that `value` is a finite number in [min, max]; else InputError(file, field, ...).
-double CheckedNumber(const nlohmann::json& value, const std::string& file,
-                     const std::string& field, double min, double max, const std::string& unit);
+double CheckedNumber(const nlohmann::json& value, const std::string& file, const std::string& field,
+                     double min, double max, const std::string& unit);
 
 // A short rendering of a JSON value for messages (long values are cut).
 std::string Describe(const nlohmann::json& value);

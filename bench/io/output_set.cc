@@ -57,9 +57,9 @@ fs::path FolderOf(const fs::path& path) {
 
 void CheckName(const fs::path& path, const std::string& flag, bool file) {
   if (path.empty()) {
-    throw InputError("command line", flag,
-                     std::string("expected a ") + (file ? "file" : "folder") +
-                         " name, got an empty one");
+    throw InputError(
+        "command line", flag,
+        std::string("expected a ") + (file ? "file" : "folder") + " name, got an empty one");
   }
   if (path.native().size() >= PATH_MAX) {
     throw InputError(Shown(path), flag,
@@ -89,7 +89,8 @@ void CheckWritableFolder(const fs::path& folder, const std::string& flag) {
     struct stat st {};
     if (::stat(probe.c_str(), &st) == 0) {
       if (!S_ISDIR(st.st_mode)) {
-        throw InputError(Shown(probe), flag, "expected a folder, found " + DescribeFileType(st.st_mode));
+        throw InputError(Shown(probe), flag,
+                         "expected a folder, found " + DescribeFileType(st.st_mode));
       }
       if (::access(probe.c_str(), W_OK | X_OK) != 0) {
         throw InputError(Shown(probe), flag, "cannot write into this folder: " + Reason(errno));
@@ -166,8 +167,8 @@ class FolderLock {
   void Lock() {
     if (::flock(fd_, LOCK_EX | LOCK_NB) == 0) return;
     if (errno != EWOULDBLOCK) return;  // no flock on this file system: commit unlocked
-    std::cerr << "eodbench: waiting for another eodbench that is writing into "
-              << Shown(folder_) << "\n";
+    std::cerr << "eodbench: waiting for another eodbench that is writing into " << Shown(folder_)
+              << "\n";
     while (::flock(fd_, LOCK_EX) != 0 && errno == EINTR) {
     }
   }
@@ -282,8 +283,8 @@ size_t OutputSet::AddFile(const fs::path& path, const std::string& flag) {
     const bool same_name = fs::absolute(other->path, ec).lexically_normal() == absolute;
     const std::optional<FileId> other_id = IdentifyFile(other->path);
     if (same_name || (id && other_id && *id == *other_id)) {
-      throw InputError(Shown(path), flag, "is also the output of " + other->flag +
-                                              "; expected two different files");
+      throw InputError(Shown(path), flag,
+                       "is also the output of " + other->flag + "; expected two different files");
     }
   }
   outputs_.push_back(std::move(out));
@@ -408,7 +409,8 @@ void OutputSet::Commit() {
     } else {
       continue;
     }
-    if (error != 0) throw OutputError(Shown(out->path), out->flag, "cannot write: " + Reason(error));
+    if (error != 0)
+      throw OutputError(Shown(out->path), out->flag, "cannot write: " + Reason(error));
   }
 
   // 2. Lock every destination folder, in a fixed order; remove orphans there.
@@ -420,7 +422,8 @@ void OutputSet::Commit() {
                                   [&](const auto& l) { return l->id() == lock->id(); });
     if (!seen) locks.push_back(std::move(lock));
   }
-  std::sort(locks.begin(), locks.end(), [](const auto& a, const auto& b) { return a->id() < b->id(); });
+  std::sort(locks.begin(), locks.end(),
+            [](const auto& a, const auto& b) { return a->id() < b->id(); });
   for (auto& lock : locks) {
     lock->Lock();
     if (g_swept_folders.insert(lock->id()).second) RemoveOrphanTemporaries(lock->folder());
@@ -433,9 +436,9 @@ void OutputSet::Commit() {
       if (out->destination != Destination::kReplace) continue;
       struct stat st {};
       if (::lstat(out->path.c_str(), &st) == 0 && !S_ISREG(st.st_mode) && !S_ISLNK(st.st_mode)) {
-        throw OutputError(Shown(out->path), out->flag,
-                          "became " + DescribeFileType(st.st_mode) +
-                              " while eodbench ran; nothing was replaced");
+        throw OutputError(
+            Shown(out->path), out->flag,
+            "became " + DescribeFileType(st.st_mode) + " while eodbench ran; nothing was replaced");
       }
       TakeModeOf(out->path, out->temporary);
     }

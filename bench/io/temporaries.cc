@@ -7,8 +7,8 @@
 #include <unistd.h>
 
 #include <array>
-#include <cerrno>
 #include <cctype>
+#include <cerrno>
 #include <csignal>
 #include <cstdio>
 #include <cstring>
@@ -43,7 +43,8 @@ void RemoveFolderContents(const char* path) {
       for (ssize_t at = 0; at < n;) {
         const auto* entry = reinterpret_cast<const struct dirent64*>(buffer + at);
         const char* name = entry->d_name;
-        const bool dots = name[0] == '.' && (name[1] == '\0' || (name[1] == '.' && name[2] == '\0'));
+        const bool dots =
+            name[0] == '.' && (name[1] == '\0' || (name[1] == '.' && name[2] == '\0'));
         if (!dots && ::unlinkat(fd, name, 0) == 0) removed = true;
         at += entry->d_reclen;
       }
@@ -142,7 +143,8 @@ pid_t TemporaryOwner(const std::string& name) {
   size_t at = prefix.size();
   long long pid = 0;
   const size_t digits = at;
-  while (at < name.size() && std::isdigit(static_cast<unsigned char>(name[at])) && at - digits < 10) {
+  while (at < name.size() && std::isdigit(static_cast<unsigned char>(name[at])) &&
+         at - digits < 10) {
     pid = pid * 10 + (name[at] - '0');
     ++at;
   }

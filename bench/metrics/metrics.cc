@@ -23,9 +23,9 @@ void RequireStrictlyIncreasing(std::span<const double> t, const char* name) {
   for (std::size_t i = 1; i < t.size(); ++i) {
     if (!(t[i] > t[i - 1])) {
       throw std::invalid_argument(std::string(name) + " must be strictly increasing, but " + name +
-                                  "[" + std::to_string(i) + "] = " + FormatExact(t[i]) + " follows " +
-                                  name + "[" + std::to_string(i - 1) + "] = " +
-                                  FormatExact(t[i - 1]));
+                                  "[" + std::to_string(i) + "] = " + FormatExact(t[i]) +
+                                  " follows " + name + "[" + std::to_string(i - 1) +
+                                  "] = " + FormatExact(t[i - 1]));
     }
   }
 }
@@ -40,7 +40,8 @@ void RequireSameSize(std::span<const double> a, const char* a_name, std::span<co
 
 // A joint's recorded trace as the tracking and disturbance metrics take it: t, qd and q of one
 // length, at least 2 samples, finite, t strictly increasing.
-void RequireTrace(std::span<const double> t, std::span<const double> qd, std::span<const double> q) {
+void RequireTrace(std::span<const double> t, std::span<const double> qd,
+                  std::span<const double> q) {
   RequireSameSize(t, "t", qd, "qd");
   RequireSameSize(t, "t", q, "q");
   if (t.size() < 2) {
@@ -85,8 +86,8 @@ void Validate(const SettlingSettings& s) {
 }
 
 // ∫ e² dt over the samples [from, to] by the trapezoidal rule (0 if from >= to).
-double IntegralOfSquare(std::span<const double> t, std::span<const double> abs_e,
-                        std::size_t from, std::size_t to) {
+double IntegralOfSquare(std::span<const double> t, std::span<const double> abs_e, std::size_t from,
+                        std::size_t to) {
   double integral = 0.0;
   for (std::size_t i = from + 1; i <= to; ++i) {
     integral += 0.5 * (abs_e[i - 1] * abs_e[i - 1] + abs_e[i] * abs_e[i]) * (t[i] - t[i - 1]);
@@ -115,8 +116,9 @@ void Validate(const ControlSettings& s) {
 // The steady window [w, l] of a segment (w > l: empty) and the limit cycle over its last
 // cycle_window seconds, on the signed error e.
 void MeasureSteadyState(std::span<const double> t, std::span<const double> e,
-                        std::span<const double> abs_e, std::size_t w, const SettlingSettings& settings,
-                        SegmentMetrics& segment, double* steady_integral, double* steady_length) {
+                        std::span<const double> abs_e, std::size_t w,
+                        const SettlingSettings& settings, SegmentMetrics& segment,
+                        double* steady_integral, double* steady_length) {
   const std::size_t b = segment.first_sample, l = segment.last_sample;
   if (w < l && t[l] > t[w]) {
     const double integral = IntegralOfSquare(t, abs_e, w, l);
@@ -181,8 +183,7 @@ SegmentMetrics MeasureSegment(std::span<const double> t, std::span<const double>
 }  // namespace
 
 JointTrackingMetrics ComputeTrackingMetrics(int joint, std::span<const double> t,
-                                            std::span<const double> qd,
-                                            std::span<const double> q,
+                                            std::span<const double> qd, std::span<const double> q,
                                             const SettlingSettings& settings) {
   Validate(settings);
   RequireTrace(t, qd, q);
@@ -211,8 +212,8 @@ JointTrackingMetrics ComputeTrackingMetrics(int joint, std::span<const double> t
   const std::size_t window_last =
       std::min(n - 1, FirstAtOrAfter(t, 0, n - 1, t[0] + settings.paper_window + 1e-9) - 1);
   const double window_integral = IntegralOfSquare(t, abs_e, 0, window_last);
-  metrics.rmse_10s = RequireFiniteResult(
-      std::sqrt(window_integral / (t[window_last] - t[0])), "rmse_10s");
+  metrics.rmse_10s =
+      RequireFiniteResult(std::sqrt(window_integral / (t[window_last] - t[0])), "rmse_10s");
   metrics.iae_paper = RequireFiniteResult(std::sqrt(window_integral), "iae_paper");
 
   std::vector<std::size_t> starts = {0};
@@ -224,8 +225,8 @@ JointTrackingMetrics ComputeTrackingMetrics(int joint, std::span<const double> t
   double steady_integral = 0.0, steady_length = 0.0;
   for (std::size_t s = 0; s < starts.size(); ++s) {
     const std::size_t last = s + 1 < starts.size() ? starts[s + 1] - 1 : n - 1;
-    SegmentMetrics segment = MeasureSegment(t, e, abs_e, starts[s], last, settings,
-                                            &steady_integral, &steady_length);
+    SegmentMetrics segment =
+        MeasureSegment(t, e, abs_e, starts[s], last, settings, &steady_integral, &steady_length);
     metrics.limit_cycle = std::max(metrics.limit_cycle, segment.limit_cycle);
     if (!segment.skipped) {
       ++metrics.measured_segments;

@@ -98,17 +98,17 @@ struct SegmentMetrics {
 };
 
 struct JointTrackingMetrics {
-  int joint = 0;       // 1-based joint number, as in the trace's column names
-  double rmse = 0.0;   // deg, whole run
-  double iae = 0.0;    // deg·s, whole run
-  double rmse_10s = 0.0;   // deg, over the paper's apparent window
-  double iae_paper = 0.0;  // deg·s^(1/2), sqrt(∫ e² dt) over that window
-  std::optional<double> settling_time;             // s, mean over measured segments
+  int joint = 0;                        // 1-based joint number, as in the trace's column names
+  double rmse = 0.0;                    // deg, whole run
+  double iae = 0.0;                     // deg·s, whole run
+  double rmse_10s = 0.0;                // deg, over the paper's apparent window
+  double iae_paper = 0.0;               // deg·s^(1/2), sqrt(∫ e² dt) over that window
+  std::optional<double> settling_time;  // s, mean over measured segments
   std::optional<double> max_error_after_settling;  // deg
   std::optional<double> steady_rmse;               // deg; nullopt: no steady window anywhere
   double limit_cycle = 0.0;                        // deg, the largest segment's
-  int measured_segments = 0;   // segments not skipped
-  int unsettled_segments = 0;  // measured segments that did not settle
+  int measured_segments = 0;                       // segments not skipped
+  int unsettled_segments = 0;                      // measured segments that did not settle
   std::vector<SegmentMetrics> segments;  // every segment, skipped ones included, in time order
 };
 
@@ -120,9 +120,9 @@ struct JointControlMetrics {
 
 // A torque pulse on one joint, as the disturbance metrics need it.
 struct Pulse {
-  int joint = 0;         // 1-based
-  double start = 0.0;    // s
-  double duration = 0.0; // s
+  int joint = 0;          // 1-based
+  double start = 0.0;     // s
+  double duration = 0.0;  // s
 };
 
 // One pulse's response, on the error of the joint it hit.
@@ -147,8 +147,7 @@ struct JointMetrics {
 //   t is not strictly increasing, a value is not finite, or `settings` are out of range
 //   (negative thresholds, band_fraction outside [0, 1)); the message names the sample.
 JointTrackingMetrics ComputeTrackingMetrics(int joint, std::span<const double> t,
-                                            std::span<const double> qd,
-                                            std::span<const double> q,
+                                            std::span<const double> qd, std::span<const double> q,
                                             const SettlingSettings& settings = {});
 
 // The response of joint `joint`'s error to each pulse of `pulses` (every joint's pulses,
@@ -166,9 +165,8 @@ std::vector<DisturbanceMetrics> ComputeDisturbanceMetrics(int joint, std::span<c
 // @throws std::invalid_argument if the spans differ in size or are empty, t is not strictly
 //   increasing, t_end < t.back() or T ≤ 0, a value is not finite, or voltage_limit ≤ 0 or
 //   saturation_tolerance < 0.
-JointControlMetrics ComputeControlMetrics(std::span<const double> t,
-                                          std::span<const double> u, double t_end,
-                                          const ControlSettings& settings = {});
+JointControlMetrics ComputeControlMetrics(std::span<const double> t, std::span<const double> u,
+                                          double t_end, const ControlSettings& settings = {});
 
 }  // namespace eodbench
 

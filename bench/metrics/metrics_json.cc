@@ -70,10 +70,9 @@ void to_json(nlohmann::json& j, const TraceMetrics& m) {
       {"voltage_limit", Finite(m.voltage_limit, "voltage_limit")},
       {"control_samples",
        m.control_samples ? nlohmann::json(*m.control_samples) : nlohmann::json(nullptr)},
-      {"control_sample_source", m.control_samples
-                                    ? nlohmann::json(m.control_samples_from_column ? "sample"
-                                                                                   : "rows")
-                                    : nlohmann::json(nullptr)},
+      {"control_sample_source",
+       m.control_samples ? nlohmann::json(m.control_samples_from_column ? "sample" : "rows")
+                         : nlohmann::json(nullptr)},
       {"joints", m.joints},
   };
 }

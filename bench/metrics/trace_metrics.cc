@@ -77,8 +77,8 @@ TraceMetrics ComputeTraceMetrics(const CsvTable& table, const std::string& file,
   const bool has_control = u_columns == kJoints;
 
   if (table.rows() < 2) {
-    throw InputError(file, "", "expected at least 2 data rows, got " +
-                                   std::to_string(table.rows()));
+    throw InputError(file, "",
+                     "expected at least 2 data rows, got " + std::to_string(table.rows()));
   }
   RequireIncreasingTime(t, file);
 

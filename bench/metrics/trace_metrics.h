@@ -37,9 +37,9 @@ struct TraceMetricsSettings {
 };
 
 struct TraceMetrics {
-  std::size_t rows = 0;  // data rows
-  double t_start = 0.0;  // s, first row
-  double t_end = 0.0;    // s, last row
+  std::size_t rows = 0;                        // data rows
+  double t_start = 0.0;                        // s, first row
+  double t_end = 0.0;                          // s, last row
   double voltage_limit = 0.0;                  // V, used for the saturation fraction
   std::optional<std::size_t> control_samples;  // nullopt: no u columns
   bool control_samples_from_column = false;    // true: from `sample`; false: every row

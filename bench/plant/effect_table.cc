@@ -19,32 +19,109 @@ constexpr EffectRange kScaleLegal = {0.5, 2.0};  // –, mass, K_t, R, J_m, B_m
 
 constexpr std::array<EffectEntry, kEffectCount> kTable = {{
     // legal: 1 is the ideal gear; prior: self-locking worm gearboxes
-    {Effect::kWormEfficiency, "worm_efficiency", EffectSection::kPlant, "", {0.2, 1.0}, {0.3, 0.5},
-     1.0, &PlantEffects::worm_efficiency, "forward efficiency of the self-locking worm gearbox"},
+    {Effect::kWormEfficiency,
+     "worm_efficiency",
+     EffectSection::kPlant,
+     "",
+     {0.2, 1.0},
+     {0.3, 0.5},
+     1.0,
+     &PlantEffects::worm_efficiency,
+     "forward efficiency of the self-locking worm gearbox"},
     // legal: half the stall torque; prior: 1-8 % of the 400 N m stall torque
-    {Effect::kDragNm, "drag_nm", EffectSection::kPlant, "N m", {0.0, 200.0}, {5.0, 30.0}, 20.0,
-     &PlantEffects::drag_nm, "Coulomb drag at the joint (the MJCF's is 20)"},
-    {Effect::kBacklashDeg, "backlash_deg", EffectSection::kPlant, "deg", {0.0, 10.0}, {0.5, 3.0},
-     0.0, &PlantEffects::backlash_deg, "play between gearbox output and link"},
-    {Effect::kDeadbandV, "deadband_v", EffectSection::kPlant, "V", {0.0, 6.0}, {0.5, 2.0}, 0.0,
-     &PlantEffects::deadband_v, "H-bridge deadband"},
+    {Effect::kDragNm,
+     "drag_nm",
+     EffectSection::kPlant,
+     "N m",
+     {0.0, 200.0},
+     {5.0, 30.0},
+     20.0,
+     &PlantEffects::drag_nm,
+     "Coulomb drag at the joint (the MJCF's is 20)"},
+    {Effect::kBacklashDeg,
+     "backlash_deg",
+     EffectSection::kPlant,
+     "deg",
+     {0.0, 10.0},
+     {0.5, 3.0},
+     0.0,
+     &PlantEffects::backlash_deg,
+     "play between gearbox output and link"},
+    {Effect::kDeadbandV,
+     "deadband_v",
+     EffectSection::kPlant,
+     "V",
+     {0.0, 6.0},
+     {0.5, 2.0},
+     0.0,
+     &PlantEffects::deadband_v,
+     "H-bridge deadband"},
     // legal: up to a lead-acid battery on charge; prior: a 12 V one, empty to full
-    {Effect::kSupplyV, "supply_v", EffectSection::kPlant, "V", {6.0, 14.4}, {10.5, 12.6}, 12.0,
-     &PlantEffects::supply_v, "battery voltage (above 12 V it clamps nothing)"},
-    {Effect::kMassScale, "mass_scale", EffectSection::kPlant, "", kScaleLegal, {0.8, 1.4}, 1.0,
-     &PlantEffects::mass_scale, "link masses and inertias"},
-    {Effect::kKtScale, "kt_scale", EffectSection::kPlant, "", kScaleLegal, {0.8, 1.2}, 1.0,
-     &PlantEffects::kt_scale, "motor torque constant"},
+    {Effect::kSupplyV,
+     "supply_v",
+     EffectSection::kPlant,
+     "V",
+     {6.0, 14.4},
+     {10.5, 12.6},
+     12.0,
+     &PlantEffects::supply_v,
+     "battery voltage (above 12 V it clamps nothing)"},
+    {Effect::kMassScale,
+     "mass_scale",
+     EffectSection::kPlant,
+     "",
+     kScaleLegal,
+     {0.8, 1.4},
+     1.0,
+     &PlantEffects::mass_scale,
+     "link masses and inertias"},
+    {Effect::kKtScale,
+     "kt_scale",
+     EffectSection::kPlant,
+     "",
+     kScaleLegal,
+     {0.8, 1.2},
+     1.0,
+     &PlantEffects::kt_scale,
+     "motor torque constant"},
     // prior: hot windings
-    {Effect::kResistanceScale, "resistance_scale", EffectSection::kPlant, "", kScaleLegal,
-     {1.0, 1.4}, 1.0, &PlantEffects::resistance_scale, "winding resistance (hot windings)"},
-    {Effect::kRotorInertiaScale, "rotor_inertia_scale", EffectSection::kPlant, "", kScaleLegal,
-     {0.8, 1.4}, 1.0, &PlantEffects::rotor_inertia_scale, "rotor inertia"},
-    {Effect::kDampingScale, "damping_scale", EffectSection::kPlant, "", kScaleLegal, {0.8, 1.4},
-     1.0, &PlantEffects::damping_scale, "viscous friction"},
+    {Effect::kResistanceScale,
+     "resistance_scale",
+     EffectSection::kPlant,
+     "",
+     kScaleLegal,
+     {1.0, 1.4},
+     1.0,
+     &PlantEffects::resistance_scale,
+     "winding resistance (hot windings)"},
+    {Effect::kRotorInertiaScale,
+     "rotor_inertia_scale",
+     EffectSection::kPlant,
+     "",
+     kScaleLegal,
+     {0.8, 1.4},
+     1.0,
+     &PlantEffects::rotor_inertia_scale,
+     "rotor inertia"},
+    {Effect::kDampingScale,
+     "damping_scale",
+     EffectSection::kPlant,
+     "",
+     kScaleLegal,
+     {0.8, 1.4},
+     1.0,
+     &PlantEffects::damping_scale,
+     "viscous friction"},
     // prior: the I2C -> RS485 -> RS232 chain
-    {Effect::kLatencySamples, "latency_samples", EffectSection::kSensors, "samples", {0.0, 20.0},
-     {1.0, 3.0}, 0.0, &SensorConfig::latency_samples, "sensing-chain delay"},
+    {Effect::kLatencySamples,
+     "latency_samples",
+     EffectSection::kSensors,
+     "samples",
+     {0.0, 20.0},
+     {1.0, 3.0},
+     0.0,
+     &SensorConfig::latency_samples,
+     "sensing-chain delay"},
 }};
 
 constexpr bool InEffectOrder() {
@@ -109,13 +186,14 @@ void CheckLevel(Effect effect, double value, const std::string& file, const std:
   const EffectEntry& e = EffectInfo(effect);
   if (!e.legal.Contains(value) || (e.whole() && value != std::floor(value))) {
     throw InputError(file, field,
-                     std::string("expected ") + (e.whole() ? "a whole number" : "a number") + " in " +
-                         FormatRange(e.legal.min, e.legal.max, std::string(e.unit)) + ", got " +
-                         FormatExact(value));
+                     std::string("expected ") + (e.whole() ? "a whole number" : "a number") +
+                         " in " + FormatRange(e.legal.min, e.legal.max, std::string(e.unit)) +
+                         ", got " + FormatExact(value));
   }
 }
 
-std::optional<Vec3> EffectValue(Effect effect, const PlantEffects& plant, const SensorConfig& sensors) {
+std::optional<Vec3> EffectValue(Effect effect, const PlantEffects& plant,
+                                const SensorConfig& sensors) {
   return std::visit(
       Overloaded{
           [&](Vec3 PlantEffects::*member) -> std::optional<Vec3> { return plant.*member; },
@@ -132,12 +210,13 @@ void SetEffect(Effect effect, double value, PlantEffects& plant, SensorConfig& s
   if (!e.legal.Contains(value) || (e.whole() && value != std::floor(value))) {
     Misuse(e, "not a legal level: " + FormatExact(value));
   }
-  std::visit(Overloaded{
-                 [&](Vec3 PlantEffects::*member) { plant.*member = Vec3::Constant(value); },
-                 [&](std::optional<Vec3> PlantEffects::*member) { plant.*member = Vec3::Constant(value); },
-                 [&](int SensorConfig::*member) { sensors.*member = static_cast<int>(value); },
-             },
-             e.field);
+  std::visit(
+      Overloaded{
+          [&](Vec3 PlantEffects::*member) { plant.*member = Vec3::Constant(value); },
+          [&](std::optional<Vec3> PlantEffects::*member) { plant.*member = Vec3::Constant(value); },
+          [&](int SensorConfig::*member) { sensors.*member = static_cast<int>(value); },
+      },
+      e.field);
 }
 
 void SetEffect(Effect effect, const Vec3& value, PlantEffects& plant) {

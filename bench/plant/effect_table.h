@@ -68,12 +68,12 @@ struct EffectRange {
 
 // The setting an effect writes: a per-joint member of PlantEffects that is always there, one
 // that may be absent (absent: off), or a whole number of the sensing chain.
-using EffectField = std::variant<Vec3 PlantEffects::*, std::optional<Vec3> PlantEffects::*,
-                                 int SensorConfig::*>;
+using EffectField =
+    std::variant<Vec3 PlantEffects::*, std::optional<Vec3> PlantEffects::*, int SensorConfig::*>;
 
 struct EffectEntry {
   Effect effect;
-  std::string_view key;   // the scenario key inside `section`, e.g. "backlash_deg"
+  std::string_view key;  // the scenario key inside `section`, e.g. "backlash_deg"
   EffectSection section;
   std::string_view unit;  // "" for a ratio
   EffectRange legal;      // what a scenario may give it
@@ -87,7 +87,9 @@ struct EffectEntry {
   bool whole() const { return std::holds_alternative<int SensorConfig::*>(field); }
   // Per joint: a scenario gives one number for every joint or [q1, q2, q3].
   bool per_joint() const { return !whole(); }
-  bool optional() const { return std::holds_alternative<std::optional<Vec3> PlantEffects::*>(field); }
+  bool optional() const {
+    return std::holds_alternative<std::optional<Vec3> PlantEffects::*>(field);
+  }
   std::string Path() const;     // "plant.backlash_deg": the key as messages and docs name it
   std::string Pointer() const;  // "/plant/backlash_deg": a JSON pointer into a scenario
 };
@@ -109,7 +111,8 @@ std::string EffectKeys();
 void CheckLevel(Effect effect, double value, const std::string& file, const std::string& field);
 
 // The effect's setting: per joint, the whole-number one on every joint; nullopt if absent.
-std::optional<Vec3> EffectValue(Effect effect, const PlantEffects& plant, const SensorConfig& sensors);
+std::optional<Vec3> EffectValue(Effect effect, const PlantEffects& plant,
+                                const SensorConfig& sensors);
 
 // Writes `value` as the effect's setting, on every joint for a per-joint one. `value` must be
 // a legal level (CheckLevel); std::logic_error otherwise (a bug in the caller).

@@ -20,7 +20,8 @@ namespace {
 
 int Id(const mjModel& model, mjtObj type, const char* name) {
   const int id = mj_name2id(&model, type, name);
-  if (id < 0) throw std::invalid_argument(std::string("the model has no element named '") + name + "'");
+  if (id < 0)
+    throw std::invalid_argument(std::string("the model has no element named '") + name + "'");
   return id;
 }
 
@@ -58,9 +59,11 @@ void ScanFileAttributes(std::string_view text, std::vector<std::string>* files,
                         std::vector<std::string>* folders, std::vector<std::string>* includes) {
   for (size_t eq = text.find('='); eq != std::string_view::npos; eq = text.find('=', eq + 1)) {
     size_t end = eq;
-    while (end > 0 && (text[end - 1] == ' ' || text[end - 1] == '\t' || text[end - 1] == '\n')) --end;
+    while (end > 0 && (text[end - 1] == ' ' || text[end - 1] == '\t' || text[end - 1] == '\n'))
+      --end;
     size_t begin = end;
-    while (begin > 0 && (std::isalnum(static_cast<unsigned char>(text[begin - 1])) || text[begin - 1] == '_')) {
+    while (begin > 0 &&
+           (std::isalnum(static_cast<unsigned char>(text[begin - 1])) || text[begin - 1] == '_')) {
       --begin;
     }
     const std::string_view name = text.substr(begin, end - begin);
@@ -68,7 +71,9 @@ void ScanFileAttributes(std::string_view text, std::vector<std::string>* files,
     const bool folder = name == "meshdir" || name == "texturedir";
     if (!file && !folder) continue;
     size_t quote = eq + 1;
-    while (quote < text.size() && (text[quote] == ' ' || text[quote] == '\t' || text[quote] == '\n')) ++quote;
+    while (quote < text.size() &&
+           (text[quote] == ' ' || text[quote] == '\t' || text[quote] == '\n'))
+      ++quote;
     if (quote >= text.size() || (text[quote] != '"' && text[quote] != '\'')) continue;
     const size_t close = text.find(text[quote], quote + 1);
     if (close == std::string_view::npos) continue;
@@ -207,7 +212,8 @@ PlantParameters ReadPlantParameters(const mjModel& model) {
         model.actuator_dyntype[actuator] != mjDYN_NONE || !model.actuator_ctrllimited[actuator]) {
       throw std::invalid_argument(std::string("actuator ") + kActuatorNames[i] +
                                   " must be a <general> fixed-gain, affine-bias, ctrl-limited "
-                                  "actuator on joint " + kJointNames[i]);
+                                  "actuator on joint " +
+                                  kJointNames[i]);
     }
     const mjtNum* bias = model.actuator_biasprm + mjNBIAS * actuator;
     if (bias[0] != 0 || bias[1] != 0) {

@@ -1,11 +1,11 @@
 #ifndef EODBENCH_BENCH_PLANT_MUJOCO_MODEL_H_
 #define EODBENCH_BENCH_PLANT_MUJOCO_MODEL_H_
 
+#include <mujoco/mujoco.h>
+
 #include <filesystem>
 #include <memory>
 #include <stdexcept>
-
-#include <mujoco/mujoco.h>
 
 #include "controllers/common/plant_parameters.h"
 
@@ -62,8 +62,9 @@ class MujocoError : public std::runtime_error {
 //   all; C frames have no destructors to run), MuJoCo 2.2's engine takes no locks and keeps a
 //   step's scratch memory on the mjData's own stack, and that mjData, left inconsistent, is
 //   destroyed with the unwinding Plant and never reused. Tested with a model that overflows
-//   MuJoCo's stack at run time (tests/cli/data/stack_overflow.xml), under ASan too. MuJoCo's compiler installs its own thread-local handler
-//   (setjmp/longjmp) while compiling, so compile errors still come back as mj_loadXML's text.
+//   MuJoCo's stack at run time (tests/cli/data/stack_overflow.xml), under ASan too. MuJoCo's
+//   compiler installs its own thread-local handler (setjmp/longjmp) while compiling, so compile
+//   errors still come back as mj_loadXML's text.
 void InstallMujocoHandlers();
 
 }  // namespace eodbench

@@ -21,8 +21,10 @@ long long FirstStepAtOrAfter(double t, double timestep) {
 
 Plant::Plant(const mjModel& model, double payload_mass, double timestep,
              const PlantEffects& effects)
-    : model_(CopyModel(model)), payload_model_(nullptr, mj_deleteModel),
-      data_(nullptr, mj_deleteData), layout_(ReadPlantLayout(model)) {
+    : model_(CopyModel(model)),
+      payload_model_(nullptr, mj_deleteModel),
+      data_(nullptr, mj_deleteData),
+      layout_(ReadPlantLayout(model)) {
   for (int i = 0; i < kJoints; ++i) {
     if ((effects.backlash_deg[i] > 0.0) != layout_[i].split()) {
       throw std::invalid_argument(std::string("Plant: joint ") + kJointNames[i] +
@@ -33,7 +35,8 @@ Plant::Plant(const mjModel& model, double payload_mass, double timestep,
   model_->opt.timestep = timestep;
   ApplyMismatch(*model_, layout_, effects);
   if (effects.HasBacklash()) UseEulerWithEmfDamping(*model_, layout_);
-  if (effects.payload_attach_at) attach_step_ = FirstStepAtOrAfter(*effects.payload_attach_at, timestep);
+  if (effects.payload_attach_at)
+    attach_step_ = FirstStepAtOrAfter(*effects.payload_attach_at, timestep);
   if (attach_step_ > 0) {
     payload_model_ = CopyModel(*model_);
     SetPayloadMass(*payload_model_, payload_mass);
@@ -182,8 +185,8 @@ Vec3 Plant::q() const {
   Vec3 q;
   for (int i = 0; i < kJoints; ++i) {
     const JointLayout& j = layout_[i];
-    q[i] = j.split() ? data_->qpos[j.motor_qpos] + data_->qpos[j.link_qpos]
-                     : data_->qpos[j.link_qpos];
+    q[i] =
+        j.split() ? data_->qpos[j.motor_qpos] + data_->qpos[j.link_qpos] : data_->qpos[j.link_qpos];
   }
   return q;
 }
@@ -192,8 +195,7 @@ Vec3 Plant::qdot() const {
   Vec3 v;
   for (int i = 0; i < kJoints; ++i) {
     const JointLayout& j = layout_[i];
-    v[i] = j.split() ? data_->qvel[j.motor_dof] + data_->qvel[j.link_dof]
-                     : data_->qvel[j.link_dof];
+    v[i] = j.split() ? data_->qvel[j.motor_dof] + data_->qvel[j.link_dof] : data_->qvel[j.link_dof];
   }
   return v;
 }

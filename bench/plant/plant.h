@@ -47,8 +47,8 @@ class Plant {
 
   double time() const { return data_->time; }
   double timestep() const { return model_->opt.timestep; }
-  Vec3 q() const;     // rad, true link angles (what the encoders read)
-  Vec3 qdot() const;  // rad/s, true link rates
+  Vec3 q() const;             // rad, true link angles (what the encoders read)
+  Vec3 qdot() const;          // rad/s, true link rates
   Vec3 GearboxAngle() const;  // rad, the gearbox output; q() - GearboxAngle() is the play taken
   Vec3 MotorVoltage() const;  // V, at the motor terminals, as held now
   Vec3 VoltageLimit() const;
@@ -76,7 +76,7 @@ class Plant {
   ModelPtr payload_model_;  // with payload_attach_at: the same with the payload, swapped in
   DataPtr data_;
   PlantLayout layout_;
-  long long step_ = 0;      // physics steps since Reset; time = step_ * timestep
+  long long step_ = 0;  // physics steps since Reset; time = step_ * timestep
   long long attach_step_ = -1;
   bool attached_ = false;
   Vec3 deadband_ = Vec3::Zero();

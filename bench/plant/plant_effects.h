@@ -23,16 +23,16 @@ struct TorquePulse {
 // and off value are in the effect table, effect_table.h (which also lists the members outside
 // it). Per-joint values are indexed q1, q2, q3.
 struct PlantEffects {
-  Vec3 worm_efficiency = Vec3::Ones();     // –, forward efficiency eta of the worm gearbox
-  std::optional<Vec3> drag_nm;             // N m, Coulomb drag; absent: the MJCF's frictionloss
-  Vec3 backlash_deg = Vec3::Zero();        // deg, total play between gearbox output and link
-  Vec3 deadband_v = Vec3::Zero();          // V, |u| below it gives 0 V at the motor
-  std::optional<Vec3> supply_v;            // V, the motor gets clamp(u, +-supply)
-  Vec3 mass_scale = Vec3::Ones();          // –, link masses and inertias
-  Vec3 kt_scale = Vec3::Ones();            // –, torque constant K_t (= K_e)
-  Vec3 resistance_scale = Vec3::Ones();    // –, winding resistance R
-  Vec3 rotor_inertia_scale = Vec3::Ones(); // –, rotor inertia J_m (the joint's armature)
-  Vec3 damping_scale = Vec3::Ones();       // –, viscous friction B_m (the joint's damping)
+  Vec3 worm_efficiency = Vec3::Ones();      // –, forward efficiency eta of the worm gearbox
+  std::optional<Vec3> drag_nm;              // N m, Coulomb drag; absent: the MJCF's frictionloss
+  Vec3 backlash_deg = Vec3::Zero();         // deg, total play between gearbox output and link
+  Vec3 deadband_v = Vec3::Zero();           // V, |u| below it gives 0 V at the motor
+  std::optional<Vec3> supply_v;             // V, the motor gets clamp(u, +-supply)
+  Vec3 mass_scale = Vec3::Ones();           // –, link masses and inertias
+  Vec3 kt_scale = Vec3::Ones();             // –, torque constant K_t (= K_e)
+  Vec3 resistance_scale = Vec3::Ones();     // –, winding resistance R
+  Vec3 rotor_inertia_scale = Vec3::Ones();  // –, rotor inertia J_m (the joint's armature)
+  Vec3 damping_scale = Vec3::Ones();        // –, viscous friction B_m (the joint's damping)
   std::vector<TorquePulse> disturbances;
   std::optional<double> payload_attach_at;  // s; absent: the payload is there from t = 0
 

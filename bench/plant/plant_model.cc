@@ -1,12 +1,12 @@
 #include "bench/plant/plant_model.h"
 
+#include <tinyxml2.h>
+
 #include <cstring>
 #include <memory>
 #include <numbers>
 #include <stdexcept>
 #include <string>
-
-#include <tinyxml2.h>
 
 #include "bench/io/format.h"
 #include "bench/io/input_error.h"
@@ -206,7 +206,8 @@ ModelPtr CompileBacklashModel(const std::filesystem::path& mjcf, const Vec3& pla
     if (!(play_rad[i] > 0.0)) continue;
     XMLElement* joint = FindNamed(root, "joint", kJointNames[i]);
     if (joint == nullptr) {
-      throw InputError(file, "", std::string("backlash: no <joint name=\"") + kJointNames[i] + "\">");
+      throw InputError(file, "",
+                       std::string("backlash: no <joint name=\"") + kJointNames[i] + "\">");
     }
     // The motor-side hinge: a copy of qi (its axis, position, class and any explicit
     // armature, damping and friction), placed before it in the same body.
@@ -230,8 +231,8 @@ ModelPtr CompileBacklashModel(const std::filesystem::path& mjcf, const Vec3& pla
     joint->SetAttribute("solreflimit", kPlaySolref);
     joint->SetAttribute("solimplimit", kPlaySolimp);
     if (RetargetActuators(root, kJointNames[i], kMotorJointNames[i]) != 1) {
-      throw InputError(file, "", std::string("backlash: expected one actuator on joint ") +
-                                     kJointNames[i]);
+      throw InputError(file, "",
+                       std::string("backlash: expected one actuator on joint ") + kJointNames[i]);
     }
   }
   tinyxml2::XMLPrinter printer;
@@ -249,8 +250,8 @@ ModelPtr CompileBacklashModel(const std::filesystem::path& mjcf, const Vec3& pla
   char error[1000] = "";
   mjModel* raw = mj_loadXML(file.c_str(), vfs.get(), error, sizeof(error));
   if (raw == nullptr) {
-    throw InputError(file, "", std::string("backlash: MuJoCo could not compile the edited model: ") +
-                                   error);
+    throw InputError(file, "",
+                     std::string("backlash: MuJoCo could not compile the edited model: ") + error);
   }
   ModelPtr model(raw, mj_deleteModel);
   try {

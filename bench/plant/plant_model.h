@@ -25,7 +25,7 @@ struct JointLayout {
   int motor_qpos = 0;  // qpos index of motor_dof
   int link_qpos = 0;   // qpos index of link_dof
   int actuator = 0;
-  int body = 0;        // the link's body
+  int body = 0;            // the link's body
   double half_play = 0.0;  // rad, 0 when rigid
 
   bool split() const { return motor_dof != link_dof; }

@@ -18,11 +18,11 @@
 // without that symbol, one built for another ABI version or against other headers (the
 // record's sizes), one whose RegisterLaws throws, and a law whose name is empty or already
 // taken (by a built-in or another plugin). A plugin's law is a LawEntry like a built-in's
-// (bench/catalog/law_entry.h), so it has the same fields and is checked the same way. The types that cross the boundary are C++
-// (ControlLaw holds std::function and std::string), so a plugin must be built with the same
-// compiler and standard library as eodbench, against the headers of the same eodbench
-// version: find_package(eodbench <version> EXACT) gives both. A loaded library stays loaded
-// until the process ends.
+// (bench/catalog/law_entry.h), so it has the same fields and is checked the same way. The types
+// that cross the boundary are C++ (ControlLaw holds std::function and std::string), so a plugin
+// must be built with the same compiler and standard library as eodbench, against the headers of the
+// same eodbench version: find_package(eodbench <version> EXACT) gives both. A loaded library stays
+// loaded until the process ends.
 
 #include <cstddef>
 #include <vector>
@@ -59,14 +59,12 @@ struct EodbenchPlugin {
 }  // extern "C"
 
 // Defines the entry point: EODBENCH_PLUGIN("name", RegisterFunction).
-#define EODBENCH_PLUGIN(plugin_name, register_function)                                  \
-  extern "C" __attribute__((visibility("default"))) const EodbenchPlugin*                 \
-  eodbench_plugin_v1() {                                                                  \
-    static const EodbenchPlugin record = {EODBENCH_PLUGIN_ABI_VERSION,                    \
-                                          sizeof(eodbench::LawEntry),                     \
-                                          sizeof(eodbench::PluginRegistry), plugin_name,  \
-                                          register_function};                             \
-    return &record;                                                                       \
+#define EODBENCH_PLUGIN(plugin_name, register_function)                                            \
+  extern "C" __attribute__((visibility("default"))) const EodbenchPlugin* eodbench_plugin_v1() {   \
+    static const EodbenchPlugin record = {EODBENCH_PLUGIN_ABI_VERSION, sizeof(eodbench::LawEntry), \
+                                          sizeof(eodbench::PluginRegistry), plugin_name,           \
+                                          register_function};                                      \
+    return &record;                                                                                \
   }
 
 #endif  // EODBENCH_BENCH_PLUGIN_PLUGIN_API_H_

@@ -27,7 +27,7 @@ struct RenderSettings {
   // than the arm so that, when the arm is on its reference, the ghost is a halo around it
   // rather than a surface fighting the arm's for the same depth.
   std::array<float, 4> ghost_rgba = {0.25f, 0.85f, 0.35f, 0.3f};  // alpha: as if blended twice
-  float ghost_radius_scale = 1.25f;  // on radii
+  float ghost_radius_scale = 1.25f;                               // on radii
   float ghost_length_scale = 1.04f;  // on half-lengths of capsules and cylinders
 };
 

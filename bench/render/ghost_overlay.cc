@@ -44,8 +44,8 @@ struct View {
 
 View LoadSceneCamera(const mjvScene& scene, const mjrRect& viewport) {
   const mjvGLCamera camera = mjv_averageCamera(&scene.camera[0], &scene.camera[1]);
-  const double half_width = 0.5 * viewport.width / viewport.height *
-                            (camera.frustum_top - camera.frustum_bottom);
+  const double half_width =
+      0.5 * viewport.width / viewport.height * (camera.frustum_top - camera.frustum_bottom);
   glMatrixMode(GL_PROJECTION);
   glLoadIdentity();
   glFrustum(camera.frustum_center - half_width, camera.frustum_center + half_width,
@@ -54,14 +54,18 @@ View LoadSceneCamera(const mjvScene& scene, const mjrRect& viewport) {
   const Vec3f side = Normalized(Cross(forward, {camera.up[0], camera.up[1], camera.up[2]}));
   const Vec3f up = Normalized(Cross(side, forward));
   const Vec3f eye = {camera.pos[0], camera.pos[1], camera.pos[2]};
-  const auto dot = [](const Vec3f& a, const Vec3f& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; };
+  const auto dot = [](const Vec3f& a, const Vec3f& b) {
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+  };
   // Column-major: rows side, up, -forward; the eye moved to the origin.
-  const GLfloat view[16] = {side[0], up[0], -forward[0], 0, side[1], up[1], -forward[1], 0,
-                            side[2], up[2], -forward[2], 0, -dot(side, eye), -dot(up, eye),
-                            dot(forward, eye), 1};
+  const GLfloat view[16] = {
+      side[0], up[0], -forward[0], 0, side[1],         up[1],         -forward[1],       0,
+      side[2], up[2], -forward[2], 0, -dot(side, eye), -dot(up, eye), dot(forward, eye), 1};
   glMatrixMode(GL_MODELVIEW);
   glLoadMatrixf(view);
-  return {eye, forward, {-forward[0], -forward[1], -forward[2]},
+  return {eye,
+          forward,
+          {-forward[0], -forward[1], -forward[2]},
           viewport.height * camera.frustum_near / (camera.frustum_top - camera.frustum_bottom)};
 }
 
@@ -71,7 +75,8 @@ int SlicesFor(const mjvGeom& geom, const View& view) {
   for (int k = 0; k < 3; ++k) depth += (geom.pos[k] - view.eye[k]) * view.forward[k];
   const double pixels = geom.size[0] * view.pixels_per_tan / std::max(depth - geom.size[0], 1e-3);
   if (pixels <= kOutlineError) return kMinSlices;
-  const int n = static_cast<int>(std::ceil(std::numbers::pi / std::acos(1.0 - kOutlineError / pixels)));
+  const int n =
+      static_cast<int>(std::ceil(std::numbers::pi / std::acos(1.0 - kOutlineError / pixels)));
   return std::clamp(n, kMinSlices, kMaxSlices);
 }
 
@@ -91,11 +96,11 @@ void DrawRounded(const mjvGeom& geom, const View& view) {
   for (int half = 0; half < 2; ++half) {
     for (int i = 0; i <= bands; ++i) {
       if (half == 1 && i == 0 && h == 0) continue;  // a sphere's equator once
-      const float phi = static_cast<float>(std::numbers::pi) / 2 *
-                        (half == 0 ? -1.0f + static_cast<float>(i) / bands
-                                   : static_cast<float>(i) / bands);
-      rings.push_back({(half == 0 ? -h : h) + r * std::sin(phi), r * std::cos(phi),
-                       std::sin(phi), std::cos(phi)});
+      const float phi =
+          static_cast<float>(std::numbers::pi) / 2 *
+          (half == 0 ? -1.0f + static_cast<float>(i) / bands : static_cast<float>(i) / bands);
+      rings.push_back({(half == 0 ? -h : h) + r * std::sin(phi), r * std::cos(phi), std::sin(phi),
+                       std::cos(phi)});
     }
   }
   const float* m = geom.mat;  // row-major: world = m local
@@ -106,12 +111,14 @@ void DrawRounded(const mjvGeom& geom, const View& view) {
     const Vec3f normal_local = {ring.nrho * std::cos(theta), ring.nrho * std::sin(theta), ring.nz};
     Vec3f world, normal;
     for (int k = 0; k < 3; ++k) {
-      world[k] = geom.pos[k] + m[3 * k] * local[0] + m[3 * k + 1] * local[1] + m[3 * k + 2] * local[2];
+      world[k] =
+          geom.pos[k] + m[3 * k] * local[0] + m[3 * k + 1] * local[1] + m[3 * k + 2] * local[2];
       normal[k] = m[3 * k] * normal_local[0] + m[3 * k + 1] * normal_local[1] +
                   m[3 * k + 2] * normal_local[2];
     }
-    const float lambert = std::max(0.0f, normal[0] * toward_viewer[0] + normal[1] * toward_viewer[1] +
-                                             normal[2] * toward_viewer[2]);
+    const float lambert =
+        std::max(0.0f, normal[0] * toward_viewer[0] + normal[1] * toward_viewer[1] +
+                           normal[2] * toward_viewer[2]);
     const float shade = kAmbient + kDiffuse * lambert;
     glColor4f(geom.rgba[0] * shade, geom.rgba[1] * shade, geom.rgba[2] * shade, alpha);
     glVertex3f(world[0], world[1], world[2]);

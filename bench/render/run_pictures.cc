@@ -6,8 +6,8 @@
 #include <stdexcept>
 #include <vector>
 
-#include "bench/render/frame_schedule.h"
 #include "bench/io/format.h"
+#include "bench/render/frame_schedule.h"
 #include "bench/render/png_queue.h"
 
 namespace eodbench {

@@ -23,7 +23,7 @@ struct RunLabels {
 // Where the frames of a run go: PNG files, a video, or both.
 struct FrameOutputs {
   std::optional<std::filesystem::path> folder = std::nullopt;  // frame_00000.png ..., off-thread
-  VideoStream* video = nullptr;                 // also streamed here, in order (not owned)
+  VideoStream* video = nullptr;  // also streamed here, in order (not owned)
 };
 
 // The frames of a recorded run at FrameTimes(trace end, fps), each the row nearest that

@@ -3,13 +3,12 @@
 
 #include <array>
 #include <map>
+#include <nlohmann/json_fwd.hpp>
 #include <optional>
 #include <span>
 #include <string>
 #include <string_view>
 #include <vector>
-
-#include <nlohmann/json_fwd.hpp>
 
 #include "bench/metrics/metric_table.h"
 #include "bench/metrics/metrics.h"
@@ -56,7 +55,7 @@ struct ClaimVerdict {
   std::string id;
   std::string text;
   std::optional<bool> holds;  // empty: a run it depends on is missing or diverged
-  std::string evidence;       // the numbers it was judged on, e.g. "q1 rmse: abftsmc 1.371, pid 1.367"
+  std::string evidence;  // the numbers it was judged on, e.g. "q1 rmse: abftsmc 1.371, pid 1.367"
 };
 
 // The nine claims of the paper's section VI about Tables 4-9.

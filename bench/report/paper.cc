@@ -13,8 +13,8 @@ constexpr double kMaxPaperValue = 1e6;
 PaperRow ReadRow(const nlohmann::json& value, const std::string& file, const std::string& field,
                  bool nulls_allowed, const std::string& unit) {
   if (!value.is_array() || value.size() != static_cast<size_t>(kJoints)) {
-    throw InputError(file, field, "expected an array of 3 values (q1, q2, q3), got " +
-                                      Describe(value));
+    throw InputError(file, field,
+                     "expected an array of 3 values (q1, q2, q3), got " + Describe(value));
   }
   PaperRow row;
   for (int j = 0; j < kJoints; ++j) {
@@ -63,8 +63,8 @@ PaperTables ParsePaperTables(const nlohmann::json& json, const std::string& file
   paper.source = top.StringOr("source", "");
   const nlohmann::json& experiments = top.Required("experiments");
   if (!experiments.is_object() || experiments.empty()) {
-    top.Fail("experiments", "expected an object {\"exp1\": {...}, ...}, got " +
-                                Describe(experiments));
+    top.Fail("experiments",
+             "expected an object {\"exp1\": {...}, ...}, got " + Describe(experiments));
   }
   for (const auto& [name, value] : experiments.items()) {
     JsonObjectReader e(value, file, "experiments." + name);

@@ -4,12 +4,11 @@
 #include <array>
 #include <filesystem>
 #include <map>
+#include <nlohmann/json_fwd.hpp>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
-
-#include <nlohmann/json_fwd.hpp>
 
 #include "bench/metrics/metric_table.h"
 #include "controllers/common/types.h"
@@ -25,9 +24,9 @@ using PaperRow = std::array<std::optional<double>, kJoints>;
 // One experiment's two tables of the paper (settling time; RMSE and IAE), per controller of
 // kPaperControllers.
 struct PaperExperiment {
-  std::string name;        // "exp1"
-  int table_settling = 0;  // the paper's table numbers, e.g. 4
-  int table_errors = 0;    // e.g. 5
+  std::string name;                               // "exp1"
+  int table_settling = 0;                         // the paper's table numbers, e.g. 4
+  int table_errors = 0;                           // e.g. 5
   std::map<std::string, PaperRow> settling_time;  // s
   std::map<std::string, PaperRow> rmse;           // deg, never empty
   std::map<std::string, PaperRow> iae;            // deg s, never empty

@@ -7,8 +7,8 @@
 #include "bench/io/files.h"
 #include "bench/io/input_error.h"
 #include "bench/metrics/metrics_json.h"
-#include "bench/runner/controller_setup.h"
 #include "bench/runner/batch.h"
+#include "bench/runner/controller_setup.h"
 
 namespace eodbench {
 namespace {
@@ -36,12 +36,15 @@ std::string_view SectionKindName(SectionKind kind) {
 
 std::vector<TablesSection> DefaultSections(const std::filesystem::path& scenarios) {
   return {
-      {"The paper's experiments on the ideal plant", SectionKind::kPaper,
+      {"The paper's experiments on the ideal plant",
+       SectionKind::kPaper,
        {scenarios / "exp1.json", scenarios / "exp2.json", scenarios / "exp3.json"}},
-      {"The paper's experiments on the real-arm profile", SectionKind::kPaper,
+      {"The paper's experiments on the real-arm profile",
+       SectionKind::kPaper,
        {scenarios / "real-arm/exp1.json", scenarios / "real-arm/exp2.json",
         scenarios / "real-arm/exp3.json"}},
-      {"The precision suite (real arm, 10 kg)", SectionKind::kPrecision,
+      {"The precision suite (real arm, 10 kg)",
+       SectionKind::kPrecision,
        {scenarios / "precision/small-steps.json", scenarios / "precision/slow-tracking.json",
         scenarios / "precision/knocks.json", scenarios / "precision/grab.json"}},
   };
@@ -68,7 +71,8 @@ Tables BuildTables(const TablesOptions& options, const PaperTables& paper,
       if (tables.scenarios[k] == scenario.name) {
         throw InputError(scenario.file, "name",
                          "another scenario of these tables (" + scenarios[k].scenario.file +
-                             ") has the name '" + scenario.name + "'; results are keyed by "
+                             ") has the name '" + scenario.name +
+                             "'; results are keyed by "
                              "name, so give one of them its own \"name\"");
       }
     }
@@ -76,11 +80,14 @@ Tables BuildTables(const TablesOptions& options, const PaperTables& paper,
     tables.papers.push_back(paper.Find(scenario.paper) != nullptr ? scenario.paper : "");
     tables.descriptions.push_back(scenario.description);
   }
-  if (scenarios.empty()) throw InputError("command line", "--scenarios", "expected at least one scenario");
+  if (scenarios.empty())
+    throw InputError("command line", "--scenarios", "expected at least one scenario");
   for (const auto& [name, file] : options.params) {
-    if (std::find(options.controllers.begin(), options.controllers.end(), name) == options.controllers.end()) {
-      throw InputError("command line", "--params " + name + "=" + file.string(),
-                       "'" + name + "' is not one of the tables' controllers; expected one of --controllers");
+    if (std::find(options.controllers.begin(), options.controllers.end(), name) ==
+        options.controllers.end()) {
+      throw InputError(
+          "command line", "--params " + name + "=" + file.string(),
+          "'" + name + "' is not one of the tables' controllers; expected one of --controllers");
     }
   }
   auto params_of = [&](const std::string& name) -> std::optional<std::filesystem::path> {
@@ -99,29 +106,29 @@ Tables BuildTables(const TablesOptions& options, const PaperTables& paper,
   }
   tables.runs.resize(scenarios.size() * requests.size());
   // A finished run keeps only its metrics: its trace is written (--traces) and dropped.
-  tables.jobs = RunBatch(scenarios, requests, options.jobs,
-                         options.traces ? TraceDetail::kFull : TraceDetail::kMetrics,
-                         [&](size_t k, BatchRun& run) {
-    const std::string& scenario = scenarios[run.scenario].scenario.name;
-    if (options.traces) {
-      WriteFileAtomically(*options.traces / (scenario + "-" + run.plan.name + ".csv"),
-                          TraceCsv(run.result.trace));
-    }
-    TableRun& out = tables.runs[k];
-    out.scenario = scenario;
-    out.controller = run.plan.name;
-    out.status = run.result.status;
-    out.failure_time = run.result.failure_time;
-    out.failure_reason = run.result.failure_reason;
-    out.joints = std::move(run.metrics);
-    out.parameters = std::move(run.plan.parameters);
-    out.wall_seconds = run.result.wall_seconds;
-    out.update_ns_mean = run.result.update_ns_mean;
-    out.update_ns_max = run.result.update_ns_max;
-  });
+  tables.jobs = RunBatch(
+      scenarios, requests, options.jobs,
+      options.traces ? TraceDetail::kFull : TraceDetail::kMetrics, [&](size_t k, BatchRun& run) {
+        const std::string& scenario = scenarios[run.scenario].scenario.name;
+        if (options.traces) {
+          WriteFileAtomically(*options.traces / (scenario + "-" + run.plan.name + ".csv"),
+                              TraceCsv(run.result.trace));
+        }
+        TableRun& out = tables.runs[k];
+        out.scenario = scenario;
+        out.controller = run.plan.name;
+        out.status = run.result.status;
+        out.failure_time = run.result.failure_time;
+        out.failure_reason = run.result.failure_reason;
+        out.joints = std::move(run.metrics);
+        out.parameters = std::move(run.plan.parameters);
+        out.wall_seconds = run.result.wall_seconds;
+        out.update_ns_mean = run.result.update_ns_mean;
+        out.update_ns_max = run.result.update_ns_max;
+      });
   for (const PreparedScenario& p : scenarios) {
-    tables.physics_steps +=
-        static_cast<double>(p.scenario.PhysicsSteps()) * static_cast<double>(tables.controllers.size());
+    tables.physics_steps += static_cast<double>(p.scenario.PhysicsSteps()) *
+                            static_cast<double>(tables.controllers.size());
   }
 
   tables.paper = paper;
@@ -182,27 +189,28 @@ PaperIaeNote MakePaperIaeNote(const PaperTables& paper) {
 
 PaperWindowNote MakePaperWindowNote(const Tables& tables) {
   PaperWindowNote note;
-  const auto section = std::find_if(tables.sections.begin(), tables.sections.end(),
-                                    [](const SectionResult& r) { return r.kind == SectionKind::kPaper; });
+  const auto section =
+      std::find_if(tables.sections.begin(), tables.sections.end(),
+                   [](const SectionResult& r) { return r.kind == SectionKind::kPaper; });
   if (section == tables.sections.end()) return note;
   for (size_t s : section->scenarios) {
-   for (size_t c = 0; c < tables.controllers.size(); ++c) {
-    const TableRun& run = tables.Run(s, c);
-    const PaperExperiment* paper = tables.paper.Find(tables.papers[s]);
-    if (paper == nullptr || run.status != RunStatus::kOk) continue;
-    const auto row = paper->rmse.find(run.controller);
-    if (row == paper->rmse.end()) continue;
-    PaperWindowNote::Row r{tables.papers[s], run.controller, 0.0, 0.0};
-    for (int j = 0; j < kJoints; ++j) {
-      const double theirs = *row->second[j];
-      const JointTrackingMetrics& m = run.joints[j].tracking;
-      r.whole_run += std::pow(std::log(m.rmse / theirs), 2);
-      r.first_10s += std::pow(std::log(m.rmse_10s / theirs), 2);
+    for (size_t c = 0; c < tables.controllers.size(); ++c) {
+      const TableRun& run = tables.Run(s, c);
+      const PaperExperiment* paper = tables.paper.Find(tables.papers[s]);
+      if (paper == nullptr || run.status != RunStatus::kOk) continue;
+      const auto row = paper->rmse.find(run.controller);
+      if (row == paper->rmse.end()) continue;
+      PaperWindowNote::Row r{tables.papers[s], run.controller, 0.0, 0.0};
+      for (int j = 0; j < kJoints; ++j) {
+        const double theirs = *row->second[j];
+        const JointTrackingMetrics& m = run.joints[j].tracking;
+        r.whole_run += std::pow(std::log(m.rmse / theirs), 2);
+        r.first_10s += std::pow(std::log(m.rmse_10s / theirs), 2);
+      }
+      note.whole_run += r.whole_run;
+      note.first_10s += r.first_10s;
+      note.rows.push_back(r);
     }
-    note.whole_run += r.whole_run;
-    note.first_10s += r.first_10s;
-    note.rows.push_back(r);
-   }
   }
   return note;
 }
@@ -216,7 +224,8 @@ json TablesJson(const Tables& tables) {
   out["experiments"] = experiments;
   json paper_of = json::object();
   for (size_t s = 0; s < tables.scenarios.size(); ++s) {
-    paper_of[tables.scenarios[s]] = tables.papers[s].empty() ? json(nullptr) : json(tables.papers[s]);
+    paper_of[tables.scenarios[s]] =
+        tables.papers[s].empty() ? json(nullptr) : json(tables.papers[s]);
   }
   out["paper_of"] = paper_of;
   json sections = json::array();
@@ -236,15 +245,22 @@ json TablesJson(const Tables& tables) {
   const PaperIaeNote& note = tables.paper_iae_note;
   json exceptions = json::array();
   for (const PaperIaeNote::Exception& e : note.exceptions) {
-    exceptions.push_back({{"experiment", e.experiment}, {"controller", e.controller},
-                          {"joint", e.joint}, {"rmse", e.rmse}, {"iae", e.iae}});
+    exceptions.push_back({{"experiment", e.experiment},
+                          {"controller", e.controller},
+                          {"joint", e.joint},
+                          {"rmse", e.rmse},
+                          {"iae", e.iae}});
   }
-  out["paper_iae_note"] = {{"pairs", note.pairs}, {"iae_equals_sqrt10_rmse", note.agreeing},
-                           {"tolerance_relative", note.tolerance}, {"exceptions", exceptions}};
+  out["paper_iae_note"] = {{"pairs", note.pairs},
+                           {"iae_equals_sqrt10_rmse", note.agreeing},
+                           {"tolerance_relative", note.tolerance},
+                           {"exceptions", exceptions}};
   json rows = json::array();
   for (const PaperWindowNote::Row& r : tables.paper_window_note.rows) {
-    rows.push_back({{"experiment", r.experiment}, {"controller", r.controller},
-                    {"whole_run", r.whole_run}, {"first_10s", r.first_10s}});
+    rows.push_back({{"experiment", r.experiment},
+                    {"controller", r.controller},
+                    {"whole_run", r.whole_run},
+                    {"first_10s", r.first_10s}});
   }
   out["paper_window_note"] = {{"sum_log2_rmse_whole_run", tables.paper_window_note.whole_run},
                               {"sum_log2_rmse_first_10s", tables.paper_window_note.first_10s},

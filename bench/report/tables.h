@@ -3,11 +3,10 @@
 
 #include <filesystem>
 #include <map>
+#include <nlohmann/json_fwd.hpp>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json_fwd.hpp>
 
 #include "bench/metrics/metrics.h"
 #include "bench/report/claims.h"
@@ -104,11 +103,11 @@ struct SectionResult {
 
 // Everything `eodbench tables` reports, as values; tables.json and tables.md render it.
 struct Tables {
-  std::vector<std::string> scenarios;    // names, in report order
-  std::vector<std::string> papers;       // per scenario: the paper experiment it stands for, or ""
-  std::vector<std::string> descriptions; // per scenario: its "description"
-  std::vector<std::string> controllers;  // in report order
-  std::vector<TableRun> runs;            // scenario-major: runs[s * controllers + c]
+  std::vector<std::string> scenarios;     // names, in report order
+  std::vector<std::string> papers;        // per scenario: the paper experiment it stands for, or ""
+  std::vector<std::string> descriptions;  // per scenario: its "description"
+  std::vector<std::string> controllers;   // in report order
+  std::vector<TableRun> runs;             // scenario-major: runs[s * controllers + c]
   std::vector<SectionResult> sections;
   PaperTables paper;
   PaperIaeNote paper_iae_note;

@@ -106,11 +106,9 @@ void KnocksTable(std::ostringstream& md, const Tables& tables, size_t s) {
     const TableRun& run = tables.Run(s, c);
     for (const JointMetrics& m : run.joints) {
       for (const DisturbanceMetrics& d : m.disturbances) {
-        md << "| " << Label(run.controller) << " | q" << d.joint << " | "
-           << FormatFixed(d.start, 2) << "–" << FormatFixed(d.end, 2) << " | "
-           << FormatFixed(d.peak_deviation, 3) << " | "
-           << (d.recovery_time ? FormatFixed(*d.recovery_time, 3) : std::string("never"))
-           << " |\n";
+        md << "| " << Label(run.controller) << " | q" << d.joint << " | " << FormatFixed(d.start, 2)
+           << "–" << FormatFixed(d.end, 2) << " | " << FormatFixed(d.peak_deviation, 3) << " | "
+           << (d.recovery_time ? FormatFixed(*d.recovery_time, 3) : std::string("never")) << " |\n";
       }
     }
   }
@@ -119,14 +117,16 @@ void KnocksTable(std::ostringstream& md, const Tables& tables, size_t s) {
 
 void ClaimsTable(std::ostringstream& md, const SectionResult& section) {
   if (section.kind == SectionKind::kPaper) {
-    md << "| claim | on the paper's numbers | in this simulation | evidence (ours) |\n|---|---|---|---|\n";
+    md << "| claim | on the paper's numbers | in this simulation | evidence (ours) "
+          "|\n|---|---|---|---|\n";
   } else {
     md << "| claim | in this simulation | evidence |\n|---|---|---|\n";
   }
   for (size_t k = 0; k < section.claims.size(); ++k) {
     const ClaimVerdict& ours = section.claims[k];
     md << "| " << ours.text << " | ";
-    if (section.kind == SectionKind::kPaper) md << Verdict(section.claims_on_paper[k].holds) << " | ";
+    if (section.kind == SectionKind::kPaper)
+      md << Verdict(section.claims_on_paper[k].holds) << " | ";
     md << "**" << Verdict(ours.holds) << "** | " << ours.evidence << " |\n";
   }
   md << "\n";
@@ -136,19 +136,17 @@ void FurtherMetrics(std::ostringstream& md, const Tables& tables, size_t s) {
   md << "\nOurs only, per joint q1 / q2 / q3. Over the whole run, per eq. (49): RMSE (deg) and "
         "IAE = ∫|e|dt (deg·s). After the transients: steady RMSE (deg) and limit cycle (peak to "
         "peak over each segment's last 2 s, deg). Control effort ∫u²dt (V²·s), share of samples "
-        "saturated at ±12 V, chattering index (V/s), max |e| after first entering the band (deg).\n\n"
-     << "| controller | RMSE (49) | IAE (49) | steady RMSE | limit cycle | effort | saturated | chattering | max e after band |\n"
+        "saturated at ±12 V, chattering index (V/s), max |e| after first entering the band "
+        "(deg).\n\n"
+     << "| controller | RMSE (49) | IAE (49) | steady RMSE | limit cycle | effort | saturated | "
+        "chattering | max e after band |\n"
      << "|---|---|---|---|---|---|---|---|---|\n";
   // Each metric with its digits, in the heading's order.
   constexpr std::pair<Metric, int> kColumns[] = {
-      {Metric::kRmse, 3},
-      {Metric::kIae, 3},
-      {Metric::kSteadyRmse, 3},
-      {Metric::kLimitCycle, 3},
-      {Metric::kEffort, 0},
-      {Metric::kSaturationFraction, 3},
-      {Metric::kChattering, 2},
-      {Metric::kMaxErrorAfterSettling, 3},
+      {Metric::kRmse, 3},       {Metric::kIae, 3},
+      {Metric::kSteadyRmse, 3}, {Metric::kLimitCycle, 3},
+      {Metric::kEffort, 0},     {Metric::kSaturationFraction, 3},
+      {Metric::kChattering, 2}, {Metric::kMaxErrorAfterSettling, 3},
   };
   for (size_t c = 0; c < tables.controllers.size(); ++c) {
     const TableRun& run = tables.Run(s, c);
@@ -163,7 +161,6 @@ void FurtherMetrics(std::ostringstream& md, const Tables& tables, size_t s) {
   }
   md << "\n";
 }
-
 
 void PaperIaeNoteText(std::ostringstream& md, const Tables& tables) {
   const PaperIaeNote& note = tables.paper_iae_note;
@@ -226,8 +223,9 @@ std::string TablesMarkdown(const Tables& tables) {
       PaperIaeNoteText(md, tables);
       noted = true;
     }
-    md << "### " << (section.kind == SectionKind::kPaper ? "The paper's claims (section VI)"
-                                                        : "Precision claims")
+    md << "### "
+       << (section.kind == SectionKind::kPaper ? "The paper's claims (section VI)"
+                                               : "Precision claims")
        << " in this section\n\n";
     ClaimsTable(md, section);
   }

@@ -95,10 +95,12 @@ const std::string kExpectedThresholds =
 // thresholds.thresholds, checked to be an object of objects.
 const json& Bounds(const json& thresholds, const std::string& file) {
   if (!thresholds.is_object()) {
-    throw InputError(file, "thresholds", "expected " + kExpectedThresholds + ", got " + Describe(thresholds));
+    throw InputError(file, "thresholds",
+                     "expected " + kExpectedThresholds + ", got " + Describe(thresholds));
   }
   const json* bounds = Find(thresholds, "thresholds");
-  if (bounds == nullptr) throw InputError(file, "thresholds", "is missing; expected " + kExpectedThresholds);
+  if (bounds == nullptr)
+    throw InputError(file, "thresholds", "is missing; expected " + kExpectedThresholds);
   Object(*bounds, file, "thresholds", "an object of experiments");
   for (const auto& [experiment, controllers] : bounds->items()) {
     Object(controllers, file, "thresholds." + experiment, "an object of controllers");
@@ -131,8 +133,11 @@ json MakeThresholds(const json& tables, const ThresholdRule& rule, const std::st
   json out;
   out["rule"] = "bound = measured * (1 + " + Number(rule.relative) + ") + floor; floors: rmse " +
                 Number(rule.floor_rmse) + " deg, iae " + Number(rule.floor_iae) +
-                " deg*s, settling_time " + Number(rule.floor_settling) + " s, steady_rmse and "
-                "limit_cycle " + Number(rule.floor_steady) + " deg; a null metric (never settled, "
+                " deg*s, settling_time " + Number(rule.floor_settling) +
+                " s, steady_rmse and "
+                "limit_cycle " +
+                Number(rule.floor_steady) +
+                " deg; a null metric (never settled, "
                 "no steady window) has no bound";
   json bounds = json::object();
   const json& experiments = Object(TablesMember(tables, "experiments", tables_file, ""),
@@ -175,7 +180,8 @@ std::vector<std::string> CheckThresholds(const json& thresholds, const json& tab
     const std::string at = "thresholds." + experiment;
     Object(controllers, file, at, "an object of controllers");
     const json* runs = Find(experiments, experiment);
-    if (runs != nullptr) Object(*runs, tables_file, "experiments." + experiment, "an object of controllers");
+    if (runs != nullptr)
+      Object(*runs, tables_file, "experiments." + experiment, "an object of controllers");
     for (const auto& [controller, joints] : controllers.items()) {
       const std::string who = experiment + " " + controller;
       const json* run = runs != nullptr ? Find(*runs, controller) : nullptr;
@@ -204,7 +210,8 @@ std::vector<std::string> CheckThresholds(const json& thresholds, const json& tab
           const json* value = Find(joint, metric);
           if (value == nullptr) throw InputError(file, field + "." + metric, "unknown metric");
           if (value->is_null()) {
-            failures.push_back(who + " " + q + " " + metric + " is null (never settled or no steady window), bound " +
+            failures.push_back(who + " " + q + " " + metric +
+                               " is null (never settled or no steady window), bound " +
                                Number(limit));
             continue;
           }
@@ -222,8 +229,8 @@ std::vector<std::string> CheckThresholds(const json& thresholds, const json& tab
   return failures;
 }
 
-std::vector<std::string> UngatedRuns(const json& thresholds, const json& tables, const std::string& file,
-                                     const std::string& tables_file) {
+std::vector<std::string> UngatedRuns(const json& thresholds, const json& tables,
+                                     const std::string& file, const std::string& tables_file) {
   const json& bounds = Bounds(thresholds, file);
   const json& experiments = Object(TablesMember(tables, "experiments", tables_file, ""),
                                    tables_file, "experiments", "an object of experiments");
@@ -246,11 +253,13 @@ json SelectControllers(const json& made, const std::vector<std::string>& control
   json& bounds = selected["thresholds"];
   for (const std::string& controller : controllers) {
     bool found = false;
-    for (const auto& [experiment, runs] : bounds.items()) found = found || runs.contains(controller);
+    for (const auto& [experiment, runs] : bounds.items())
+      found = found || runs.contains(controller);
     if (!found) {
       throw InputError("command line", flag,
-                       "'" + controller + "' has no bound to derive: the results have no run of it "
-                       "that finished ok");
+                       "'" + controller +
+                           "' has no bound to derive: the results have no run of it "
+                           "that finished ok");
     }
   }
   json kept = json::object();
@@ -263,8 +272,8 @@ json SelectControllers(const json& made, const std::vector<std::string>& control
   return selected;
 }
 
-json MergeThresholds(const json& existing, const json& selected, const std::vector<std::string>& controllers,
-                     const std::string& file) {
+json MergeThresholds(const json& existing, const json& selected,
+                     const std::vector<std::string>& controllers, const std::string& file) {
   Bounds(existing, file);
   const json* rule = Find(existing, "rule");
   if (rule == nullptr || *rule != selected["rule"]) {

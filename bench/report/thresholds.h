@@ -1,10 +1,9 @@
 #ifndef EODBENCH_BENCH_REPORT_THRESHOLDS_H_
 #define EODBENCH_BENCH_REPORT_THRESHOLDS_H_
 
+#include <nlohmann/json_fwd.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json_fwd.hpp>
 
 #include "bench/metrics/metric_table.h"
 
@@ -50,7 +49,8 @@ std::vector<std::string> UngatedRuns(const nlohmann::json& thresholds, const nlo
 
 // `made` (MakeThresholds) restricted to `controllers`; each must have a bound somewhere in it,
 // else an InputError naming `flag`.
-nlohmann::json SelectControllers(const nlohmann::json& made, const std::vector<std::string>& controllers,
+nlohmann::json SelectControllers(const nlohmann::json& made,
+                                 const std::vector<std::string>& controllers,
                                  const std::string& flag);
 
 // `existing` (a thresholds file, `file` in messages) with the bounds of every controller of
@@ -58,7 +58,8 @@ nlohmann::json SelectControllers(const nlohmann::json& made, const std::vector<s
 // controllers' bounds stay exactly as they were. InputError if `existing` is malformed or its
 // "rule" is not `selected`'s (the two would be derived with different margins).
 nlohmann::json MergeThresholds(const nlohmann::json& existing, const nlohmann::json& selected,
-                               const std::vector<std::string>& controllers, const std::string& file);
+                               const std::vector<std::string>& controllers,
+                               const std::string& file);
 }  // namespace eodbench
 
 #endif  // EODBENCH_BENCH_REPORT_THRESHOLDS_H_

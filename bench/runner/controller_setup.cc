@@ -56,7 +56,8 @@ void ApplyOverrides(ParameterList& parameters, const nlohmann::json& overrides,
 
 const LawEntry& CatalogEntryOrThrow(const std::string& name, const std::string& flag) {
   if (const LawEntry* entry = FindInCatalog(name)) return *entry;
-  throw InputError(flag, "", "unknown controller '" + name + "'; expected one of " + CatalogNames());
+  throw InputError(flag, "",
+                   "unknown controller '" + name + "'; expected one of " + CatalogNames());
 }
 
 ParameterList ResolveParameters(const LawEntry& entry, const Scenario& scenario,

@@ -2,11 +2,10 @@
 #define EODBENCH_BENCH_RUNNER_CONTROLLER_SETUP_H_
 
 #include <filesystem>
+#include <nlohmann/json_fwd.hpp>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json_fwd.hpp>
 
 #include "bench/catalog/control_laws.h"
 #include "bench/scenario/scenario.h"

@@ -7,7 +7,8 @@ namespace eodbench {
 RunResult SimulateAndScore(const PreparedScenario& prepared, Controller& controller,
                            std::vector<JointMetrics>* metrics, TraceDetail detail) {
   RunResult result = Simulate(prepared.scenario, prepared.PlantModel(), controller, detail);
-  *metrics = ComputeRunMetrics(result, prepared.voltage_limit, prepared.scenario.plant.disturbances);
+  *metrics =
+      ComputeRunMetrics(result, prepared.voltage_limit, prepared.scenario.plant.disturbances);
   return result;
 }
 

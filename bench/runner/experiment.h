@@ -2,11 +2,10 @@
 #define EODBENCH_BENCH_RUNNER_EXPERIMENT_H_
 
 #include <filesystem>
+#include <nlohmann/json_fwd.hpp>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json_fwd.hpp>
 
 #include "bench/metrics/metrics.h"
 #include "bench/runner/prepared_scenario.h"

@@ -9,8 +9,10 @@ namespace eodbench {
 
 RunMemory EstimateRunMemory(const Scenario& scenario, std::size_t signals, bool csv) {
   RunMemory m;
-  const std::uint64_t steps = static_cast<std::uint64_t>(std::max<long long>(scenario.PhysicsSteps(), 0));
-  const std::uint64_t per_sample = static_cast<std::uint64_t>(std::max(scenario.StepsPerSample(), 1));
+  const std::uint64_t steps =
+      static_cast<std::uint64_t>(std::max<long long>(scenario.PhysicsSteps(), 0));
+  const std::uint64_t per_sample =
+      static_cast<std::uint64_t>(std::max(scenario.StepsPerSample(), 1));
   m.rows = steps + 1;
   m.values_per_row = 19 + 2 + signals + 1;
   m.bytes = m.rows * m.values_per_row * 8 + (steps / per_sample + 1) * 4 * 8;
@@ -27,12 +29,14 @@ void CheckMemoryBudget(const Scenario& scenario, const RunMemory& run, int runs_
                      FormatExact(scenario.timestep) + " s keeps " + std::to_string(run.rows) +
                      " rows x " + std::to_string(run.values_per_row) + " values, about " +
                      FormatBytes(static_cast<double>(run.bytes));
-  if (run.csv_bytes > 0) what += ", plus " + FormatBytes(static_cast<double>(run.csv_bytes)) + " of CSV text";
+  if (run.csv_bytes > 0)
+    what += ", plus " + FormatBytes(static_cast<double>(run.csv_bytes)) + " of CSV text";
   if (n > 1) what += "; " + std::to_string(n) + " at once need " + FormatBytes(need);
   std::string advice = "expected a shorter duration or a larger timestep";
   if (n > 1 && !flag_hint.empty()) {
-    const auto fit = static_cast<long long>(static_cast<double>(kMemoryBudgetBytes) /
-                                            static_cast<double>(std::max<std::uint64_t>(run.total(), 1)));
+    const auto fit =
+        static_cast<long long>(static_cast<double>(kMemoryBudgetBytes) /
+                               static_cast<double>(std::max<std::uint64_t>(run.total(), 1)));
     if (fit >= 1) advice += ", or " + flag_hint + " " + std::to_string(fit);
   }
   throw InputError(scenario.file, "duration, timestep",

@@ -28,8 +28,8 @@ struct PreparedScenario {
   Scenario scenario;
   ModelPtr model{nullptr, mj_deleteModel};  // the MJCF as compiled: nominal model, rendering
   ModelPtr backlash_model{nullptr, mj_deleteModel};  // BuildBacklashModel's, with backlash
-  std::optional<NominalModel> nominal;      // what the controllers are told
-  Vec3 voltage_limit = Vec3::Zero();        // V, per joint, of the nominal motors
+  std::optional<NominalModel> nominal;               // what the controllers are told
+  Vec3 voltage_limit = Vec3::Zero();                 // V, per joint, of the nominal motors
 
   // What a controller built for this scenario is given.
   ControllerContext Context() const;

@@ -1,8 +1,7 @@
 #include "bench/runner/run_plan.h"
 
-#include <stdexcept>
-
 #include <nlohmann/json.hpp>
+#include <stdexcept>
 
 #include "bench/io/input_error.h"
 #include "bench/runner/controller_setup.h"
@@ -32,13 +31,14 @@ RunPlan MakeRunPlan(const Scenario& scenario, const ControllerContext& base_cont
   const std::string& name = entry.law.name;
   if (entry.needs_schedule && request.params_file) {
     throw InputError("command line", "--params",
-                     "the " + name + " controller has no parameters; its schedule comes from "
-                     "--voltages or the scenario's \"voltages\"");
+                     "the " + name +
+                         " controller has no parameters; its schedule comes from "
+                         "--voltages or the scenario's \"voltages\"");
   }
   if (!entry.needs_schedule && request.voltages_file) {
-    throw InputError("command line", "--voltages",
-                     "only --controller " + ScheduleLawNames() +
-                         " takes a voltage schedule, not " + name);
+    throw InputError(
+        "command line", "--voltages",
+        "only --controller " + ScheduleLawNames() + " takes a voltage schedule, not " + name);
   }
   RunPlan plan;
   plan.name = name;
@@ -52,8 +52,9 @@ RunPlan MakeRunPlan(const Scenario& scenario, const ControllerContext& base_cont
     if (request.voltages_file) source = request.voltages_file->string();
     if (schedule.empty()) {
       throw InputError(scenario.file, "voltages",
-                       "the " + name + " controller needs a schedule: --voltages FILE.csv or a "
-                       "\"voltages\" array in the scenario");
+                       "the " + name +
+                           " controller needs a schedule: --voltages FILE.csv or a "
+                           "\"voltages\" array in the scenario");
     }
     context.schedule = schedule;
   } else {
@@ -70,7 +71,8 @@ RunPlan MakeRunPlan(const Scenario& scenario, const ControllerContext& base_cont
   } catch (const std::invalid_argument& e) {
     throw InputError(source, entry.needs_schedule ? "voltages" : "controllers." + name, e.what());
   }
-  plan.memory = EstimateRunMemory(scenario, plan.controller->SignalNames().size(), request.csv_trace);
+  plan.memory =
+      EstimateRunMemory(scenario, plan.controller->SignalNames().size(), request.csv_trace);
   CheckMemoryBudget(scenario, plan.memory, request.runs_at_once, request.budget_flag);
   return plan;
 }

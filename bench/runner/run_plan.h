@@ -3,10 +3,9 @@
 
 #include <filesystem>
 #include <memory>
+#include <nlohmann/json_fwd.hpp>
 #include <optional>
 #include <string>
-
-#include <nlohmann/json_fwd.hpp>
 
 #include "bench/catalog/control_laws.h"
 #include "bench/runner/memory_budget.h"
@@ -26,8 +25,8 @@ struct ControllerRequest {
   std::string overrides_field{};  // e.g. "controllers.pid-fast.params"
   // The voltage schedule of a law that needs one (--voltages); else the scenario's "voltages".
   std::optional<std::filesystem::path> voltages_file{};
-  bool csv_trace = false;  // the run's trace will be written as CSV (memory)
-  int runs_at_once = 1;    // runs of this size held at once (memory budget)
+  bool csv_trace = false;     // the run's trace will be written as CSV (memory)
+  int runs_at_once = 1;       // runs of this size held at once (memory budget)
   std::string budget_flag{};  // what the user can change besides the scenario ("--jobs")
 };
 

@@ -1,9 +1,9 @@
 #include "bench/runner/run_report.h"
 
+#include <mujoco/mujoco.h>
+
 #include <algorithm>
 #include <numbers>
-
-#include <mujoco/mujoco.h>
 
 #include "bench/metrics/metrics_json.h"
 #include "bench/runner/controller_setup.h"
@@ -34,7 +34,8 @@ std::vector<JointMetrics> ComputeRunMetrics(const RunResult& result, const Vec3&
     JointMetrics m;
     m.tracking = ComputeTrackingMetrics(i + 1, trace.t, qd, q);
     m.control = ComputeControlMetrics(result.sample_t, sample_u, trace.t.back(), control);
-    if (!by_start.empty()) m.disturbances = ComputeDisturbanceMetrics(i + 1, trace.t, qd, q, by_start);
+    if (!by_start.empty())
+      m.disturbances = ComputeDisturbanceMetrics(i + 1, trace.t, qd, q, by_start);
     joints.push_back(std::move(m));
   }
   return joints;

@@ -1,9 +1,8 @@
 #ifndef EODBENCH_BENCH_RUNNER_RUN_REPORT_H_
 #define EODBENCH_BENCH_RUNNER_RUN_REPORT_H_
 
-#include <vector>
-
 #include <nlohmann/json_fwd.hpp>
+#include <vector>
 
 #include "bench/metrics/metrics.h"
 #include "bench/plant/plant_effects.h"

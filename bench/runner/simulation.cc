@@ -140,16 +140,16 @@ RunResult Simulate(const Scenario& scenario, const mjModel& model, Controller& c
   if (result.status == RunStatus::kOk && bad_signal) {
     result.status = RunStatus::kDiverged;
     result.failure_time = bad_signal->first;
-    result.failure_reason = "controller signal " + trace.signal_names[bad_signal->second] +
-                            " became non-finite";
+    result.failure_reason =
+        "controller signal " + trace.signal_names[bad_signal->second] + " became non-finite";
   }
   if (result.status == RunStatus::kOk) {
     for (size_t k = 0; k < trace.signals.size(); ++k) {
       if (!std::isfinite(trace.signals[k])) {
         result.status = RunStatus::kDiverged;
         result.failure_time = trace.t[k / std::max<size_t>(n_signals, 1)];
-        result.failure_reason = "controller signal " + trace.signal_names[k % n_signals] +
-                                " became non-finite";
+        result.failure_reason =
+            "controller signal " + trace.signal_names[k % n_signals] + " became non-finite";
         break;
       }
     }

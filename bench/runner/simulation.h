@@ -14,13 +14,13 @@ namespace eodbench {
 // Everything a run records, one row per physics step from t = 0 to t = duration inclusive.
 // SI units here (rad, rad/s, V); the CSV writer converts angles to degrees.
 struct Trace {
-  std::vector<double> t;        // s
-  std::vector<Vec3> qd;         // reference, rad
-  std::vector<Vec3> q;          // true joint angles, rad
-  std::vector<Vec3> qdot;       // true joint rates, rad/s
-  std::vector<Vec3> u;          // voltage applied over [t, t + dt), V (clamped)
-  std::vector<Vec3> q_measured;     // the controller's last reading, rad
-  std::vector<Vec3> qdot_measured;  // the controller's last rate estimate, rad/s
+  std::vector<double> t;              // s
+  std::vector<Vec3> qd;               // reference, rad
+  std::vector<Vec3> q;                // true joint angles, rad
+  std::vector<Vec3> qdot;             // true joint rates, rad/s
+  std::vector<Vec3> u;                // voltage applied over [t, t + dt), V (clamped)
+  std::vector<Vec3> q_measured;       // the controller's last reading, rad
+  std::vector<Vec3> qdot_measured;    // the controller's last rate estimate, rad/s
   std::vector<unsigned char> sample;  // 1 where a control sample was taken at this row
   std::vector<std::string> signal_names;
   std::vector<double> signals;  // row-major, rows x signal_names.size(), after the last update
@@ -45,14 +45,14 @@ std::string_view RunStatusName(RunStatus status);
 
 struct RunResult {
   RunStatus status = RunStatus::kOk;
-  double failure_time = 0.0;    // s, when kDiverged
+  double failure_time = 0.0;  // s, when kDiverged
   std::string failure_reason;
   Trace trace;
   std::vector<double> sample_t;  // s, the time of each control sample
   std::vector<Vec3> sample_u;    // V, the clamped voltage applied from each control sample on
-  double update_ns_mean = 0.0;  // wall time of Controller::Update, measured by the runner
+  double update_ns_mean = 0.0;   // wall time of Controller::Update, measured by the runner
   double update_ns_max = 0.0;
-  double wall_seconds = 0.0;    // the whole simulation loop
+  double wall_seconds = 0.0;  // the whole simulation loop
 };
 
 // Runs one scenario with one controller (already built; Reset is called here) on a fresh

@@ -17,8 +17,8 @@ namespace {
 Vec3 ReadTriple(const nlohmann::json& value, const std::string& file, const std::string& field,
                 double min, double max, const std::string& unit) {
   if (!value.is_array() || value.size() != static_cast<size_t>(kJoints)) {
-    throw InputError(file, field, "expected an array of 3 numbers (" + unit + "), got " +
-                                      Describe(value));
+    throw InputError(file, field,
+                     "expected an array of 3 numbers (" + unit + "), got " + Describe(value));
   }
   Vec3 v;
   for (int i = 0; i < kJoints; ++i) {
@@ -48,8 +48,8 @@ PlantEffects ReadPlant(const nlohmann::json& value, const std::string& file) {
   JsonObjectReader r(value, file, "plant");
   for (const EffectEntry& e : Effects()) {
     if (e.section != EffectSection::kPlant) continue;
-    if (std::optional<Vec3> v = ReadPerJoint(r, std::string(e.key), e.legal.min, e.legal.max,
-                                             std::string(e.unit))) {
+    if (std::optional<Vec3> v =
+            ReadPerJoint(r, std::string(e.key), e.legal.min, e.legal.max, std::string(e.unit))) {
       SetEffect(e.effect, *v, p);
     }
   }
@@ -62,7 +62,8 @@ std::vector<TorquePulse> ReadDisturbances(const nlohmann::json& value, const std
   if (!value.is_array()) {
     throw InputError(file, "disturbances",
                      "expected an array of {\"joint\": 1-3, \"t\": s, \"duration\": s, "
-                     "\"torque_nm\": N m}, got " + Describe(value));
+                     "\"torque_nm\": N m}, got " +
+                         Describe(value));
   }
   std::vector<TorquePulse> pulses;
   for (size_t k = 0; k < value.size(); ++k) {
@@ -85,7 +86,8 @@ SensorConfig ReadSensors(const nlohmann::json& value, const std::string& file,
     // Shorthand: "sensors": "ideal" or "realistic".
     const std::string mode = value.get<std::string>();
     if (mode != "ideal" && mode != "realistic") {
-      throw InputError(file, "sensors", "expected \"ideal\", \"realistic\" or an object, got \"" + mode + "\"");
+      throw InputError(file, "sensors",
+                       "expected \"ideal\", \"realistic\" or an object, got \"" + mode + "\"");
     }
     config.mode = mode == "ideal" ? SensorConfig::Mode::kIdeal : SensorConfig::Mode::kRealistic;
     return config;
@@ -123,14 +125,15 @@ ReferenceTrajectory ReadReference(const nlohmann::json& value, const std::string
       const std::string path = "reference.table[" + std::to_string(k) + "]";
       JsonObjectReader row(table[k], file, path);
       const double t = row.Number("t", 0.0, duration, "s");
-      if (k == 0 && t != 0.0) row.Fail("t", "expected the first row at t = 0, got " + FormatExact(t));
+      if (k == 0 && t != 0.0)
+        row.Fail("t", "expected the first row at t = 0, got " + FormatExact(t));
       if (k > 0 && !(t > steps.times.back())) {
         row.Fail("t", "expected times to increase strictly, got " + Describe(table[k]["t"]) +
                           " after " + Describe(table[k - 1]["t"]));
       }
       steps.times.push_back(t);
-      steps.values.push_back(ReadTriple(row.Required("q"), file, path + ".q", -kMaxAbsAngle,
-                                        kMaxAbsAngle, "deg"));
+      steps.values.push_back(
+          ReadTriple(row.Required("q"), file, path + ".q", -kMaxAbsAngle, kMaxAbsAngle, "deg"));
       row.Finish();
     }
     r.Finish();
@@ -186,7 +189,8 @@ std::vector<VoltageRow> CheckSchedule(std::vector<VoltageRow> rows, const std::s
     }
     for (int i = 0; i < kJoints; ++i) {
       if (std::abs(rows[k].u[i]) > kMaxAbsVoltage) {
-        throw InputError(file, field + " row " + std::to_string(k + 1) + " u" + std::to_string(i + 1),
+        throw InputError(file,
+                         field + " row " + std::to_string(k + 1) + " u" + std::to_string(i + 1),
                          "expected a voltage within +-1000 V");
       }
     }
@@ -220,8 +224,9 @@ Scenario ParseScenario(const nlohmann::json& json, const std::string& file,
   if (const nlohmann::json* name = r.Optional("name")) {
     const std::string text = name->is_string() ? name->get<std::string>() : "";
     const bool ok = !text.empty() && text.size() <= 64 &&
-                    text.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
-                                           "0123456789_.-") == std::string::npos &&
+                    text.find_first_not_of(
+                        "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                        "0123456789_.-") == std::string::npos &&
                     text[0] != '.' && text[0] != '-';
     if (!ok) {
       r.Fail("name", "expected 1 to 64 letters, digits, '_', '.' or '-' (not first), got " +
@@ -243,16 +248,15 @@ Scenario ParseScenario(const nlohmann::json& json, const std::string& file,
   s.control_period = r.NumberOr("control_period", 0.01, s.timestep, kMaxControlPeriod, "s");
   const double ratio = s.control_period / s.timestep;
   if (std::abs(ratio - std::round(ratio)) > 1e-9 * ratio) {
-    r.Fail("control_period", "expected a whole multiple of timestep (" +
-                                 FormatExact(s.timestep) + " s), got " +
-                                 FormatExact(s.control_period));
+    r.Fail("control_period", "expected a whole multiple of timestep (" + FormatExact(s.timestep) +
+                                 " s), got " + FormatExact(s.control_period));
   }
   if (s.duration < s.control_period) {
-    r.Fail("duration", "expected at least one control period (" +
-                           FormatExact(s.control_period) + " s)");
+    r.Fail("duration",
+           "expected at least one control period (" + FormatExact(s.control_period) + " s)");
   }
-  s.initial_pose_deg = ReadTriple(r.Required("initial_pose"), file, "initial_pose",
-                                  -kMaxAbsAngle, kMaxAbsAngle, "deg");
+  s.initial_pose_deg = ReadTriple(r.Required("initial_pose"), file, "initial_pose", -kMaxAbsAngle,
+                                  kMaxAbsAngle, "deg");
   s.payload_mass = r.NumberOr("payload_mass", 0.0, 0.0, kMaxPayload, "kg");
   if (const nlohmann::json* plant = r.Optional("plant")) s.plant = ReadPlant(*plant, file);
   if (const nlohmann::json* disturbances = r.Optional("disturbances")) {

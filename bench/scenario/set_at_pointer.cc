@@ -3,10 +3,9 @@
 #include <algorithm>
 #include <cctype>
 #include <charconv>
+#include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 namespace eodbench {
 namespace {
@@ -46,10 +45,10 @@ void SetAtPointer(nlohmann::json& scenario, const std::string& pointer,
     }
     if (node->is_array()) {
       size_t index = 0;
-      const bool fits = is_index &&
-                        std::from_chars(token.data(), token.data() + token.size(), index).ec ==
-                            std::errc() &&
-                        index < node->size();
+      const bool fits =
+          is_index &&
+          std::from_chars(token.data(), token.data() + token.size(), index).ec == std::errc() &&
+          index < node->size();
       if (!fits) {
         throw std::invalid_argument("'" + token + "' is not an index of the " +
                                     std::to_string(node->size()) + "-element array there");
@@ -58,7 +57,8 @@ void SetAtPointer(nlohmann::json& scenario, const std::string& pointer,
     } else if (node->is_object()) {
       if (!last && !node->contains(token)) {
         if (is_index_token(tokens[k + 1])) {
-          throw std::invalid_argument("there is no '" + token + "' to index; give it a value "
+          throw std::invalid_argument("there is no '" + token +
+                                      "' to index; give it a value "
                                       "(a number or [q1, q2, q3]) in the base scenario or in "
                                       "the campaign's \"set\"");
         }
@@ -66,8 +66,7 @@ void SetAtPointer(nlohmann::json& scenario, const std::string& pointer,
       }
       node = &(*node)[token];
     } else {
-      throw std::invalid_argument("'" + token + "' goes into a " +
-                                  std::string(node->type_name()) +
+      throw std::invalid_argument("'" + token + "' goes into a " + std::string(node->type_name()) +
                                   ", which has no members or elements");
     }
   }

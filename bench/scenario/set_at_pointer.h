@@ -1,9 +1,8 @@
 #ifndef EODBENCH_BENCH_SCENARIO_SET_AT_POINTER_H_
 #define EODBENCH_BENCH_SCENARIO_SET_AT_POINTER_H_
 
-#include <string>
-
 #include <nlohmann/json_fwd.hpp>
+#include <string>
 
 namespace eodbench {
 
@@ -12,7 +11,8 @@ namespace eodbench {
 // [v, v, v] first. Throws std::invalid_argument saying what is in the way otherwise (a
 // malformed pointer included).
 // Campaigns' "set" and "vary" and the sensitivity study's effects edit scenarios this way.
-void SetAtPointer(nlohmann::json& scenario, const std::string& pointer, const nlohmann::json& value);
+void SetAtPointer(nlohmann::json& scenario, const std::string& pointer,
+                  const nlohmann::json& value);
 
 }  // namespace eodbench
 

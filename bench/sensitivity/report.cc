@@ -11,9 +11,9 @@
 namespace eodbench {
 namespace {
 
-constexpr double kNoMove = 1e-3;     // a relative change below 0.1 % is "no change"
-constexpr size_t kMaxListed = 4;     // ranking changes listed per effect in the findings
-constexpr double kSeparates = 1.2;   // a spread below this everywhere: the metric does not separate
+constexpr double kNoMove = 1e-3;    // a relative change below 0.1 % is "no change"
+constexpr size_t kMaxListed = 4;    // ranking changes listed per effect in the findings
+constexpr double kSeparates = 1.2;  // a spread below this everywhere: the metric does not separate
 
 bool Finite(double v) { return std::isfinite(v); }
 
@@ -31,7 +31,8 @@ std::string WithUnit(double v, Metric metric) {
 
 std::string Level(const EffectEntry& effect, double value) {
   if (effect.unit.empty()) return FormatExact(value);
-  const std::string unit = effect.unit == "samples" && value == 1.0 ? "sample" : std::string(effect.unit);
+  const std::string unit =
+      effect.unit == "samples" && value == 1.0 ? "sample" : std::string(effect.unit);
   return FormatExact(value) + " " + unit;
 }
 
@@ -43,7 +44,8 @@ std::string Change(double v, double v0, Metric metric) {
   if (!Finite(v0)) return "";
   if (v0 < MetricFloor(metric)) {
     if (v == v0) return "";
-    return (v > v0 ? "+" : "") + FormatSignificant(v - v0, 2) + " " + std::string(MetricInfoOf(metric).unit);
+    return (v > v0 ? "+" : "") + FormatSignificant(v - v0, 2) + " " +
+           std::string(MetricInfoOf(metric).unit);
   }
   const double pct = 100.0 * (v / v0 - 1.0);
   std::string s = FormatFixed(pct, std::fabs(pct) < 10.0 ? 1 : 0);
@@ -103,7 +105,8 @@ std::optional<HeadlineMove> LargestMove(const Study& study, size_t e) {
   const RunScore& run = study.Run(best.plant, best.scenario, best.controller);
   double largest = -1.0;
   for (int j = 0; j < kJoints; ++j) {
-    const double a = JointValue(base.joints[j], best.metric), b = JointValue(run.joints[j], best.metric);
+    const double a = JointValue(base.joints[j], best.metric),
+                 b = JointValue(run.joints[j], best.metric);
     if (Finite(a) && Finite(b) && std::fabs(b - a) > largest) {
       largest = std::fabs(b - a);
       best.joint = j;
@@ -133,7 +136,8 @@ void ComparePlant(const Study& study, size_t p, PlantChanges& changes) {
       }
     }
     changes.flips += Flips(base, now).size();
-    if (BestChanged(base, now)) changes.best.push_back({p, cell.scenario, cell.metric, now.best, base.best});
+    if (BestChanged(base, now))
+      changes.best.push_back({p, cell.scenario, cell.metric, now.best, base.best});
     ++changes.cells;
   }
 }
@@ -183,11 +187,13 @@ std::string Text(const Study& study, const EffectFinding& f) {
   const EffectEntry& effect = EffectInfo(study.effects[f.effect].effect);
   const auto level = [&](size_t plant) { return Level(effect, study.plants[plant].value); };
   std::string s = f.move ? Text(study, *f.move) + "."
-                         : "`" + std::string(effect.key) + "` moves no finite headline metric by 0.1 % or more.";
+                         : "`" + std::string(effect.key) +
+                               "` moves no finite headline metric by 0.1 % or more.";
   const std::vector<ValueChange>& values = f.changes.values;
   if (!values.empty()) {
     const ValueChange& v = values.front();
-    s += " " + std::to_string(values.size()) + (values.size() == 1 ? " run changes" : " runs change") +
+    s += " " + std::to_string(values.size()) +
+         (values.size() == 1 ? " run changes" : " runs change") +
          " kind: " + study.controllers[v.controller] + (v.gains ? " gains a " : " loses its ") +
          std::string(MetricKey(v.metric)) + " on " + study.scenarios[v.scenario] + " at " +
          level(v.plant) + (values.size() > 1 ? ", …" : "") + ".";
@@ -215,19 +221,21 @@ std::string Text(const Study& study, const UnmovedFinding& f) {
   std::string s = "No headline metric of any controller moves by 0.1 % or more with ";
   for (size_t k = 0; k < f.effects.size(); ++k) {
     const EffectLevels& e = study.effects[f.effects[k]];
-    s += std::string(k == 0 ? "" : k + 1 == f.effects.size() ? " or " : ", ") + "`" +
-         std::string(EffectInfo(e.effect).key) + "` (" + Level(EffectInfo(e.effect), e.low) + " to " +
-         Level(EffectInfo(e.effect), e.high) + ")";
+    s += std::string(k == 0                      ? ""
+                     : k + 1 == f.effects.size() ? " or "
+                                                 : ", ") +
+         "`" + std::string(EffectInfo(e.effect).key) + "` (" + Level(EffectInfo(e.effect), e.low) +
+         " to " + Level(EffectInfo(e.effect), e.high) + ")";
   }
   return s + ".";
 }
 
 std::string Text(const Study& study, const SpreadFinding& f) {
-  std::string s = std::string(f.kind == SectionKind::kPaper ? "Paper experiments" : "Precision suite") +
-                  ", " + std::string(MetricKey(f.metric)) +
-                  ": on the ideal plant the worst controller is at most " +
-                  Spread(f.baseline_spread) + "× the best" +
-                  (f.baseline_scenario ? " (" + study.scenarios[*f.baseline_scenario] + ")" : "");
+  std::string s =
+      std::string(f.kind == SectionKind::kPaper ? "Paper experiments" : "Precision suite") + ", " +
+      std::string(MetricKey(f.metric)) + ": on the ideal plant the worst controller is at most " +
+      Spread(f.baseline_spread) + "× the best" +
+      (f.baseline_scenario ? " (" + study.scenarios[*f.baseline_scenario] + ")" : "");
   if (f.widest) {
     const SpreadFinding::Widening& w = *f.widest;
     s += "; the effect that widens a spread most is " + EffectAt(study, w.plant) + " on " +
@@ -236,7 +244,8 @@ std::string Text(const Study& study, const SpreadFinding& f) {
   }
   if (f.largest_spread < kSeparates) {
     s += ". With every effect of the study the controllers stay within " +
-         Spread(f.largest_spread) + "× of each other on it: no single imperfection separates them there";
+         Spread(f.largest_spread) +
+         "× of each other on it: no single imperfection separates them there";
   }
   return s + ".";
 }
@@ -287,15 +296,20 @@ nlohmann::json StudyJson(const Study& study) {
   }
   j["scenarios"] = nlohmann::json::array();
   for (size_t s = 0; s < study.scenarios.size(); ++s) {
-    j["scenarios"].push_back({{"name", study.scenarios[s]}, {"kind", SectionKindName(study.kinds[s])}});
+    j["scenarios"].push_back(
+        {{"name", study.scenarios[s]}, {"kind", SectionKindName(study.kinds[s])}});
   }
   j["controllers"] = study.controllers;
   j["effects"] = nlohmann::json::array();
   for (const EffectLevels& e : study.effects) {
     const EffectEntry& effect = EffectInfo(e.effect);
-    j["effects"].push_back({{"key", effect.key}, {"pointer", effect.Pointer()},
-                            {"unit", effect.unit}, {"off", effect.off}, {"low", e.low},
-                            {"high", e.high}, {"meaning", effect.meaning}});
+    j["effects"].push_back({{"key", effect.key},
+                            {"pointer", effect.Pointer()},
+                            {"unit", effect.unit},
+                            {"off", effect.off},
+                            {"low", e.low},
+                            {"high", e.high},
+                            {"meaning", effect.meaning}});
   }
   j["plants"] = nlohmann::json::array();
   j["results"] = nlohmann::json::array();
@@ -323,7 +337,8 @@ nlohmann::json StudyJson(const Study& study) {
           }
           joints.push_back(joint);
         }
-        controllers[study.controllers[c]] = {{"ok", run.ok}, {"headline", headline}, {"joints", joints}};
+        controllers[study.controllers[c]] = {
+            {"ok", run.ok}, {"headline", headline}, {"joints", joints}};
       }
       nlohmann::json rankings = nlohmann::json::object();
       for (Metric m : metrics) {
@@ -352,19 +367,22 @@ std::string StudyMarkdown(const Study& study) {
   const std::vector<Cell> cells = Cells(study);
   std::string md;
   md += "# Sensitivity: the real arm's imperfections one at a time\n\n";
-  md += "Generated by `eodbench sensitivity` (do not edit; the design, the ranges and what the "
-        "columns mean are in `bench/sensitivity/README.md`). Every scenario runs with every "
-        "plant effect stripped (the baseline: the ideal plant, the scenario's own payload, "
-        "knocks and grab), then with one effect alone at the low and at the high end of its "
-        "plausible range. Each number is the mean over the three joints; lower is better. A "
-        "controller is ranked ahead of another only when it is more than " +
-        FormatFixed(100.0 * kRankTolerance, 0) +
-        " % better; spread = worst / best of the controllers.\n\n";
+  md +=
+      "Generated by `eodbench sensitivity` (do not edit; the design, the ranges and what the "
+      "columns mean are in `bench/sensitivity/README.md`). Every scenario runs with every "
+      "plant effect stripped (the baseline: the ideal plant, the scenario's own payload, "
+      "knocks and grab), then with one effect alone at the low and at the high end of its "
+      "plausible range. Each number is the mean over the three joints; lower is better. A "
+      "controller is ranked ahead of another only when it is more than " +
+      FormatFixed(100.0 * kRankTolerance, 0) +
+      " % better; spread = worst / best of the controllers.\n\n";
   md += "## What it says\n\n";
   for (const Finding& f : StudyFindings(study)) md += "- " + FindingText(study, f) + "\n";
   md += "\n## Summary per effect\n\n";
-  md += "| effect | meaning | level | best changes (cells) | reversed pairs | largest spread, paper | "
-        "largest spread, precision |\n|---|---|---|---|---|---|---|\n";
+  md +=
+      "| effect | meaning | level | best changes (cells) | reversed pairs | largest spread, paper "
+      "| "
+      "largest spread, precision |\n|---|---|---|---|---|---|---|\n";
   auto largest_spread = [&](size_t p, SectionKind kind) {
     double largest = 0.0;
     std::string where = "–";
@@ -379,8 +397,8 @@ std::string StudyMarkdown(const Study& study) {
     }
     return where;
   };
-  md += "| baseline | the ideal plant | – | – | – | " + largest_spread(0, SectionKind::kPaper) + " | " +
-        largest_spread(0, SectionKind::kPrecision) + " |\n";
+  md += "| baseline | the ideal plant | – | – | – | " + largest_spread(0, SectionKind::kPaper) +
+        " | " + largest_spread(0, SectionKind::kPrecision) + " |\n";
   for (size_t e = 0; e < study.effects.size(); ++e) {
     const EffectEntry& effect = EffectInfo(study.effects[e].effect);
     for (bool high : {false, true}) {
@@ -390,7 +408,8 @@ std::string StudyMarkdown(const Study& study) {
       md += "| `" + std::string(effect.key) + "` | " + std::string(effect.meaning) + " | " +
             Level(effect, study.plants[p].value) + " | " + std::to_string(changes.best.size()) +
             " of " + std::to_string(changes.cells) + " | " + std::to_string(changes.flips) + " | " +
-            largest_spread(p, SectionKind::kPaper) + " | " + largest_spread(p, SectionKind::kPrecision) + " |\n";
+            largest_spread(p, SectionKind::kPaper) + " | " +
+            largest_spread(p, SectionKind::kPrecision) + " |\n";
     }
   }
 
@@ -400,7 +419,8 @@ std::string StudyMarkdown(const Study& study) {
     header += " " + c + " |";
     rule += "---|";
   }
-  md += "\n## Baseline: every effect stripped\n\n" + header + " best | spread |\n" + rule + "---|---|\n";
+  md += "\n## Baseline: every effect stripped\n\n" + header + " best | spread |\n" + rule +
+        "---|---|\n";
   for (const Cell& cell : cells) {
     const Ranking r = RankControllers(study, 0, cell.scenario, cell.metric);
     md += "| " + study.scenarios[cell.scenario] + " | " + std::string(MetricKey(cell.metric)) +
@@ -429,7 +449,8 @@ std::string StudyMarkdown(const Study& study) {
               " | " + Level(effect, study.plants[p].value) + " |";
         for (size_t c = 0; c < r.values.size(); ++c) {
           const std::string change = Change(r.values[c], base.values[c], cell.metric);
-          md += " " + Number(r.values[c], cell.metric) + (change.empty() ? "" : " (" + change + ")") + " |";
+          md += " " + Number(r.values[c], cell.metric) +
+                (change.empty() ? "" : " (" + change + ")") + " |";
         }
         const std::string flips = FlipText(study, Flips(base, r));
         md += " " + Names(study, r.best) + " | " + Spread(r.spread) + " | " +

@@ -2,12 +2,11 @@
 #define EODBENCH_BENCH_SENSITIVITY_REPORT_H_
 
 #include <cstddef>
+#include <nlohmann/json_fwd.hpp>
 #include <optional>
 #include <string>
 #include <variant>
 #include <vector>
-
-#include <nlohmann/json_fwd.hpp>
 
 #include "bench/sensitivity/study.h"
 
@@ -83,10 +82,10 @@ struct SpreadFinding {
   };
   SectionKind kind = SectionKind::kPaper;
   Metric metric = Metric::kRmse10s;
-  double baseline_spread = 0.0;              // the largest finite one on the baseline (0: none)
+  double baseline_spread = 0.0;               // the largest finite one on the baseline (0: none)
   std::optional<size_t> baseline_scenario{};  // where it is
-  std::optional<Widening> widest{};          // the largest growth of a cell's finite spread
-  double largest_spread = 0.0;               // on any plant, the baseline included
+  std::optional<Widening> widest{};           // the largest growth of a cell's finite spread
+  double largest_spread = 0.0;                // on any plant, the baseline included
 };
 
 // Runs that diverged (Study::failures).

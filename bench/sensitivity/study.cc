@@ -111,16 +111,19 @@ Study RunStudy(const StudyOptions& options) {
     // The file as it is must be a valid scenario: an effect out of range is a mistake in it
     // even though the study strips it.
     const Scenario base = StripEffects(ReadScenario(source.path));
-    if (std::find(study.scenarios.begin(), study.scenarios.end(), base.name) != study.scenarios.end()) {
-      throw InputError(file, "name", "expected a name no other scenario of the study has, got '" +
-                                         base.name + "' twice");
+    if (std::find(study.scenarios.begin(), study.scenarios.end(), base.name) !=
+        study.scenarios.end()) {
+      throw InputError(
+          file, "name",
+          "expected a name no other scenario of the study has, got '" + base.name + "' twice");
     }
     study.scenarios.push_back(base.name);
     study.kinds.push_back(source.kind);
     for (size_t p = 0; p < study.plants.size(); ++p) {
       const StudyPlant& plant = study.plants[p];
-      Scenario scenario =
-          plant.effect < 0 ? base : WithEffect(base, options.effects[plant.effect].effect, plant.value);
+      Scenario scenario = plant.effect < 0
+                              ? base
+                              : WithEffect(base, options.effects[plant.effect].effect, plant.value);
       prepared[p * n_scenarios + s] = PrepareScenario(std::move(scenario), &models);
     }
     for (const std::string& name : options.controllers) MakeRunPlan(prepared[s], {.law = name});
@@ -132,21 +135,22 @@ Study RunStudy(const StudyOptions& options) {
   study.runs.assign(count, {});
   std::vector<std::string> failure(count);
   std::vector<double> steps(count, 0.0);
-  study.jobs = RunBatch(prepared, requests, options.jobs, TraceDetail::kMetrics,
-                        [&](size_t k, BatchRun& run) {
-    const size_t ps = run.scenario;  // p * n_scenarios + s
-    const RunResult& result = run.result;
-    steps[k] = static_cast<double>(prepared[ps].scenario.PhysicsSteps());
-    RunScore& score = study.runs[k];
-    if (result.status != RunStatus::kOk) {
-      failure[k] = study.scenarios[ps % n_scenarios] + "/" + run.plan.name + "/" +
-                   PlantLabel(options.effects, study.plants[ps / n_scenarios]) + ": at t = " +
-                   FormatExact(result.failure_time) + " s: " + result.failure_reason;
-      return;
-    }
-    score.ok = true;
-    for (int j = 0; j < kJoints; ++j) score.joints[j] = std::move(run.metrics[j]);
-  });
+  study.jobs = RunBatch(
+      prepared, requests, options.jobs, TraceDetail::kMetrics, [&](size_t k, BatchRun& run) {
+        const size_t ps = run.scenario;  // p * n_scenarios + s
+        const RunResult& result = run.result;
+        steps[k] = static_cast<double>(prepared[ps].scenario.PhysicsSteps());
+        RunScore& score = study.runs[k];
+        if (result.status != RunStatus::kOk) {
+          failure[k] = study.scenarios[ps % n_scenarios] + "/" + run.plan.name + "/" +
+                       PlantLabel(options.effects, study.plants[ps / n_scenarios]) +
+                       ": at t = " + FormatExact(result.failure_time) +
+                       " s: " + result.failure_reason;
+          return;
+        }
+        score.ok = true;
+        for (int j = 0; j < kJoints; ++j) score.joints[j] = std::move(run.metrics[j]);
+      });
   for (size_t k = 0; k < count; ++k) {
     if (!failure[k].empty()) study.failures.push_back(failure[k]);
     study.physics_steps += steps[k];

@@ -33,10 +33,10 @@ struct EffectLevels {
 EffectLevels PriorLevels(Effect effect);
 
 struct StudyOptions {
-  std::vector<StudyScenario> scenarios;    // in report order
-  std::vector<std::string> controllers;    // catalog names, in report order
-  std::vector<EffectLevels> effects;       // in report order
-  int jobs = 1;                            // worker threads; results do not depend on it
+  std::vector<StudyScenario> scenarios;  // in report order
+  std::vector<std::string> controllers;  // catalog names, in report order
+  std::vector<EffectLevels> effects;     // in report order
+  int jobs = 1;                          // worker threads; results do not depend on it
 };
 
 // The headline metrics are metrics of the table (bench/metrics/metric_table.h), each the mean
@@ -74,14 +74,14 @@ struct StudyPlant {
 };
 
 struct Study {
-  std::vector<std::string> scenarios;     // names, in report order
-  std::vector<SectionKind> kinds;         // per scenario
+  std::vector<std::string> scenarios;  // names, in report order
+  std::vector<SectionKind> kinds;      // per scenario
   std::vector<std::string> controllers;
   std::vector<EffectLevels> effects;
-  std::vector<StudyPlant> plants;         // plants[0] is the baseline, then low, high per effect
-  std::vector<RunScore> runs;             // runs[(p * scenarios + s) * controllers + c]
-  std::vector<std::string> failures;      // "scenario/controller/plant: at t = ... s: reason"
-  int jobs = 1;                // not reproducible: for the command's summary only
+  std::vector<StudyPlant> plants;     // plants[0] is the baseline, then low, high per effect
+  std::vector<RunScore> runs;         // runs[(p * scenarios + s) * controllers + c]
+  std::vector<std::string> failures;  // "scenario/controller/plant: at t = ... s: reason"
+  int jobs = 1;                       // not reproducible: for the command's summary only
   double physics_steps = 0.0;
   double wall_seconds = 0.0;
 
@@ -93,12 +93,12 @@ struct Study {
 
 // The ranking of the controllers on one scenario, one metric, one plant.
 struct Ranking {
-  std::vector<double> values;   // per controller (infinity: none)
-  std::vector<size_t> order;    // controllers, best first (ties by report order)
-  std::vector<size_t> best;     // every controller not clearly worse than the first
+  std::vector<double> values;  // per controller (infinity: none)
+  std::vector<size_t> order;   // controllers, best first (ties by report order)
+  std::vector<size_t> best;    // every controller not clearly worse than the first
   // max(worst, floor) / max(best, floor); infinity if a value is none
   double spread = 0.0;
-  double floor = 0.0;           // MetricFloor of the metric ranked
+  double floor = 0.0;  // MetricFloor of the metric ranked
 };
 
 Ranking RankControllers(const Study& study, size_t plant, size_t scenario, Metric metric);

@@ -47,7 +47,7 @@ class SensorModel {
   Vec3 Sample(const Vec3& q_true, const Vec3& qdot_true, Vec3* qdot_estimate);
 
   double quantization_step() const { return step_; }  // rad
-  double filter_pole() const { return pole_; }         // a
+  double filter_pole() const { return pole_; }        // a
 
  private:
   Vec3 Read(const Vec3& q_true);

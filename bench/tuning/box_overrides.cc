@@ -13,7 +13,8 @@ TuningBox OverrideTuningBox(TuningBox box, const nlohmann::json& overrides, cons
                             const ParameterList& parameters) {
   if (!overrides.is_object()) {
     throw InputError(file, "top level",
-                     "expected {\"name\": {\"lower\": x, \"upper\": y, \"start\": z, \"log\": true}, ...}, got " +
+                     "expected {\"name\": {\"lower\": x, \"upper\": y, \"start\": z, \"log\": "
+                     "true}, ...}, got " +
                          Describe(overrides));
   }
   for (const auto& item : overrides.items()) {
@@ -27,17 +28,21 @@ TuningBox OverrideTuningBox(TuningBox box, const nlohmann::json& overrides, cons
       throw InputError(file, name, "expected one of the law's parameters: " + names);
     }
     if (!fields.is_object()) {
-      throw InputError(file, name, "expected {\"lower\": x, \"upper\": y, \"start\": z, \"log\": true} "
-                                   "(each optional), got " + Describe(fields));
+      throw InputError(file, name,
+                       "expected {\"lower\": x, \"upper\": y, \"start\": z, \"log\": true} "
+                       "(each optional), got " +
+                           Describe(fields));
     }
-    auto it = std::find_if(box.begin(), box.end(), [&](const TunedParameter& t) { return t.name == name; });
+    auto it = std::find_if(box.begin(), box.end(),
+                           [&](const TunedParameter& t) { return t.name == name; });
     const bool added = it == box.end();
     if (added) {
       for (const char* key : {"lower", "upper", "start"}) {
         if (!fields.contains(key)) {
           throw InputError(file, name + "." + key,
-                           "is missing; '" + name + "' is not in the tuning box, so lower, upper "
-                           "and start are all needed");
+                           "is missing; '" + name +
+                               "' is not in the tuning box, so lower, upper "
+                               "and start are all needed");
         }
       }
       box.emplace_back(name, 0.0, 0.0, true, 0.0);
@@ -46,7 +51,8 @@ TuningBox OverrideTuningBox(TuningBox box, const nlohmann::json& overrides, cons
     for (const auto& [key, value] : fields.items()) {
       const std::string field = name + "." + key;
       if (key == "log") {
-        if (!value.is_boolean()) throw InputError(file, field, "expected true or false, got " + Describe(value));
+        if (!value.is_boolean())
+          throw InputError(file, field, "expected true or false, got " + Describe(value));
         it->log = value.get<bool>();
       } else if (key == "lower" || key == "upper" || key == "start") {
         const double x = CheckedNumber(value, file, field, p->min, p->max, p->unit);

@@ -4,9 +4,8 @@
 // `eodbench tune --box FILE`, --bound and --start: a law's tuning box changed for one search.
 // Apart from tuning_box.h, which plugins include, so that they need no JSON library.
 
-#include <string>
-
 #include <nlohmann/json_fwd.hpp>
+#include <string>
 
 #include "bench/catalog/tuning_box.h"
 

@@ -28,7 +28,7 @@ class Random {
     z ^= z >> 31;
     return static_cast<double>(z >> 11) * 0x1.0p-53;
   }
-  double Gaussian() {  // Box-Muller
+  double Gaussian() {                   // Box-Muller
     const double u1 = 1.0 - Uniform();  // (0, 1]
     const double u2 = Uniform();
     return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
@@ -47,7 +47,10 @@ class Search {
  public:
   Search(const std::function<double(std::span<const double>)>& objective,
          std::span<const SearchDimension> box, const NelderMeadOptions& options)
-      : objective_(objective), box_(box), options_(options), random_(options.seed),
+      : objective_(objective),
+        box_(box),
+        options_(options),
+        random_(options.seed),
         x_(box.size()) {}
 
   bool Exhausted() const { return result_.evaluations >= options_.budget; }
@@ -216,10 +219,10 @@ void Check(bool ok, const std::string& message) {
 
 }  // namespace
 
-NelderMeadResult MinimizeNelderMead(
-    const std::function<double(std::span<const double>)>& objective,
-    std::span<const double> start, std::span<const SearchDimension> box,
-    const NelderMeadOptions& options) {
+NelderMeadResult MinimizeNelderMead(const std::function<double(std::span<const double>)>& objective,
+                                    std::span<const double> start,
+                                    std::span<const SearchDimension> box,
+                                    const NelderMeadOptions& options) {
   Check(static_cast<bool>(objective), "no objective");
   Check(!box.empty(), "the box has no dimensions");
   Check(start.size() == box.size(), "start has " + std::to_string(start.size()) +
@@ -228,8 +231,8 @@ NelderMeadResult MinimizeNelderMead(
     const SearchDimension& d = box[j];
     const std::string where = "dimension " + std::to_string(j) + ": ";
     Check(std::isfinite(d.lower) && std::isfinite(d.upper), where + "bounds must be finite");
-    Check(d.lower <= d.upper, where + "lower " + FormatExact(d.lower) + " > upper " +
-                                  FormatExact(d.upper));
+    Check(d.lower <= d.upper,
+          where + "lower " + FormatExact(d.lower) + " > upper " + FormatExact(d.upper));
     Check(d.scale != SearchScale::kLog || d.lower > 0.0,
           where + "log scale needs lower > 0, got " + FormatExact(d.lower));
     Check(std::isfinite(start[j]), where + "start is not finite");

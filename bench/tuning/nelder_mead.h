@@ -30,11 +30,11 @@ struct NelderMeadOptions {
 };
 
 struct NelderMeadResult {
-  std::vector<double> x;             // the best point evaluated
-  double value = 0.0;                // its objective value (+inf if none was finite)
-  int evaluations = 0;               // == options.budget
-  int restarts = 0;                  // simplices started after the first one
-  std::vector<double> best_so_far;   // best value after each evaluation
+  std::vector<double> x;            // the best point evaluated
+  double value = 0.0;               // its objective value (+inf if none was finite)
+  int evaluations = 0;              // == options.budget
+  int restarts = 0;                 // simplices started after the first one
+  std::vector<double> best_so_far;  // best value after each evaluation
 };
 
 // Minimizes `objective` over the box by Nelder-Mead (reflection 1, expansion 2,
@@ -55,10 +55,10 @@ struct NelderMeadResult {
 // @throws std::invalid_argument if start.size() != box.size(), a dimension has non-finite
 // bounds, lower > upper, a log-scale lower <= 0, start is not finite, budget < 1,
 // initial_step is not in (0, 1], or restart_size is not in (0, initial_step).
-NelderMeadResult MinimizeNelderMead(
-    const std::function<double(std::span<const double>)>& objective,
-    std::span<const double> start, std::span<const SearchDimension> box,
-    const NelderMeadOptions& options);
+NelderMeadResult MinimizeNelderMead(const std::function<double(std::span<const double>)>& objective,
+                                    std::span<const double> start,
+                                    std::span<const SearchDimension> box,
+                                    const NelderMeadOptions& options);
 
 }  // namespace eodbench
 

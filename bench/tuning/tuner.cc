@@ -30,15 +30,18 @@ std::vector<std::string> TuningWarnings(const TuningResult& result, const Tuning
       if (std::abs(scaled(x) - scaled(bound)) <= 1e-6 * width) {
         warnings.push_back(t.name + " = " + FormatSignificant(x, 6) + " is on the " + which +
                            " bound of its box [" + FormatSignificant(t.lower, 6) + ", " +
-                           FormatSignificant(t.upper, 6) + "]: the best value may lie outside "
-                           "(widen it with --bound " + t.name + "=LOWER:UPPER or --box)");
+                           FormatSignificant(t.upper, 6) +
+                           "]: the best value may lie outside "
+                           "(widen it with --bound " +
+                           t.name + "=LOWER:UPPER or --box)");
       }
     }
   }
   if (result.best_objective > result.default_objective) {
-    warnings.push_back("the tuned J = " + FormatSignificant(result.best_objective, 6) +
-                       " is worse than the defaults' J = " + FormatSignificant(result.default_objective, 6) +
-                       ": keep the defaults, or search from them (--start)");
+    warnings.push_back(
+        "the tuned J = " + FormatSignificant(result.best_objective, 6) +
+        " is worse than the defaults' J = " + FormatSignificant(result.default_objective, 6) +
+        ": keep the defaults, or search from them (--start)");
   }
   return warnings;
 }
@@ -78,7 +81,8 @@ TuningResult Tune(const PreparedScenario& prepared, const RunPlan& start_plan,
       return {kDivergedObjective, {}};
     }
     std::vector<JointMetrics> metrics;
-    const RunResult result = SimulateAndScore(prepared, *controller, &metrics, TraceDetail::kMetrics);
+    const RunResult result =
+        SimulateAndScore(prepared, *controller, &metrics, TraceDetail::kMetrics);
     return {TuningObjective(result, metrics, options.chattering_weight), std::move(metrics)};
   };
 

@@ -18,7 +18,7 @@ namespace eodbench {
 // A run that diverges scores kDivergedObjective. Each tuned parameter is one number shared
 // by the three joints (every controller gets the same kind of freedom).
 struct TuningOptions {
-  int budget = 150;                 // simulations per controller
+  int budget = 150;  // simulations per controller
   std::uint64_t seed = 1;
   double chattering_weight = 0.02;  // deg s per (V/s)
   std::optional<TuningBox> box;     // searched instead of the entry's own (tune --box, --bound,
@@ -28,9 +28,9 @@ struct TuningOptions {
 inline constexpr double kDivergedObjective = 1e9;
 
 struct TuningResult {
-  ParameterList parameters;       // the starting parameters with the tuned values in place
-  double default_objective = 0;   // J at the starting parameters (the frozen defaults, or
-                                  // whatever the scenario and --params make of them)
+  ParameterList parameters;      // the starting parameters with the tuned values in place
+  double default_objective = 0;  // J at the starting parameters (the frozen defaults, or
+                                 // whatever the scenario and --params make of them)
   double best_objective = 0;
   int evaluations = 0;
   int restarts = 0;

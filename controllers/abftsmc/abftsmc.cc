@@ -61,8 +61,8 @@ void AbftsmcController::Reset(const Measurement& measurement, const Reference& r
   state_.error = reference.q - measurement.q;
   for (int i = 0; i < kJoints; ++i) {
     const double e1 = state_.error[i];
-    state_.s[i] = reference.qdot[i] + p.lambda[i] * e1 - measurement.qdot[i] +
-                  p.alpha0[i] * e1 + p.beta0[i] * std::pow(std::abs(e1), p.delta[i]) * Sign(e1);
+    state_.s[i] = reference.qdot[i] + p.lambda[i] * e1 - measurement.qdot[i] + p.alpha0[i] * e1 +
+                  p.beta0[i] * std::pow(std::abs(e1), p.delta[i]) * Sign(e1);
   }
 }
 
@@ -114,8 +114,8 @@ Vec3 AbftsmcController::Update(const Measurement& measurement,
     x.k_hat[i] = std::clamp(k_next, p.gain_min_factor * p.k0[i], p.gain_max_factor * p.k0[i]);
     x.eta_hat[i] =
         std::clamp(eta_next, p.gain_min_factor * p.eta0[i], p.gain_max_factor * p.eta0[i]);
-    x.alpha_hat[i] = std::clamp(alpha_next, p.gain_min_factor * p.alpha0[i],
-                                p.gain_max_factor * p.alpha0[i]);
+    x.alpha_hat[i] =
+        std::clamp(alpha_next, p.gain_min_factor * p.alpha0[i], p.gain_max_factor * p.alpha0[i]);
     x.beta_hat[i] =
         std::clamp(beta_next, p.gain_min_factor * p.beta0[i], p.gain_max_factor * p.beta0[i]);
   }
@@ -125,17 +125,15 @@ Vec3 AbftsmcController::Update(const Measurement& measurement,
 
 std::span<const std::string> AbftsmcController::SignalNames() const {
   static const std::array<std::string, 21> kNames = {
-      "error1",     "error2",     "error3",     "s1",         "s2",         "s3",
-      "alpha_hat1", "alpha_hat2", "alpha_hat3", "beta_hat1",  "beta_hat2",  "beta_hat3",
-      "eta_hat1",   "eta_hat2",   "eta_hat3",   "k_hat1",     "k_hat2",     "k_hat3",
-      "theta1",     "theta2",     "theta3"};
+      "error1",     "error2",     "error3",    "s1",        "s2",        "s3",       "alpha_hat1",
+      "alpha_hat2", "alpha_hat3", "beta_hat1", "beta_hat2", "beta_hat3", "eta_hat1", "eta_hat2",
+      "eta_hat3",   "k_hat1",     "k_hat2",    "k_hat3",    "theta1",    "theta2",   "theta3"};
   return kNames;
 }
 
 void AbftsmcController::ReadSignals(std::span<double> out) const noexcept {
-  const std::array<const Vec3*, 7> groups = {&state_.error,    &state_.s,
-                                             &state_.alpha_hat, &state_.beta_hat,
-                                             &state_.eta_hat,  &state_.k_hat,
+  const std::array<const Vec3*, 7> groups = {&state_.error,    &state_.s,       &state_.alpha_hat,
+                                             &state_.beta_hat, &state_.eta_hat, &state_.k_hat,
                                              &state_.theta};
   size_t k = 0;
   for (const Vec3* g : groups) {

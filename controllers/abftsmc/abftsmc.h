@@ -87,15 +87,15 @@ struct AbftsmcParameters {
 };
 
 struct AbftsmcState {
-  Vec3 error = Vec3::Zero();         // rad, e1
-  Vec3 s = Vec3::Zero();             // rad/s
-  Vec3 alpha_hat = Vec3::Zero();     // 1/s
-  Vec3 beta_hat = Vec3::Zero();      // rad^(1-delta)/s
-  Vec3 eta_hat = Vec3::Zero();       // 1/s
-  Vec3 k_hat = Vec3::Zero();         // rad/s^2
-  Vec3 theta = Vec3::Ones();         // -, +-1
-  Vec3 q_previous = Vec3::Zero();    // rad
-  Vec3 u_previous = Vec3::Zero();    // V, u_applied at the previous sample
+  Vec3 error = Vec3::Zero();       // rad, e1
+  Vec3 s = Vec3::Zero();           // rad/s
+  Vec3 alpha_hat = Vec3::Zero();   // 1/s
+  Vec3 beta_hat = Vec3::Zero();    // rad^(1-delta)/s
+  Vec3 eta_hat = Vec3::Zero();     // 1/s
+  Vec3 k_hat = Vec3::Zero();       // rad/s^2
+  Vec3 theta = Vec3::Ones();       // -, +-1
+  Vec3 q_previous = Vec3::Zero();  // rad
+  Vec3 u_previous = Vec3::Zero();  // V, u_applied at the previous sample
 };
 
 // sech^2(x) = 4 e^-2|x| / (1 + e^-2|x|)^2, finite for every finite x.

@@ -5,7 +5,6 @@
 namespace eodbench {
 namespace {
 
-
 // Inertia of a solid sphere of `mass` about its centre.
 Eigen::Matrix3d SphereInertia(double mass, double radius) {
   return Eigen::Matrix3d::Identity() * (0.4 * mass * radius * radius);
@@ -16,8 +15,12 @@ Eigen::Matrix3d SphereInertia(double mass, double radius) {
 NominalModel::NominalModel(const PlantParameters& parameters) : parameters_(parameters) {
   for (int i = 0; i < kJoints; ++i) {
     const LinkParameters& link = parameters.links[i];
-    bodies_[i] = Body{link.pos,  link.quat.normalized().toRotationMatrix(),
-                      link.axis.normalized(), link.mass, link.com, link.inertia};
+    bodies_[i] = Body{link.pos,
+                      link.quat.normalized().toRotationMatrix(),
+                      link.axis.normalized(),
+                      link.mass,
+                      link.com,
+                      link.inertia};
   }
   const PayloadParameters& payload = parameters.payload;
   if (payload.mass > 0.0) {
@@ -28,12 +31,13 @@ NominalModel::NominalModel(const PlantParameters& parameters) : parameters_(para
     const Eigen::Vector3d d_link = last.com - c;
     const Eigen::Vector3d d_payload = payload.pos - c;
     const Eigen::Matrix3d shift_link =
-        last.mass * (d_link.squaredNorm() * Eigen::Matrix3d::Identity() - d_link * d_link.transpose());
+        last.mass *
+        (d_link.squaredNorm() * Eigen::Matrix3d::Identity() - d_link * d_link.transpose());
     const Eigen::Matrix3d shift_payload =
-        payload.mass * (d_payload.squaredNorm() * Eigen::Matrix3d::Identity() -
-                        d_payload * d_payload.transpose());
-    last.inertia = last.inertia + shift_link + SphereInertia(payload.mass, payload.radius) +
-                   shift_payload;
+        payload.mass *
+        (d_payload.squaredNorm() * Eigen::Matrix3d::Identity() - d_payload * d_payload.transpose());
+    last.inertia =
+        last.inertia + shift_link + SphereInertia(payload.mass, payload.radius) + shift_payload;
     last.mass = m;
     last.com = c;
   }
@@ -47,9 +51,9 @@ Vec3 NominalModel::Rnea(const Vec3& q, const Vec3& qdot, const Vec3& qddot,
 
   Eigen::Matrix3d parent_rot = Eigen::Matrix3d::Identity();
   Eigen::Vector3d parent_origin = Eigen::Vector3d::Zero();
-  Eigen::Vector3d w = Eigen::Vector3d::Zero();       // angular velocity
-  Eigen::Vector3d dw = Eigen::Vector3d::Zero();      // angular acceleration
-  Eigen::Vector3d a_origin = -gravity;               // linear acceleration of the origin
+  Eigen::Vector3d w = Eigen::Vector3d::Zero();   // angular velocity
+  Eigen::Vector3d dw = Eigen::Vector3d::Zero();  // angular acceleration
+  Eigen::Vector3d a_origin = -gravity;           // linear acceleration of the origin
 
   for (int i = 0; i < kJoints; ++i) {
     const Body& b = bodies_[i];

@@ -35,17 +35,17 @@ class NominalModel {
   const PlantParameters& parameters() const { return parameters_; }
 
   // Link dynamics, joint space.
-  Mat3 MassMatrix(const Vec3& q) const noexcept;                       // M(q), kg m^2
+  Mat3 MassMatrix(const Vec3& q) const noexcept;                           // M(q), kg m^2
   Vec3 CoriolisTimesRate(const Vec3& q, const Vec3& qdot) const noexcept;  // C(q,q')q', N m
-  Vec3 Gravity(const Vec3& q) const noexcept;                          // G(q), N m
+  Vec3 Gravity(const Vec3& q) const noexcept;                              // G(q), N m
   // Inverse dynamics with gravity: M q'' + C q' + G.
   Vec3 InverseDynamics(const Vec3& q, const Vec3& qdot, const Vec3& qddot) const noexcept;
 
   // Voltage-space terms of eq. (11).
-  Vec3 TorquePerVolt() const noexcept;                                    // k_u, N m/V
-  Mat3 VoltageMassMatrix(const Vec3& q) const noexcept;                   // M_T(q)
+  Vec3 TorquePerVolt() const noexcept;                                            // k_u, N m/V
+  Mat3 VoltageMassMatrix(const Vec3& q) const noexcept;                           // M_T(q)
   Vec3 VoltageCoriolisTimesRate(const Vec3& q, const Vec3& qdot) const noexcept;  // C_T q'
-  Vec3 VoltageGravity(const Vec3& q) const noexcept;                      // G_T(q)
+  Vec3 VoltageGravity(const Vec3& q) const noexcept;                              // G_T(q)
 
  private:
   // A link as the Newton-Euler pass wants it (payload merged into the last one).

@@ -32,8 +32,8 @@ void CheckRange(std::string_view law, std::string_view name, int index, double v
   if (std::isfinite(value) && value >= min && value <= max) return;
   std::string where(name);
   if (index >= 0) where += "[" + std::to_string(index) + "]";
-  throw ParameterError(Law(law) + where + " = " + NumberText(value) + " is outside [" + NumberText(min) +
-                       ", " + NumberText(max) + "]" +
+  throw ParameterError(Law(law) + where + " = " + NumberText(value) + " is outside [" +
+                       NumberText(min) + ", " + NumberText(max) + "]" +
                        (unit.empty() ? "" : " (" + std::string(unit) + ")"));
 }
 

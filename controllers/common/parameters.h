@@ -112,8 +112,8 @@ class ParameterTable {
       } else {
         const Vec3& v = p.*std::get<Vec3 P::*>(f.member);
         out.per_joint = true;
-        out.value = v.isConstant(v[0]) ? std::vector<double>{v[0]}
-                                       : std::vector<double>{v[0], v[1], v[2]};
+        out.value =
+            v.isConstant(v[0]) ? std::vector<double>{v[0]} : std::vector<double>{v[0], v[1], v[2]};
       }
       list.push_back(std::move(out));
     }

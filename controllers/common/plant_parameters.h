@@ -1,10 +1,9 @@
 #ifndef EODBENCH_CONTROLLERS_COMMON_PLANT_PARAMETERS_H_
 #define EODBENCH_CONTROLLERS_COMMON_PLANT_PARAMETERS_H_
 
-#include <array>
-
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <array>
 
 #include "controllers/common/types.h"
 
@@ -14,12 +13,12 @@ namespace eodbench {
 // the body frame sits at `pos`/`quat` in the parent's frame, and the revolute joint turns
 // it about `axis` through its origin).
 struct LinkParameters {
-  Eigen::Vector3d pos = Eigen::Vector3d::Zero();           // m, body origin in parent frame
+  Eigen::Vector3d pos = Eigen::Vector3d::Zero();             // m, body origin in parent frame
   Eigen::Quaterniond quat = Eigen::Quaterniond::Identity();  // body orientation in parent
-  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();         // joint axis in body frame, unit
-  double mass = 0.0;                                       // kg
-  Eigen::Vector3d com = Eigen::Vector3d::Zero();           // m, centre of mass in body frame
-  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();       // kg m^2, about the COM, body axes
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();           // joint axis in body frame, unit
+  double mass = 0.0;                                         // kg
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();             // m, centre of mass in body frame
+  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();         // kg m^2, about the COM, body axes
 };
 
 // The payload: a solid sphere rigidly fixed to the last link (experiment 3).

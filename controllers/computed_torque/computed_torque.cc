@@ -25,8 +25,7 @@ ComputedTorqueController::ComputedTorqueController(const ComputedTorqueParameter
                                                    const ControllerContext& context)
     : parameters_(Checked(Table(), parameters)), loop_(CheckContext(kName, context)) {}
 
-void ComputedTorqueController::Reset(const Measurement& measurement,
-                                     const Reference& reference) {
+void ComputedTorqueController::Reset(const Measurement& measurement, const Reference& reference) {
   state_.error = reference.q - measurement.q;
   state_.rate_error = reference.qdot - measurement.qdot;
 }

@@ -41,7 +41,9 @@ void* operator new[](std::size_t size) {
   throw std::bad_alloc();
 }
 void* operator new(std::size_t size, const std::nothrow_t&) noexcept { return CountedAlloc(size); }
-void* operator new[](std::size_t size, const std::nothrow_t&) noexcept { return CountedAlloc(size); }
+void* operator new[](std::size_t size, const std::nothrow_t&) noexcept {
+  return CountedAlloc(size);
+}
 void* operator new(std::size_t size, std::align_val_t a) {
   if (void* p = CountedAlignedAlloc(size, a)) return p;
   throw std::bad_alloc();

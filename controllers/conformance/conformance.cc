@@ -69,7 +69,8 @@ std::string Defaults(const ControlLaw& law, const ControllerContext& context) {
   std::set<std::string> names;
   const std::regex snake("[a-z][a-z0-9_]*");
   for (const Parameter& p : defaults) {
-    if (!std::regex_match(p.name, snake)) return "parameter name '" + p.name + "' is not snake_case";
+    if (!std::regex_match(p.name, snake))
+      return "parameter name '" + p.name + "' is not snake_case";
     if (!names.insert(p.name).second) return "parameter " + p.name + " appears twice";
     if (p.unit.empty()) return "parameter " + p.name + " has no unit";
     if (p.description.empty()) return "parameter " + p.name + " has no description";
@@ -186,7 +187,8 @@ std::string ClosedLoop(const ControlLaw& law, const ControllerContext& context) 
     if (std::string why = InRange(u, limit, m.t); !why.empty()) return why;
     m.u_applied = u.cwiseMax(-limit).cwiseMin(limit);
     for (int j = 0; j < substeps; ++j) plant.Step(m.u_applied, dt);
-    if (!plant.q().allFinite()) return "the nominal plant left the finite numbers at t = " + NumberText(m.t);
+    if (!plant.q().allFinite())
+      return "the nominal plant left the finite numbers at t = " + NumberText(m.t);
   }
   return "";
 }
@@ -231,7 +233,8 @@ std::string Determinism(const ControlLaw& law, const ControllerContext& context)
     }
     a->ReadSignals(sa);
     b->ReadSignals(sb);
-    if (sa.size() != sb.size() || std::memcmp(sa.data(), sb.data(), sizeof(double) * sa.size()) != 0) {
+    if (sa.size() != sb.size() ||
+        std::memcmp(sa.data(), sb.data(), sizeof(double) * sa.size()) != 0) {
       return "two instances gave different signals at t = " + NumberText(s.measurement.t);
     }
   }
@@ -250,7 +253,8 @@ std::string Reset(const ControlLaw& law, const ControllerContext& context) {
     const Vec3 uf = fresh->Update(samples[k].measurement, samples[k].reference);
     const Vec3 uu = used->Update(samples[k].measurement, samples[k].reference);
     if (std::memcmp(uf.data(), uu.data(), sizeof(double) * kJoints) != 0) {
-      return "after Reset() a used instance differs from a fresh one at sample " + std::to_string(k);
+      return "after Reset() a used instance differs from a fresh one at sample " +
+             std::to_string(k);
     }
   }
   return "";
@@ -285,7 +289,8 @@ std::string Signals(const ControlLaw& law, const ControllerContext& context) {
   std::set<std::string> unique;
   const std::regex pattern("[a-z][a-z0-9_]*[1-3]");
   for (const std::string& n : names) {
-    if (!std::regex_match(n, pattern)) return "signal name '" + n + "' is not snake_case ending in 1..3";
+    if (!std::regex_match(n, pattern))
+      return "signal name '" + n + "' is not snake_case ending in 1..3";
     if (!unique.insert(n).second) return "signal " + n + " appears twice";
   }
   const std::vector<double> sentinel(names.size() + 1, -12345.0);
@@ -307,10 +312,11 @@ std::string Signals(const ControlLaw& law, const ControllerContext& context) {
 
 const std::vector<std::pair<std::string, Check>>& Checks() {
   static const std::vector<std::pair<std::string, Check>> kChecks = {
-      {"defaults", Defaults},       {"ranges", Ranges},     {"context", Context},
-      {"clamping", Clamping},       {"closed-loop", ClosedLoop}, {"non-finite", NonFinite},
-      {"determinism", Determinism}, {"reset", Reset},       {"allocation", Allocation},
-      {"signals", Signals},
+      {"defaults", Defaults},       {"ranges", Ranges},
+      {"context", Context},         {"clamping", Clamping},
+      {"closed-loop", ClosedLoop},  {"non-finite", NonFinite},
+      {"determinism", Determinism}, {"reset", Reset},
+      {"allocation", Allocation},   {"signals", Signals},
   };
   return kChecks;
 }

@@ -31,7 +31,7 @@ namespace eodbench {
 //                for life, and ReadSignals() writes exactly that many values
 
 struct ConformanceResult {
-  std::string check;   // one of ConformanceChecks()
+  std::string check;  // one of ConformanceChecks()
   bool passed = false;
   std::string detail;  // why it failed (empty when it passed)
 };

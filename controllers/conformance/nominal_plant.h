@@ -1,9 +1,8 @@
 #ifndef EODBENCH_CONTROLLERS_CONFORMANCE_NOMINAL_PLANT_H_
 #define EODBENCH_CONTROLLERS_CONFORMANCE_NOMINAL_PLANT_H_
 
-#include <cstdint>
-
 #include <Eigen/Cholesky>
+#include <cstdint>
 
 #include "controllers/common/nominal_model.h"
 
@@ -18,8 +17,8 @@ class NominalPlant {
       : model_(model), q_(q0), disturbance_(disturbance) {}
 
   void Step(const Vec3& u, double dt) {
-    const Vec3 rhs = u - model_.VoltageCoriolisTimesRate(q_, qdot_) - model_.VoltageGravity(q_) -
-                     disturbance_;
+    const Vec3 rhs =
+        u - model_.VoltageCoriolisTimesRate(q_, qdot_) - model_.VoltageGravity(q_) - disturbance_;
     const Vec3 qddot = model_.VoltageMassMatrix(q_).llt().solve(rhs);
     qdot_ += dt * qddot;
     q_ += dt * qdot_;

@@ -17,14 +17,14 @@ constexpr const char* kName = "pid";
 
 const ParameterTable<PidParameters>& PidController::Table() {
   static const ParameterTable<PidParameters> kTable(
-      kName, {{"kp", "V/rad", "proportional gain", 0.0, 1e4, &PidParameters::kp},
-              {"ki", "V/(rad s)", "integral gain", 0.0, 1e5, &PidParameters::ki},
-              {"kd", "V s/rad", "derivative gain", 0.0, 1e3, &PidParameters::kd},
-              {"derivative_time", "s",
-               "time constant of the low-pass on the measured rate, 0 = none", 0.0, 1.0,
-               &PidParameters::derivative_time},
-              {"tracking_time", "s", "anti-windup back-calculation time constant T_t (>= Ts)",
-               1e-3, 100.0, &PidParameters::tracking_time}});
+      kName,
+      {{"kp", "V/rad", "proportional gain", 0.0, 1e4, &PidParameters::kp},
+       {"ki", "V/(rad s)", "integral gain", 0.0, 1e5, &PidParameters::ki},
+       {"kd", "V s/rad", "derivative gain", 0.0, 1e3, &PidParameters::kd},
+       {"derivative_time", "s", "time constant of the low-pass on the measured rate, 0 = none", 0.0,
+        1.0, &PidParameters::derivative_time},
+       {"tracking_time", "s", "anti-windup back-calculation time constant T_t (>= Ts)", 1e-3, 100.0,
+        &PidParameters::tracking_time}});
   return kTable;
 }
 
@@ -59,23 +59,23 @@ Vec3 PidController::Update(const Measurement& measurement, const Reference& refe
     const double excess = measurement.u_applied[i] - x.u_unclamped[i];
     x.integral[i] +=
         loop_.period * p.ki[i] * x.error[i] + (loop_.period / p.tracking_time[i]) * excess;
-    x.u_unclamped[i] = p.kp[i] * x.error[i] + x.integral[i] +
-                       p.kd[i] * (reference.qdot[i] - x.rate_filtered[i]);
+    x.u_unclamped[i] =
+        p.kp[i] * x.error[i] + x.integral[i] + p.kd[i] * (reference.qdot[i] - x.rate_filtered[i]);
   }
   return SafeVolts(x.u_unclamped, loop_.voltage_limit);
 }
 
 std::span<const std::string> PidController::SignalNames() const {
   static const std::array<std::string, 12> kNames = {
-      "error1",         "error2",         "error3",         "pid_integral1",
-      "pid_integral2",  "pid_integral3",  "rate_filtered1", "rate_filtered2",
-      "rate_filtered3", "u_unclamped1",   "u_unclamped2",   "u_unclamped3"};
+      "error1",         "error2",        "error3",         "pid_integral1",
+      "pid_integral2",  "pid_integral3", "rate_filtered1", "rate_filtered2",
+      "rate_filtered3", "u_unclamped1",  "u_unclamped2",   "u_unclamped3"};
   return kNames;
 }
 
 void PidController::ReadSignals(std::span<double> out) const noexcept {
-  const std::array<const Vec3*, 4> groups = {&state_.error, &state_.integral,
-                                             &state_.rate_filtered, &state_.u_unclamped};
+  const std::array<const Vec3*, 4> groups = {&state_.error, &state_.integral, &state_.rate_filtered,
+                                             &state_.u_unclamped};
   size_t k = 0;
   for (const Vec3* g : groups) {
     for (int i = 0; i < kJoints && k < out.size(); ++i) out[k++] = (*g)[i];

@@ -77,8 +77,8 @@ class PidController final : public Controller {
 
  private:
   PidParameters parameters_;
-  CheckedContext loop_;                // Ts, U per joint
-  Vec3 filter_pole_ = Vec3::Zero();    // a = exp(-Ts / tau_d)
+  CheckedContext loop_;              // Ts, U per joint
+  Vec3 filter_pole_ = Vec3::Zero();  // a = exp(-Ts / tau_d)
   PidState state_;
 };
 

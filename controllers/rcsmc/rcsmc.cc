@@ -29,15 +29,14 @@ Eigen::Vector3d DiscreteEsoGains(double bandwidth, double period) {
 
 const ParameterTable<RcsmcParameters>& RcsmcController::Table() {
   static const ParameterTable<RcsmcParameters> kTable(
-      kName,
-      {{"c", "1/s", "sliding-surface slope, s = e' + c e", 0.0, 1e3, &RcsmcParameters::c},
-       {"k1", "1/s", "linear reaching gain", 0.0, 1e3, &RcsmcParameters::k1},
-       {"k2", "rad^(1-rho) s^(rho-2)", "terminal (fractional-power) reaching gain", 0.0, 1e3,
-        &RcsmcParameters::k2},
-       {"rho", "-", "exponent of the terminal term, 0 < rho < 1", 0.05, 0.95,
-        &RcsmcParameters::rho},
-       {"observer_bandwidth", "rad/s", "ESO bandwidth w_o (triple pole)", 0.1, 1e3,
-        &RcsmcParameters::observer_bandwidth}});
+      kName, {{"c", "1/s", "sliding-surface slope, s = e' + c e", 0.0, 1e3, &RcsmcParameters::c},
+              {"k1", "1/s", "linear reaching gain", 0.0, 1e3, &RcsmcParameters::k1},
+              {"k2", "rad^(1-rho) s^(rho-2)", "terminal (fractional-power) reaching gain", 0.0, 1e3,
+               &RcsmcParameters::k2},
+              {"rho", "-", "exponent of the terminal term, 0 < rho < 1", 0.05, 0.95,
+               &RcsmcParameters::rho},
+              {"observer_bandwidth", "rad/s", "ESO bandwidth w_o (triple pole)", 0.1, 1e3,
+               &RcsmcParameters::observer_bandwidth}});
   return kTable;
 }
 
@@ -63,8 +62,7 @@ void RcsmcController::Reset(const Measurement& measurement, const Reference& ref
   state_.z3 = -state_.b0.cwiseProduct(measurement.u_applied);
 }
 
-Vec3 RcsmcController::Update(const Measurement& measurement,
-                             const Reference& reference) noexcept {
+Vec3 RcsmcController::Update(const Measurement& measurement, const Reference& reference) noexcept {
   if (!AllFinite(measurement, reference)) return Vec3::Zero();
   const RcsmcParameters& p = parameters_;
   RcsmcState& x = state_;
@@ -85,8 +83,8 @@ Vec3 RcsmcController::Update(const Measurement& measurement,
     x.error[i] = reference.q[i] - measurement.q[i];
     const double rate_error = reference.qdot[i] - measurement.qdot[i];
     x.s[i] = rate_error + p.c[i] * x.error[i];
-    const double accel = reference.qddot[i] + p.c[i] * rate_error - x.z3[i] +
-                         p.k1[i] * x.s[i] + p.k2[i] * SignedPower(x.s[i], p.rho[i]);
+    const double accel = reference.qddot[i] + p.c[i] * rate_error - x.z3[i] + p.k1[i] * x.s[i] +
+                         p.k2[i] * SignedPower(x.s[i], p.rho[i]);
     w[i] = accel / b0[i];
   }
   x.b0 = b0;
@@ -94,11 +92,21 @@ Vec3 RcsmcController::Update(const Measurement& measurement,
 }
 
 std::span<const std::string> RcsmcController::SignalNames() const {
-  static const std::array<std::string, 15> kNames = {
-      "error1",           "error2",           "error3",          "s1",
-      "s2",               "s3",               "eso_position1",   "eso_position2",
-      "eso_position3",    "eso_rate1",        "eso_rate2",       "eso_rate3",
-      "eso_disturbance1", "eso_disturbance2", "eso_disturbance3"};
+  static const std::array<std::string, 15> kNames = {"error1",
+                                                     "error2",
+                                                     "error3",
+                                                     "s1",
+                                                     "s2",
+                                                     "s3",
+                                                     "eso_position1",
+                                                     "eso_position2",
+                                                     "eso_position3",
+                                                     "eso_rate1",
+                                                     "eso_rate2",
+                                                     "eso_rate3",
+                                                     "eso_disturbance1",
+                                                     "eso_disturbance2",
+                                                     "eso_disturbance3"};
   return kNames;
 }
 

@@ -94,7 +94,7 @@ class RcsmcController final : public Controller {
   RcsmcParameters parameters_;
   CheckedContext loop_;  // nominal model, Ts, U per joint
   Eigen::Matrix<double, 3, kJoints> eso_gain_ = Eigen::Matrix<double, 3, kJoints>::Zero();
-                         // column i = L of joint i
+  // column i = L of joint i
   RcsmcState state_;
 };
 

@@ -1,13 +1,13 @@
 // Backlash by MuJoCo's recipe (bench/plant/plant_model.h): two coincident hinges per joint,
 // the link-side one limited to +-play/2. The play swings across exactly the play, impacts
 // dissipate, gravity keeps a loaded link on one flank, and the encoder reads the link.
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <cstdio>
 #include <numbers>
 #include <string>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "bench/io/input_error.h"
 #include "bench/plant/mujoco_model.h"
@@ -112,7 +112,8 @@ TEST(Backlash, RepeatedReversalsSwingTheLinkAcrossThePlayAndNoFurther) {
     }
     const double range = (high - low) / kDeg;
     EXPECT_NEAR(range, play, 0.02 * play) << "play " << play;
-    std::printf("play %.1f deg: range %.5f deg (%+.2f %%)\n", play, range, 100 * (range / play - 1));
+    std::printf("play %.1f deg: range %.5f deg (%+.2f %%)\n", play, range,
+                100 * (range / play - 1));
   }
 }
 
@@ -150,8 +151,9 @@ TEST(Backlash, BangBangReversalsOvershootTheFlankOnlyByTheLimitsSoftness) {
   const double softness = impact * 0.002 / std::exp(1.0);
   EXPECT_GT(overshoot, 0.5 * softness);
   EXPECT_LT(overshoot, 2.0 * softness);
-  std::printf("bang-bang: impacts at %.3f rad/s, overshoot %.4f deg per flank (v tc / e = %.4f deg)\n",
-              impact, overshoot / kDeg, softness / kDeg);
+  std::printf(
+      "bang-bang: impacts at %.3f rad/s, overshoot %.4f deg per flank (v tc / e = %.4f deg)\n",
+      impact, overshoot / kDeg, softness / kDeg);
 }
 
 TEST(Backlash, AThousandReversalsGiveNoNaNAndNoEnergyGain) {
@@ -162,8 +164,8 @@ TEST(Backlash, AThousandReversalsGiveNoNaNAndNoEnergyGain) {
   Plant plant(*model, 0.0, 0.001, Backlash(1.0));
   plant.Reset(Vec3(0, 90 * kDeg, 90 * kDeg));
   const JointLayout& j = plant.layout()[0];
-  const double torque_per_volt =
-      plant.model().actuator_gear[6 * j.actuator] * plant.model().actuator_gainprm[mjNGAIN * j.actuator];
+  const double torque_per_volt = plant.model().actuator_gear[6 * j.actuator] *
+                                 plant.model().actuator_gainprm[mjNGAIN * j.actuator];
   const double e0 = KineticEnergy(plant.model(), plant.data());
   double work = 0.0, first_peak = 0.0, last_peak = 0.0;
   for (int r = 0; r < 1000; ++r) {
@@ -302,7 +304,7 @@ TEST(Backlash, TheTraceAndTheSensorsReadTheLinkAngle) {
   for (size_t r = 0; r < trace.rows(); ++r) {
     ASSERT_EQ(trace.q[r], plant.q()) << "row " << r;
     if (trace.sample[r]) {
-  ASSERT_EQ(trace.q_measured[r], plant.q()) << "ideal sensors, row " << r;
+      ASSERT_EQ(trace.q_measured[r], plant.q()) << "ideal sensors, row " << r;
     }
     gap_seen = gap_seen || (plant.q() - plant.GearboxAngle()).cwiseAbs().maxCoeff() > 0.5 * kDeg;
     if (r + 1 == trace.rows()) break;

@@ -2,24 +2,23 @@
 // campaign run that is the same as `eodbench run` on the sampled scenario.
 #include "bench/campaign/campaign.h"
 
+#include <gtest/gtest.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <initializer_list>
-#include <numbers>
 #include <memory>
 #include <new>
+#include <numbers>
 #include <optional>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
 #include <vector>
-
-#include <unistd.h>
-
-#include <gtest/gtest.h>
 
 #include "bench/campaign/run_row.h"
 #include "bench/campaign/sampler.h"
@@ -27,8 +26,8 @@
 #include "bench/campaign/summary.h"
 #include "bench/campaign/sweep.h"
 #include "bench/catalog/control_laws.h"
-#include "bench/io/input_error.h"
 #include "bench/io/counter_random.h"
+#include "bench/io/input_error.h"
 #include "bench/runner/experiment.h"
 #include "bench/scenario/set_at_pointer.h"
 #include "tests/bench/test_paths.h"
@@ -112,7 +111,8 @@ TEST(CampaignDistributions, LogUniformIsUniformInTheLog) {
   d.b = 10.0;
   const std::vector<double> x = Draws(d, kN, "/l");
   const double la = std::log(0.1), lb = std::log(10.0);
-  EXPECT_LT(KolmogorovSmirnov(x, [&](double v) { return (std::log(v) - la) / (lb - la); }), kCritical);
+  EXPECT_LT(KolmogorovSmirnov(x, [&](double v) { return (std::log(v) - la) / (lb - la); }),
+            kCritical);
 }
 
 TEST(CampaignDistributions, NormalPassesKolmogorovSmirnovAndClips) {
@@ -121,7 +121,8 @@ TEST(CampaignDistributions, NormalPassesKolmogorovSmirnovAndClips) {
   d.a = 1.0;
   d.b = 0.5;
   const std::vector<double> x = Draws(d, kN, "/n");
-  EXPECT_LT(KolmogorovSmirnov(x, [](double v) { return 0.5 * std::erfc(-(v - 1.0) / (0.5 * std::sqrt(2.0))); }),
+  EXPECT_LT(KolmogorovSmirnov(
+                x, [](double v) { return 0.5 * std::erfc(-(v - 1.0) / (0.5 * std::sqrt(2.0))); }),
             kCritical);
   const Distributional s = Describe(x);
   EXPECT_NEAR(s.mean, 1.0, 4 * 0.5 / std::sqrt(kN));
@@ -172,8 +173,9 @@ TEST(CampaignPointers, ASampleWhoseValuesCollideIsAnInputErrorNamingTheField) {
     SampleScenario(campaign, 0, DrawSample(campaign, 0));
     FAIL() << "nothing thrown";
   } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()), campaign.file + ": set./initial_pose/0/x: in exp2: 'x' goes "
-                                     "into a number, which has no members or elements");
+    EXPECT_EQ(std::string(e.what()), campaign.file +
+                                         ": set./initial_pose/0/x: in exp2: 'x' goes "
+                                         "into a number, which has no members or elements");
   }
 }
 
@@ -220,11 +222,15 @@ TEST(CampaignSummary, PairsCountFailuresAndTheScoreAloneAsDefined) {
     bool failed;
     double score;
   };
-  const Made a[5] = {{RowStatus::kOk, false, 3}, {RowStatus::kOk, true, 1},
-                     {RowStatus::kOk, true, 5}, {RowStatus::kDiverged, true, 0},
+  const Made a[5] = {{RowStatus::kOk, false, 3},
+                     {RowStatus::kOk, true, 1},
+                     {RowStatus::kOk, true, 5},
+                     {RowStatus::kDiverged, true, 0},
                      {RowStatus::kOk, false, 7}};
-  const Made b[5] = {{RowStatus::kOk, false, 6}, {RowStatus::kOk, false, 9},
-                     {RowStatus::kOk, true, 2}, {RowStatus::kOk, false, 4},
+  const Made b[5] = {{RowStatus::kOk, false, 6},
+                     {RowStatus::kOk, false, 9},
+                     {RowStatus::kOk, true, 2},
+                     {RowStatus::kOk, false, 4},
                      {RowStatus::kInvalid, false, 0}};
   const auto row = [&](long long run) {
     RunRow r;
@@ -326,7 +332,6 @@ TEST(CampaignRun, TheSameSampleIsTheSamePlantForEveryController) {
   EXPECT_EQ(nlohmann::json(pid.values).dump(), nlohmann::json(rcsmc.values).dump());
 }
 
-
 // Each varied value fits the memory budget alone (the campaign is accepted); a sample that
 // draws 600 s at 1e-5 s together is an invalid row saying why, without being simulated.
 TEST(CampaignRun, ADrawTooBigForMemoryIsAnInvalidRow) {
@@ -376,9 +381,9 @@ TEST(CampaignRunDeathTest, OnlyRefusedInputMakesAnInvalidRow) {
     const RunRow refused = row_of("test-parameter");
     // MakeRunPlan names where the parameters came from: "<campaign>: controllers.<law>: ...".
     const std::string expected = "controllers.test-parameter: test-parameter: bad";
-    if (refused.status != RowStatus::kInvalid ||
-        refused.reason.size() < expected.size() ||
-        refused.reason.compare(refused.reason.size() - expected.size(), expected.size(), expected) != 0) {
+    if (refused.status != RowStatus::kInvalid || refused.reason.size() < expected.size() ||
+        refused.reason.compare(refused.reason.size() - expected.size(), expected.size(),
+                               expected) != 0) {
       std::fprintf(stderr, "no invalid row for a ParameterError: %s\n", refused.reason.c_str());
       std::_Exit(1);
     }

@@ -1,13 +1,13 @@
 // The controllers stay blind to the real arm: whatever a scenario's plant keys say, the
 // nominal model they are given (ControllerView, bench/runner/experiment.h) is the one of the
 // unmodified MJCF, while the simulated arm really is different.
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <numbers>
 #include <random>
 #include <string>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "bench/runner/experiment.h"
 #include "tests/bench/test_paths.h"
@@ -46,7 +46,8 @@ std::vector<KeyCase> Keys() {
       {"rotor_inertia_scale", {{"plant", {{"rotor_inertia_scale", 1.3}}}}},
       {"damping_scale", {{"plant", {{"damping_scale", 1.5}}}}},
       {"latency_samples", {{"sensors", {{"latency_samples", 2}}}}},
-      {"disturbances", {{"disturbances", {{{"joint", 1}, {"t", 0.2}, {"duration", 0.3}, {"torque_nm", 50}}}}}},
+      {"disturbances",
+       {{"disturbances", {{{"joint", 1}, {"t", 0.2}, {"duration", 0.3}, {"torque_nm", 50}}}}}},
       {"payload_attach_at", {{"payload_attach_at", 0.5}}},
   };
 }

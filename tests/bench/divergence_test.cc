@@ -1,9 +1,9 @@
 // A run that goes wrong stops cleanly with "diverged", the time and the reason; no NaN or
 // Infinity reaches any output.
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <limits>
-
-#include <gtest/gtest.h>
 
 #include "bench/report/tables.h"
 #include "bench/report/tables_markdown.h"

@@ -1,22 +1,23 @@
 // The effect table (bench/plant/effect_table.h): one entry per effect, each key finds its entry,
 // each entry writes the member it names, the ranges nest, "off" is the ideal arm; and the
 // scenario reader, the shipped real-arm campaign and the docs agree with it.
+#include "bench/plant/effect_table.h"
+
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <fstream>
 #include <functional>
+#include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
 #include <stdexcept>
 #include <string>
 #include <tuple>
 
-#include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
-
 #include "bench/io/format.h"
 #include "bench/io/input_error.h"
 #include "bench/io/json_reader.h"
-#include "bench/plant/effect_table.h"
 #include "bench/plant/mujoco_model.h"
 #include "bench/scenario/scenario.h"
 #include "tests/bench/test_paths.h"
@@ -39,18 +40,27 @@ struct ByHand {
 };
 const std::vector<ByHand>& Expected() {
   static const std::vector<ByHand> expected = {
-      {"worm_efficiency", [](PlantEffects& p, SensorConfig&, double v) { p.worm_efficiency = Vec3::Constant(v); }},
+      {"worm_efficiency",
+       [](PlantEffects& p, SensorConfig&, double v) { p.worm_efficiency = Vec3::Constant(v); }},
       {"drag_nm", [](PlantEffects& p, SensorConfig&, double v) { p.drag_nm = Vec3::Constant(v); }},
-      {"backlash_deg", [](PlantEffects& p, SensorConfig&, double v) { p.backlash_deg = Vec3::Constant(v); }},
-      {"deadband_v", [](PlantEffects& p, SensorConfig&, double v) { p.deadband_v = Vec3::Constant(v); }},
-      {"supply_v", [](PlantEffects& p, SensorConfig&, double v) { p.supply_v = Vec3::Constant(v); }},
-      {"mass_scale", [](PlantEffects& p, SensorConfig&, double v) { p.mass_scale = Vec3::Constant(v); }},
-      {"kt_scale", [](PlantEffects& p, SensorConfig&, double v) { p.kt_scale = Vec3::Constant(v); }},
-      {"resistance_scale", [](PlantEffects& p, SensorConfig&, double v) { p.resistance_scale = Vec3::Constant(v); }},
+      {"backlash_deg",
+       [](PlantEffects& p, SensorConfig&, double v) { p.backlash_deg = Vec3::Constant(v); }},
+      {"deadband_v",
+       [](PlantEffects& p, SensorConfig&, double v) { p.deadband_v = Vec3::Constant(v); }},
+      {"supply_v",
+       [](PlantEffects& p, SensorConfig&, double v) { p.supply_v = Vec3::Constant(v); }},
+      {"mass_scale",
+       [](PlantEffects& p, SensorConfig&, double v) { p.mass_scale = Vec3::Constant(v); }},
+      {"kt_scale",
+       [](PlantEffects& p, SensorConfig&, double v) { p.kt_scale = Vec3::Constant(v); }},
+      {"resistance_scale",
+       [](PlantEffects& p, SensorConfig&, double v) { p.resistance_scale = Vec3::Constant(v); }},
       {"rotor_inertia_scale",
        [](PlantEffects& p, SensorConfig&, double v) { p.rotor_inertia_scale = Vec3::Constant(v); }},
-      {"damping_scale", [](PlantEffects& p, SensorConfig&, double v) { p.damping_scale = Vec3::Constant(v); }},
-      {"latency_samples", [](PlantEffects&, SensorConfig& s, double v) { s.latency_samples = static_cast<int>(v); }},
+      {"damping_scale",
+       [](PlantEffects& p, SensorConfig&, double v) { p.damping_scale = Vec3::Constant(v); }},
+      {"latency_samples",
+       [](PlantEffects&, SensorConfig& s, double v) { s.latency_samples = static_cast<int>(v); }},
   };
   return expected;
 }
@@ -174,7 +184,8 @@ TEST(EffectTable, CheckLevelNamesTheLegalRange) {
     CheckLevel(Effect::kLatencySamples, 1.5, "f", "--level");
     FAIL() << "no InputError";
   } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()), "f: --level: expected a whole number in [0, 20] samples, got 1.5");
+    EXPECT_EQ(std::string(e.what()),
+              "f: --level: expected a whole number in [0, 20] samples, got 1.5");
   }
   PlantEffects plant;
   SensorConfig sensors;
@@ -183,11 +194,12 @@ TEST(EffectTable, CheckLevelNamesTheLegalRange) {
 
 // A scenario with `effect` at `value` (a number for every joint), parsed.
 Scenario ScenarioWith(const EffectEntry& e, const nlohmann::json& value) {
-  nlohmann::json s = {{"model", testing::ModelPath().string()},
-                      {"duration", 1},
-                      {"initial_pose", {90, 120, 90}},
-                      {"sensors", {{"mode", "realistic"}}},
-                      {"reference", {{"type", "steps"}, {"table", {{{"t", 0}, {"q", {90, 120, 90}}}}}}}};
+  nlohmann::json s = {
+      {"model", testing::ModelPath().string()},
+      {"duration", 1},
+      {"initial_pose", {90, 120, 90}},
+      {"sensors", {{"mode", "realistic"}}},
+      {"reference", {{"type", "steps"}, {"table", {{{"t", 0}, {"q", {90, 120, 90}}}}}}}};
   s[std::string(EffectSectionKey(e.section))][std::string(e.key)] = value;
   return ParseScenario(s, "s.json", testing::SourceDir());
 }
@@ -196,12 +208,14 @@ TEST(EffectTable, TheScenarioReaderAcceptsTheLegalRangeAndNoMore) {
   for (const EffectEntry& e : Effects()) {
     SCOPED_TRACE(e.key);
     for (double v : {e.legal.min, e.legal.max}) {
-      const nlohmann::json value = e.whole() ? nlohmann::json(static_cast<long long>(v)) : nlohmann::json(v);
+      const nlohmann::json value =
+          e.whole() ? nlohmann::json(static_cast<long long>(v)) : nlohmann::json(v);
       const Scenario s = ScenarioWith(e, value);
       EXPECT_EQ(EffectValue(e.effect, s.plant, s.sensors), Vec3::Constant(v));
     }
     const double above = e.legal.max + 1.0;
-    const nlohmann::json value = e.whole() ? nlohmann::json(static_cast<long long>(above)) : nlohmann::json(above);
+    const nlohmann::json value =
+        e.whole() ? nlohmann::json(static_cast<long long>(above)) : nlohmann::json(above);
     try {
       ScenarioWith(e, value);
       FAIL() << "accepted " << above;
@@ -209,7 +223,8 @@ TEST(EffectTable, TheScenarioReaderAcceptsTheLegalRangeAndNoMore) {
       const std::string m = error.what();
       EXPECT_NE(m.find(e.Path()), std::string::npos) << m;
       EXPECT_NE(m.find(FormatRange(e.legal.min, e.legal.max, e.whole() ? "" : std::string(e.unit))),
-                std::string::npos) << m;
+                std::string::npos)
+          << m;
     }
   }
 }
@@ -230,7 +245,8 @@ TEST(EffectTable, TheRealArmCampaignDrawsEveryEffectOverItsPriorRange) {
     drawn.insert(e->effect);
     if (e->whole()) {
       nlohmann::json every = nlohmann::json::array();
-      for (double d = e->prior.min; d <= e->prior.max; d += 1.0) every.push_back(static_cast<long long>(d));
+      for (double d = e->prior.min; d <= e->prior.max; d += 1.0)
+        every.push_back(static_cast<long long>(d));
       EXPECT_EQ(distribution["choice"], every);
     } else {
       EXPECT_EQ(distribution["uniform"], nlohmann::json({e->prior.min, e->prior.max}));
@@ -264,7 +280,8 @@ std::vector<std::string> Row(const std::string& file, size_t column, const std::
     std::stringstream row(line);
     for (std::string cell; std::getline(row, cell, '|');) {
       const size_t a = cell.find_first_not_of(' ');
-      cells.push_back(a == std::string::npos ? "" : cell.substr(a, cell.find_last_not_of(' ') - a + 1));
+      cells.push_back(a == std::string::npos ? ""
+                                             : cell.substr(a, cell.find_last_not_of(' ') - a + 1));
     }
     if (cells.size() <= column) continue;
     std::stringstream items(cells[column]);

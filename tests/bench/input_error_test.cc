@@ -2,11 +2,11 @@
 // and the prefix; every other error passes through as it was; the value comes back.
 #include "bench/io/input_error.h"
 
+#include <gtest/gtest.h>
+
 #include <new>
 #include <stdexcept>
 #include <string>
-
-#include <gtest/gtest.h>
 
 namespace eodbench {
 namespace {

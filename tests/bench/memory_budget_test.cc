@@ -27,7 +27,8 @@ TEST(MemoryBudget, RowsAndValuesFollowTheDocumentedFormula) {
 
 TEST(MemoryBudget, PaperExperimentsFitLegalExtremesDoNot) {
   EXPECT_NO_THROW(CheckMemoryBudget(Of(30, 0.001), EstimateRunMemory(Of(30, 0.001), 20, true), 16));
-  EXPECT_NO_THROW(CheckMemoryBudget(Of(600, 0.001), EstimateRunMemory(Of(600, 0.001), 20, true), 2));
+  EXPECT_NO_THROW(
+      CheckMemoryBudget(Of(600, 0.001), EstimateRunMemory(Of(600, 0.001), 20, true), 2));
   EXPECT_THROW(CheckMemoryBudget(Of(600, 1e-5), EstimateRunMemory(Of(600, 1e-5), 0, false), 1),
                InputError);
   try {

@@ -108,9 +108,9 @@ TEST(MetricTable, ValuesThatAreNoneAndTheDefaultsWithoutPulses) {
   m.tracking.max_error_after_settling.reset();
   m.control.reset();
   m.disturbances[1].recovery_time.reset();  // one knock never recovered from
-  for (Metric none : {Metric::kSettlingTime, Metric::kSteadyRmse, Metric::kMaxErrorAfterSettling,
-                      Metric::kEffort, Metric::kSaturationFraction, Metric::kChattering,
-                      Metric::kRecoveryTime}) {
+  for (Metric none :
+       {Metric::kSettlingTime, Metric::kSteadyRmse, Metric::kMaxErrorAfterSettling, Metric::kEffort,
+        Metric::kSaturationFraction, Metric::kChattering, Metric::kRecoveryTime}) {
     EXPECT_FALSE(MetricValue(none, m).has_value()) << MetricKey(none);
   }
   EXPECT_EQ(MetricValue(Metric::kPeakDeviation, m), 13.0);
@@ -126,8 +126,9 @@ TEST(MetricTable, CapabilitiesAreTheReportsOwn) {
             (std::vector<std::string>{"rmse", "iae", "rmse_10s", "iae_paper", "settling_time",
                                       "steady_rmse", "limit_cycle", "max_error_after_settling",
                                       "effort", "saturation_fraction", "chattering"}));
-  EXPECT_EQ(Keys(MetricsWith(&MetricInfo::gated)),
-            (std::vector<std::string>{"rmse", "iae", "settling_time", "steady_rmse", "limit_cycle"}));
+  EXPECT_EQ(
+      Keys(MetricsWith(&MetricInfo::gated)),
+      (std::vector<std::string>{"rmse", "iae", "settling_time", "steady_rmse", "limit_cycle"}));
   EXPECT_EQ(Keys(MetricsWith(&MetricInfo::campaign_score)),
             (std::vector<std::string>{"rmse", "iae", "rmse_10s", "iae_paper", "steady_rmse",
                                       "limit_cycle", "effort"}));

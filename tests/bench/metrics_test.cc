@@ -1,11 +1,11 @@
 #include "bench/metrics/metrics.h"
 
 #include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -41,9 +41,9 @@ std::string ThrownMessage(const std::function<void()>& f) {
 
 // e(t) = E0·e^(−t/τ) on a zero reference over T = 5 s, with a fine step.
 struct ExponentialDecay {
-  static constexpr double kE0 = 10.0;    // deg
-  static constexpr double kTau = 0.5;    // s
-  static constexpr double kDt = 1.0 / 8192.0;  // s
+  static constexpr double kE0 = 10.0;                    // deg
+  static constexpr double kTau = 0.5;                    // s
+  static constexpr double kDt = 1.0 / 8192.0;            // s
   static constexpr std::size_t kSamples = 5 * 8192 + 1;  // T = 5 s
   std::vector<double> t = Times(kSamples, kDt);
   std::vector<double> qd = std::vector<double>(kSamples, 0.0);
@@ -59,8 +59,8 @@ TEST(MetricsTest, ExponentialDecayMatchesClosedForms) {
   const double T = signal.t.back();
   const double tau = ExponentialDecay::kTau;
   const double e0 = ExponentialDecay::kE0;
-  const JointTrackingMetrics m = ComputeTrackingMetrics(
-      2, signal.t, signal.qd, AngleFromError(signal.qd, signal.e));
+  const JointTrackingMetrics m =
+      ComputeTrackingMetrics(2, signal.t, signal.qd, AngleFromError(signal.qd, signal.e));
 
   EXPECT_EQ(m.joint, 2);
   const double iae = e0 * tau * (1.0 - std::exp(-T / tau));

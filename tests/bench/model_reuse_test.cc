@@ -3,14 +3,14 @@
 // made from a per-worker template (BacklashTemplate, ModelCache) is the model a fresh
 // BuildBacklashModel compiles, byte for byte; and the trace CSV refuses (aborts on) a
 // metrics-only trace.
+#include <gtest/gtest.h>
+
 #include <cstring>
 #include <limits>
 #include <numbers>
 #include <random>
 #include <string>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "bench/catalog/control_laws.h"
 #include "bench/metrics/metrics_json.h"
@@ -85,8 +85,8 @@ std::string RealArmMetrics(double play_deg, const std::string& law, ModelCache* 
   Scenario scenario = ReadScenario(testing::SourceDir() / "scenarios/real-arm/exp2.json");
   scenario.plant.backlash_deg = Vec3(play_deg, 0.5 * play_deg, 2.0 * play_deg);
   scenario.duration = 6.0;
-  const PreparedScenario prepared = cache != nullptr ? PrepareScenario(scenario, cache)
-                                                     : PrepareScenario(scenario);
+  const PreparedScenario prepared =
+      cache != nullptr ? PrepareScenario(scenario, cache) : PrepareScenario(scenario);
   const RunPlan built = MakeRunPlan(prepared, {.law = law});
   std::vector<JointMetrics> metrics;
   const RunResult result = SimulateAndScore(prepared, *built.controller, &metrics, detail);

@@ -2,13 +2,13 @@
 
 #include "bench/tuning/nelder_mead.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <cstring>
 #include <limits>
 #include <stdexcept>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 namespace eodbench {
 namespace {

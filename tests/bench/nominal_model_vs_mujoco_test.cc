@@ -1,7 +1,7 @@
 // The controllers' nominal model must be MuJoCo's own rigid-body model of the MJCF.
-#include <random>
-
 #include <gtest/gtest.h>
+
+#include <random>
 
 #include "bench/plant/mujoco_model.h"
 #include "controllers/common/nominal_model.h"
@@ -50,8 +50,8 @@ TEST_P(NominalVsMujoco, MassBiasAndGravityAgreeAtRandomStates) {
     const Vec3 gravity(data->qfrc_bias[0], data->qfrc_bias[1], data->qfrc_bias[2]);
 
     worst_m = std::max(worst_m, RelativeError(nominal.MassMatrix(q), mujoco_m));
-    worst_bias = std::max(worst_bias, RelativeError(nominal.CoriolisTimesRate(q, v) +
-                                                        nominal.Gravity(q), bias));
+    worst_bias = std::max(
+        worst_bias, RelativeError(nominal.CoriolisTimesRate(q, v) + nominal.Gravity(q), bias));
     worst_g = std::max(worst_g, RelativeError(nominal.Gravity(q), gravity));
   }
   EXPECT_LE(worst_m, 1e-9);
@@ -74,7 +74,7 @@ TEST(PlantParameters, MotorFiguresFollowFromSpec) {
     EXPECT_NEAR(m.armature, 400 * 0.05, 1e-12);
     EXPECT_NEAR(m.damping, 400 * 0.02, 1e-12);
     EXPECT_NEAR(m.frictionloss, 20.0, 1e-12);
-    EXPECT_NEAR(m.JointTorquePerVolt() * 12.0, 400.0, 1e-9);    // stall torque at the joint
+    EXPECT_NEAR(m.JointTorquePerVolt() * 12.0, 400.0, 1e-9);        // stall torque at the joint
     EXPECT_NEAR(m.gear * m.gear * m.emf_damping, 1273.2395, 1e-3);  // back-EMF damping
     EXPECT_DOUBLE_EQ(m.voltage_limit, 12.0);
   }

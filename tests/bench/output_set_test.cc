@@ -1,6 +1,7 @@
 // bench/io/output_set.h and temporaries.h, in process: what the CLI tests cannot reach.
 #include "bench/io/output_set.h"
 
+#include <gtest/gtest.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -9,8 +10,6 @@
 #include <sstream>
 #include <string>
 #include <thread>
-
-#include <gtest/gtest.h>
 
 #include "bench/io/input_error.h"
 #include "bench/io/temporaries.h"
@@ -50,7 +49,8 @@ TEST_F(OutputSetTest, SymlinksPlantedAtPredictableTemporaryNamesAreNotFollowed) 
   const fs::path victim = dir_ / "victim.txt";
   Write(victim, "keep me\n");
   for (int n = 0; n < 1000; ++n) {
-    fs::create_symlink(victim, dir_ / (".out.txt.tmp." + std::to_string(::getpid()) + "." + std::to_string(n)));
+    fs::create_symlink(
+        victim, dir_ / (".out.txt.tmp." + std::to_string(::getpid()) + "." + std::to_string(n)));
   }
   WriteFileAtomically(dir_ / "out.txt", "new\n");
   EXPECT_EQ(Read(victim), "keep me\n");
@@ -95,7 +95,7 @@ TEST_F(OutputSetTest, NothingIsReplacedUntilCommit) {
     set.Put(b, "new b\n");
     EXPECT_EQ(Read(dir_ / "a.txt"), "old a\n");
     EXPECT_EQ(Entries(), 4);  // two temporaries beside the files
-  }  // abandoned: not committed
+  }                           // abandoned: not committed
   EXPECT_EQ(Read(dir_ / "a.txt"), "old a\n");
   EXPECT_EQ(Read(dir_ / "b.txt"), "old b\n");
   EXPECT_EQ(Entries(), 2);

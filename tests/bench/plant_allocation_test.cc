@@ -3,10 +3,10 @@
 // every global operator new, aligned and nothrow forms included
 // (controllers/conformance/allocation_counter.cc, tested in tests/controllers/conformance/);
 // MuJoCo steps in its own preallocated mjData arena.
+#include <gtest/gtest.h>
+
 #include <numbers>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "bench/plant/plant.h"
 #include "bench/plant/plant_model.h"

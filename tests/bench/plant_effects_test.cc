@@ -1,13 +1,13 @@
 // Deadband, supply, latency, the mismatch scales, torque pulses and the payload appearing:
 // each moves a replayed trace (or a sensor stream) exactly as its definition in
 // models/README.md says. Plus: with every effect at its "off" value, nothing changes.
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <cstdio>
 #include <numbers>
 #include <string>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "bench/io/json_reader.h"
 #include "bench/metrics/metrics_json.h"
@@ -23,7 +23,8 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 using nlohmann::json;
 
 // A replay scenario at (90, 120, 90) with `voltages` rows [t, u1, u2, u3], plus `extra` keys.
-json ReplayScenario(const json& voltages, const json& extra = json::object(), double duration = 2.0) {
+json ReplayScenario(const json& voltages, const json& extra = json::object(),
+                    double duration = 2.0) {
   json s = {{"model", testing::ModelPath().string()},
             {"duration", duration},
             {"initial_pose", {90, 120, 90}},
@@ -57,7 +58,8 @@ TEST(Deadband, CommandsBelowItGiveZeroVoltsAndTheRestPassUnchanged) {
   // deadband [1, 1.5, 1] V: 0.8 V would turn q1 (0.8 V x 33.3 N m/V > 20 N m of drag).
   const json commanded = {{0, 0.8, -1.4, 0.5}, {0.7, 3.0, -2.5, -1.0}, {1.4, -0.99, 1.6, 12}};
   const json at_motor = {{0, 0.0, 0.0, 0.0}, {0.7, 3.0, -2.5, -1.0}, {1.4, 0.0, 1.6, 12}};
-  const RunResult with = Replay(ReplayScenario(commanded, {{"plant", {{"deadband_v", {1, 1.5, 1}}}}}));
+  const RunResult with =
+      Replay(ReplayScenario(commanded, {{"plant", {{"deadband_v", {1, 1.5, 1}}}}}));
   const RunResult equivalent = Replay(ReplayScenario(at_motor));
   const RunResult without = Replay(ReplayScenario(commanded));
   ExpectSameMotion(with.trace, equivalent.trace);
@@ -68,7 +70,8 @@ TEST(Deadband, CommandsBelowItGiveZeroVoltsAndTheRestPassUnchanged) {
 TEST(Supply, TheMotorGetsTheCommandClampedToTheBattery) {
   const json commanded = {{0, 12, -12, 5}, {0.9, 11.5, -3, -11.8}};
   const json at_motor = {{0, 11, -10.5, 5}, {0.9, 11, -3, -11.8}};
-  const RunResult with = Replay(ReplayScenario(commanded, {{"plant", {{"supply_v", {11, 10.5, 12}}}}}));
+  const RunResult with =
+      Replay(ReplayScenario(commanded, {{"plant", {{"supply_v", {11, 10.5, 12}}}}}));
   const RunResult equivalent = Replay(ReplayScenario(at_motor));
   ExpectSameMotion(with.trace, equivalent.trace);
   EXPECT_EQ(with.sample_u.front(), Vec3(12, -12, 5));
@@ -93,7 +96,8 @@ TEST(Latency, TheControllerSeesTheEncoderStreamShiftedByDSamples) {
     ASSERT_GT(samples.size(), 100u);
     for (size_t k = d; k < samples.size(); ++k) {
       ASSERT_EQ(late.trace.q_measured[samples[k]], plain.trace.q_measured[samples[k - d]]) << k;
-      ASSERT_EQ(late.trace.qdot_measured[samples[k]], plain.trace.qdot_measured[samples[k - d]]) << k;
+      ASSERT_EQ(late.trace.qdot_measured[samples[k]], plain.trace.qdot_measured[samples[k - d]])
+          << k;
     }
     for (int k = 0; k < d; ++k) EXPECT_EQ(late.trace.qdot_measured[samples[k]], Vec3::Zero());
   }
@@ -139,11 +143,13 @@ TEST(MassScale, ScalesEachLinksGravityAndInertiaButNotThePayload) {
 
 // Steady speed of q1 at 12 V (no gravity about it) from N K_t/R (12 - K_e N w) = N^2 B_m w + drag.
 double SteadySpeed(double kt_scale, double r_scale, double damping_scale) {
-  const double n = 20, kt = 12 / (2 * std::numbers::pi) * kt_scale, r = 12 * (kt / kt_scale) / 20 * r_scale;
+  const double n = 20, kt = 12 / (2 * std::numbers::pi) * kt_scale,
+               r = 12 * (kt / kt_scale) / 20 * r_scale;
   return (n * kt / r * 12 - 20) / (n * n * kt * kt / r + n * n * 0.02 * damping_scale);
 }
 
-double RunQ1AtTwelveVolts(const PlantEffects& e, double seconds, double* at = nullptr, double when = 0) {
+double RunQ1AtTwelveVolts(const PlantEffects& e, double seconds, double* at = nullptr,
+                          double when = 0) {
   ModelPtr model = LoadModel(testing::ModelPath());
   Plant plant(*model, 0.0, 0.001, e);
   plant.Reset(Vec3(0, 90 * kDeg, 90 * kDeg));
@@ -156,7 +162,8 @@ double RunQ1AtTwelveVolts(const PlantEffects& e, double seconds, double* at = nu
 }
 
 TEST(MotorScales, TorqueConstantAndResistanceMoveTheSteadySpeedAsTheMotorEquationSays) {
-  for (const auto& [kt, r] : std::vector<std::pair<double, double>>{{0.9, 1.0}, {1.0, 1.3}, {1.2, 0.8}}) {
+  for (const auto& [kt, r] :
+       std::vector<std::pair<double, double>>{{0.9, 1.0}, {1.0, 1.3}, {1.2, 0.8}}) {
     PlantEffects e;
     e.kt_scale = Vec3::Constant(kt);
     e.resistance_scale = Vec3::Constant(r);
@@ -183,7 +190,8 @@ TEST(MotorScales, RotorInertiaScaleStretchesTheSpeedTransient) {
   std::vector<mjtNum> m(9);
   mj_fullM(&probe.model(), m.data(), probe.data().qM);
   const double link = m[0] - probe.model().dof_armature[0];
-  const double kt = 12 / (2 * std::numbers::pi), c = 400 * kt * kt / (12 * kt / 20) + 8;  // N m s/rad
+  const double kt = 12 / (2 * std::numbers::pi),
+               c = 400 * kt * kt / (12 * kt / 20) + 8;  // N m s/rad
   for (double s : {1.0, 1.4}) {
     PlantEffects e;
     e.rotor_inertia_scale = Vec3::Constant(s);
@@ -205,7 +213,7 @@ TEST(Disturbances, APulseIsATorqueAtTheJointForExactlyItsWindow) {
   const RunResult volts = Replay(ReplayScenario({{0, 3, 0, 0}, {1.0, 4.5, 0, 0}, {1.5, 3, 0, 0}}));
   for (size_t r = 0; r < pushed.trace.rows(); ++r) {
     if (pushed.trace.t[r] <= 1.0) {
-  ASSERT_EQ(pushed.trace.q[r], plain.trace.q[r]) << "before, row " << r;
+      ASSERT_EQ(pushed.trace.q[r], plain.trace.q[r]) << "before, row " << r;
     }
     ASSERT_NEAR(pushed.trace.q[r][0], volts.trace.q[r][0], 1e-9) << "row " << r;
   }
@@ -251,27 +259,30 @@ TEST(PayloadAttach, ThePayloadAppearsAtTheFirstStepAtOrAfterItsTime) {
   const RunResult from_start = Replay(ReplayScenario(voltages, {{"payload_mass", 10}}));
   for (size_t r = 0; r < attached.trace.rows(); ++r) {
     if (attached.trace.t[r] <= 0.5) {
-  ASSERT_EQ(attached.trace.q[r], none.trace.q[r]) << "row " << r;
+      ASSERT_EQ(attached.trace.q[r], none.trace.q[r]) << "row " << r;
     }
   }
   EXPECT_NE(attached.trace.q.back(), none.trace.q.back());
   EXPECT_NE(attached.trace.q.back(), from_start.trace.q.back());
   // At t = 0 it is simply the payload from the start.
-  ExpectSameMotion(Replay(ReplayScenario(voltages, {{"payload_mass", 10}, {"payload_attach_at", 0}})).trace,
-                   from_start.trace);
+  ExpectSameMotion(
+      Replay(ReplayScenario(voltages, {{"payload_mass", 10}, {"payload_attach_at", 0}})).trace,
+      from_start.trace);
 }
 
 TEST(NoRegression, EveryEffectAtItsOffValueGivesTheIdealPlantBitForBit) {
   // exp2 closed loop (realistic sensors) with every key given at its "off" value.
   json scenario = ReadJsonFile(testing::ScenarioPath("exp2"));
-  const PreparedScenario plain = PrepareScenario(ParseScenario(scenario, "exp2.json", testing::SourceDir() / "scenarios"));
+  const PreparedScenario plain =
+      PrepareScenario(ParseScenario(scenario, "exp2.json", testing::SourceDir() / "scenarios"));
   scenario["plant"] = {{"worm_efficiency", 1},  {"drag_nm", 20},         {"backlash_deg", 0},
                        {"deadband_v", 0},       {"supply_v", 12},        {"mass_scale", 1},
                        {"kt_scale", {1, 1, 1}}, {"resistance_scale", 1}, {"rotor_inertia_scale", 1},
                        {"damping_scale", 1}};
   scenario["sensors"]["latency_samples"] = 0;
   scenario["disturbances"] = json::array();
-  const PreparedScenario off = PrepareScenario(ParseScenario(scenario, "exp2.json", testing::SourceDir() / "scenarios"));
+  const PreparedScenario off =
+      PrepareScenario(ParseScenario(scenario, "exp2.json", testing::SourceDir() / "scenarios"));
   for (const char* controller : {"pid", "rcsmc"}) {
     const ExperimentRun a = RunExperiment(plain, controller);
     const ExperimentRun b = RunExperiment(off, controller);

@@ -1,8 +1,8 @@
 // Hand-computed physics from models/README.md's numbers, checked on the MuJoCo plant.
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <numbers>
-
-#include <gtest/gtest.h>
 
 #include "bench/plant/mujoco_model.h"
 #include "bench/plant/plant.h"

@@ -1,5 +1,6 @@
 // scenarios/scenario.schema.json (for editors) agrees with the scenarios and with the reader.
 #include <gtest/gtest.h>
+
 #include <valijson/adapters/nlohmann_json_adapter.hpp>
 #include <valijson/schema.hpp>
 #include <valijson/schema_parser.hpp>
@@ -32,7 +33,8 @@ class ScenarioSchema : public ::testing::Test {
 };
 
 TEST_F(ScenarioSchema, ThePaperScenariosValidate) {
-  for (const char* name : {"exp1", "exp2", "exp3", "real-arm/exp1", "real-arm/exp2", "real-arm/exp3"}) {
+  for (const char* name :
+       {"exp1", "exp2", "exp3", "real-arm/exp1", "real-arm/exp2", "real-arm/exp3"}) {
     const nlohmann::json s = ReadJsonFile(testing::ScenarioPath(name));
     EXPECT_TRUE(Valid(s)) << name;
     EXPECT_NO_THROW(ReadScenario(testing::ScenarioPath(name))) << name;
@@ -79,18 +81,35 @@ TEST_F(ScenarioSchema, GivesTheEffectTablesKeysAndLegalRanges) {
 TEST_F(ScenarioSchema, SchemaAndReaderBothRejectTheSameMistakes) {
   const nlohmann::json good = ReadJsonFile(testing::ScenarioPath("exp2"));
   const std::vector<std::pair<std::string, nlohmann::json>> mistakes = {
-      {"/duration", -1}, {"/duration", nullptr}, {"/duration", "20"}, {"/payload_mass", -0.5},
-      {"/initial_pose", nlohmann::json::array({1, 2})}, {"/durtion", 3},
-      {"/sensors/mode", "perfect"}, {"/reference/type", "spline"}, {"/timestep", 1e300},
-      {"/plant", 3}, {"/plant/worm_efficiency", 0.1}, {"/plant/worm_efficiency", 1.5},
-      {"/plant/drag_nm", -1}, {"/plant/backlash_deg", nlohmann::json::array({1, 11, 1})},
-      {"/plant/deadband_v", "1"}, {"/plant/supply_v", 3}, {"/plant/mass_scale", 0},
-      {"/plant/kt_scale", nlohmann::json::array({1, 1})}, {"/plant/resistance_scale", 3},
-      {"/plant/rotor_inertia_scale", nullptr}, {"/plant/damping_scale", -1},
-      {"/plant/efficiency", 0.4}, {"/sensors/latency_samples", 1.5},
-      {"/sensors/latency_samples", 21}, {"/disturbances", nlohmann::json::object()},
-      {"/disturbances", nlohmann::json::array({{{"joint", 4}, {"t", 1}, {"duration", 1}, {"torque_nm", 5}}})},
-      {"/disturbances", nlohmann::json::array({{{"joint", 1}, {"t", 1}, {"duration", 0}, {"torque_nm", 5}}})},
+      {"/duration", -1},
+      {"/duration", nullptr},
+      {"/duration", "20"},
+      {"/payload_mass", -0.5},
+      {"/initial_pose", nlohmann::json::array({1, 2})},
+      {"/durtion", 3},
+      {"/sensors/mode", "perfect"},
+      {"/reference/type", "spline"},
+      {"/timestep", 1e300},
+      {"/plant", 3},
+      {"/plant/worm_efficiency", 0.1},
+      {"/plant/worm_efficiency", 1.5},
+      {"/plant/drag_nm", -1},
+      {"/plant/backlash_deg", nlohmann::json::array({1, 11, 1})},
+      {"/plant/deadband_v", "1"},
+      {"/plant/supply_v", 3},
+      {"/plant/mass_scale", 0},
+      {"/plant/kt_scale", nlohmann::json::array({1, 1})},
+      {"/plant/resistance_scale", 3},
+      {"/plant/rotor_inertia_scale", nullptr},
+      {"/plant/damping_scale", -1},
+      {"/plant/efficiency", 0.4},
+      {"/sensors/latency_samples", 1.5},
+      {"/sensors/latency_samples", 21},
+      {"/disturbances", nlohmann::json::object()},
+      {"/disturbances",
+       nlohmann::json::array({{{"joint", 4}, {"t", 1}, {"duration", 1}, {"torque_nm", 5}}})},
+      {"/disturbances",
+       nlohmann::json::array({{{"joint", 1}, {"t", 1}, {"duration", 0}, {"torque_nm", 5}}})},
       {"/disturbances", nlohmann::json::array({{{"joint", 1}, {"t", 1}, {"torque_nm", 5}}})},
       {"/payload_attach_at", -1}};
   for (const auto& [pointer, value] : mistakes) {
@@ -121,18 +140,26 @@ class CampaignSchema : public ::testing::Test {
 };
 
 TEST_F(CampaignSchema, TheShippedCampaignsValidate) {
-  for (const auto& entry : std::filesystem::directory_iterator(testing::SourceDir() / "campaigns")) {
-    if (entry.path().extension() != ".json" || entry.path().filename() == "campaign.schema.json") continue;
+  for (const auto& entry :
+       std::filesystem::directory_iterator(testing::SourceDir() / "campaigns")) {
+    if (entry.path().extension() != ".json" || entry.path().filename() == "campaign.schema.json")
+      continue;
     EXPECT_TRUE(Valid(ReadJsonFile(entry.path()))) << entry.path();
   }
   EXPECT_TRUE(Valid(ReadJsonFile(testing::SourceDir() / "tests/bench/data/small_campaign.json")));
 }
 
 TEST_F(CampaignSchema, RejectsTheMistakesTheReaderRejects) {
-  const nlohmann::json good = ReadJsonFile(testing::SourceDir() / "tests/bench/data/small_campaign.json");
+  const nlohmann::json good =
+      ReadJsonFile(testing::SourceDir() / "tests/bench/data/small_campaign.json");
   const std::vector<std::pair<std::string, nlohmann::json>> mistakes = {
-      {"/samples", 0}, {"/samples", "5"}, {"/seed", -1}, {"/seeds", 3}, {"/scenarios", nlohmann::json::array()},
-      {"/vary/~1payload_mass", {{"gaussian", {0, 1}}}}, {"/score", "speed"},
+      {"/samples", 0},
+      {"/samples", "5"},
+      {"/seed", -1},
+      {"/seeds", 3},
+      {"/scenarios", nlohmann::json::array()},
+      {"/vary/~1payload_mass", {{"gaussian", {0, 1}}}},
+      {"/score", "speed"},
       {"/vary/~1payload_mass", {{"uniform", {0}}}}};
   for (const auto& [pointer, value] : mistakes) {
     nlohmann::json bad = good;

@@ -4,14 +4,13 @@
 // For the unit tests of bench/io and bench/campaign: a fresh folder per test, and the message
 // of the error a call throws.
 
+#include <gtest/gtest.h>
 #include <stdlib.h>
 
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
-
-#include <gtest/gtest.h>
 
 namespace eodbench::testing {
 

@@ -1,16 +1,15 @@
 // The sensitivity study (bench/sensitivity/): stripping gives the ideal plant, an effect moves
 // what it should, the result does not depend on the thread count, rankings as defined.
+#include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <variant>
-
-#include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 
 #include "bench/io/input_error.h"
 #include "bench/io/json_reader.h"
@@ -43,12 +42,15 @@ fs::path CutScenario(const char* name, double duration, const fs::path& dir) {
   return file;
 }
 
-EffectLevels Levels(std::string_view key) { return PriorLevels(EffectOrThrow(key, "test", "effect").effect); }
+EffectLevels Levels(std::string_view key) {
+  return PriorLevels(EffectOrThrow(key, "test", "effect").effect);
+}
 
 // Every setting of the effect table, and what stays beside it, bit for bit.
 void ExpectSameEffects(const Scenario& a, const Scenario& b) {
   for (const EffectEntry& e : Effects()) {
-    EXPECT_EQ(EffectValue(e.effect, a.plant, a.sensors), EffectValue(e.effect, b.plant, b.sensors)) << e.key;
+    EXPECT_EQ(EffectValue(e.effect, a.plant, a.sensors), EffectValue(e.effect, b.plant, b.sensors))
+        << e.key;
   }
   EXPECT_EQ(a.plant.disturbances.size(), b.plant.disturbances.size());
   EXPECT_EQ(a.plant.payload_attach_at, b.plant.payload_attach_at);
@@ -92,7 +94,8 @@ TEST(SensitivityEffects, EachEffectSetsItsOwnKeyOnEveryJoint) {
       document[std::string(EffectSectionKey(e.section))][std::string(e.key)] =
           e.whole() ? nlohmann::json(static_cast<long long>(level)) : nlohmann::json(level);
       SCOPED_TRACE(e.Path() + " = " + std::to_string(level));
-      ExpectSameEffects(WithEffect(base, e.effect, level), ParseScenario(document, "exp2", path.parent_path()));
+      ExpectSameEffects(WithEffect(base, e.effect, level),
+                        ParseScenario(document, "exp2", path.parent_path()));
     }
   }
 }
@@ -107,7 +110,8 @@ TEST(SensitivityStudy, AnIllegalLevelIsAnInputErrorBeforeAnythingRuns) {
     FAIL() << "no InputError";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("deadband_v (high): expected a number in [0, 6] V, got 7"),
-              std::string::npos) << e.what();
+              std::string::npos)
+        << e.what();
   }
 }
 
@@ -180,7 +184,7 @@ TEST(SensitivityFindings, AreTypedValuesRenderedAsTheSameSentenceInBothReports) 
   EXPECT_FALSE(backlash->changes.values[0].gains);
   EXPECT_EQ(backlash->changes.best.size(), 2u);  // both cells at 3 deg: abftsmc, was pid
   EXPECT_EQ(backlash->changes.flips, 2u);
-  EXPECT_EQ(backlash->changes.cells, 4u);        // 2 cells x 2 levels
+  EXPECT_EQ(backlash->changes.cells, 4u);  // 2 cells x 2 levels
   EXPECT_EQ(FindingText(study, findings[0]),
             "`backlash_deg` at 3 deg lowers abftsmc's rmse_10s on exp-a from 2 deg to 0.5 deg "
             "(mean of the joints, -75 %; on q1 2 deg → 0.5 deg). 1 run changes kind: pid loses "
@@ -253,7 +257,8 @@ StudyOptions SmallStudy(int jobs, const fs::path& dir) {
 }
 
 TEST(SensitivityStudy, SameResultsOnOneAndOnTwoThreadsAndBacklashMovesTheLimitCycle) {
-  const fs::path dir = fs::temp_directory_path() / ("eodbench_sensitivity_" + std::to_string(::getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("eodbench_sensitivity_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   const Study one = RunStudy(SmallStudy(1, dir));
   const Study two = RunStudy(SmallStudy(2, dir));

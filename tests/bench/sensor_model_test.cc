@@ -1,9 +1,9 @@
 #include "bench/sensors/sensor_model.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <numbers>
-
-#include <gtest/gtest.h>
 
 namespace eodbench {
 namespace {
@@ -62,7 +62,8 @@ TEST(SensorModel, SeededNoiseIsReproducibleAndSeedDependent) {
     sensors.Reset(Vec3::Zero(), Vec3::Zero());
     std::vector<double> out;
     Vec3 rate;
-    for (int k = 0; k < 100; ++k) out.push_back(sensors.Sample(Vec3::Constant(1.0), Vec3::Zero(), &rate)[1]);
+    for (int k = 0; k < 100; ++k)
+      out.push_back(sensors.Sample(Vec3::Constant(1.0), Vec3::Zero(), &rate)[1]);
     return out;
   };
   const auto a = readings(config), b = readings(config);

@@ -2,9 +2,9 @@
 // cannot start or is killed, each with one line naming the program.
 #include "bench/io/subprocess.h"
 
-#include <string>
-
 #include <gtest/gtest.h>
+
+#include <string>
 
 namespace eodbench {
 namespace {

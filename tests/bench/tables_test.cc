@@ -1,10 +1,10 @@
 #include "bench/report/tables.h"
 
-#include <algorithm>
-#include <stdexcept>
-
 #include <gtest/gtest.h>
+
+#include <algorithm>
 #include <nlohmann/json.hpp>
+#include <stdexcept>
 
 #include "bench/catalog/control_laws.h"
 #include "bench/io/input_error.h"
@@ -24,7 +24,8 @@ using nlohmann::json;
 TablesOptions PaperOptions(int jobs) {
   TablesOptions options;
   TablesSection section{"paper", SectionKind::kPaper, {}};
-  for (const char* name : {"exp1", "exp2", "exp3"}) section.scenarios.push_back(testing::ScenarioPath(name));
+  for (const char* name : {"exp1", "exp2", "exp3"})
+    section.scenarios.push_back(testing::ScenarioPath(name));
   options.sections = {section};
   options.controllers = ClosedLoopLawNames();
   options.jobs = jobs;
@@ -82,22 +83,32 @@ TEST(Tables, PaperIaeIsSqrtTenTimesRmseInAllButOnePair) {
 
 json FakeTables(double rmse, const json& settling, double limit_cycle = 0.5) {
   const auto joint = [&](int j, double r, const json& t, const json& steady) {
-    return json{{"joint", j}, {"rmse", r}, {"iae", 3.0}, {"settling_time", t},
-                {"steady_rmse", steady}, {"limit_cycle", j == 1 ? limit_cycle : 0.5}};
+    return json{{"joint", j},
+                {"rmse", r},
+                {"iae", 3.0},
+                {"settling_time", t},
+                {"steady_rmse", steady},
+                {"limit_cycle", j == 1 ? limit_cycle : 0.5}};
   };
   return {{"experiments",
-           {{"exp1", {{"pid", {{"status", "ok"},
-                               {"joints", {joint(1, rmse, settling, 0.2), joint(2, 1.0, 1.0, 0.2),
-                                           joint(3, 1.0, nullptr, nullptr)}}}}}}}}};
+           {{"exp1",
+             {{"pid",
+               {{"status", "ok"},
+                {"joints",
+                 {joint(1, rmse, settling, 0.2), joint(2, 1.0, 1.0, 0.2),
+                  joint(3, 1.0, nullptr, nullptr)}}}}}}}}};
 }
 
 TEST(Thresholds, RuleIsMeasuredTimesOnePointZeroFivePlusFloor) {
   const json t = MakeThresholds(FakeTables(2.0, 1.0), ThresholdRule{});
   EXPECT_DOUBLE_EQ(t["thresholds"]["exp1"]["pid"]["q1"]["rmse"].get<double>(), 2.0 * 1.05 + 0.01);
   EXPECT_DOUBLE_EQ(t["thresholds"]["exp1"]["pid"]["q1"]["iae"].get<double>(), 3.0 * 1.05 + 0.05);
-  EXPECT_DOUBLE_EQ(t["thresholds"]["exp1"]["pid"]["q1"]["settling_time"].get<double>(), 1.0 * 1.05 + 0.05);
-  EXPECT_DOUBLE_EQ(t["thresholds"]["exp1"]["pid"]["q1"]["steady_rmse"].get<double>(), 0.2 * 1.05 + 0.01);
-  EXPECT_DOUBLE_EQ(t["thresholds"]["exp1"]["pid"]["q1"]["limit_cycle"].get<double>(), 0.5 * 1.05 + 0.01);
+  EXPECT_DOUBLE_EQ(t["thresholds"]["exp1"]["pid"]["q1"]["settling_time"].get<double>(),
+                   1.0 * 1.05 + 0.05);
+  EXPECT_DOUBLE_EQ(t["thresholds"]["exp1"]["pid"]["q1"]["steady_rmse"].get<double>(),
+                   0.2 * 1.05 + 0.01);
+  EXPECT_DOUBLE_EQ(t["thresholds"]["exp1"]["pid"]["q1"]["limit_cycle"].get<double>(),
+                   0.5 * 1.05 + 0.01);
   EXPECT_FALSE(t["thresholds"]["exp1"]["pid"]["q3"].contains("settling_time"));
   EXPECT_FALSE(t["thresholds"]["exp1"]["pid"]["q3"].contains("steady_rmse"));
 }
@@ -129,7 +140,8 @@ TEST(Thresholds, CheckPassesOnItsOwnResultsAndFailsOnWorseOnes) {
   EXPECT_NE(worse[0].find("exp1 pid q1 rmse 2.2 > 2.11"), std::string::npos) << worse[0];
   const auto hunting = CheckThresholds(thresholds, FakeTables(2.0, 1.0, 0.6), "t.json");
   ASSERT_EQ(hunting.size(), 1u);
-  EXPECT_NE(hunting[0].find("exp1 pid q1 limit_cycle 0.6 > 0.535"), std::string::npos) << hunting[0];
+  EXPECT_NE(hunting[0].find("exp1 pid q1 limit_cycle 0.6 > 0.535"), std::string::npos)
+      << hunting[0];
   const auto unsettled = CheckThresholds(thresholds, FakeTables(2.0, nullptr), "t.json");
   ASSERT_EQ(unsettled.size(), 1u);
   EXPECT_NE(unsettled[0].find("never settled"), std::string::npos);
@@ -144,7 +156,9 @@ TEST(Tables, SectionsJudgeTheirOwnClaimsOnTheirOwnScenarios) {
   TablesOptions options;
   options.sections = {
       {"real arm", SectionKind::kPaper, {testing::SourceDir() / "scenarios/real-arm/exp1.json"}},
-      {"precision", SectionKind::kPrecision, {testing::SourceDir() / "scenarios/precision/knocks.json"}}};
+      {"precision",
+       SectionKind::kPrecision,
+       {testing::SourceDir() / "scenarios/precision/knocks.json"}}};
   options.controllers = {"pid", "rcsmc", "abftsmc"};
   options.jobs = 2;
   const Tables tables = BuildTables(options, Paper());
@@ -154,8 +168,9 @@ TEST(Tables, SectionsJudgeTheirOwnClaimsOnTheirOwnScenarios) {
   EXPECT_EQ(tables.sections[0].claims.size(), PaperClaims().size());
   EXPECT_EQ(tables.sections[1].claims.size(), PrecisionClaims().size());
   // exp1's claims have a verdict from real-arm-exp1.
-  const auto settling = std::find_if(tables.sections[0].claims.begin(), tables.sections[0].claims.end(),
-                                     [](const ClaimVerdict& v) { return v.id == "exp1-settling"; });
+  const auto settling =
+      std::find_if(tables.sections[0].claims.begin(), tables.sections[0].claims.end(),
+                   [](const ClaimVerdict& v) { return v.id == "exp1-settling"; });
   ASSERT_NE(settling, tables.sections[0].claims.end());
   EXPECT_TRUE(settling->holds.has_value()) << settling->evidence;
   // The knock claims are judged on precision-knocks, the others (no scenario) are n/a.
@@ -173,7 +188,8 @@ TEST(Tables, SectionsJudgeTheirOwnClaimsOnTheirOwnScenarios) {
 
 TEST(Tables, TwoScenariosOfOneNameAreRefusedBeforeAnythingRuns) {
   TablesOptions options;
-  options.sections = {{"twice", SectionKind::kPaper,
+  options.sections = {{"twice",
+                       SectionKind::kPaper,
                        {testing::ScenarioPath("exp1"), testing::ScenarioPath("exp1")}}};
   options.controllers = {"pid"};
   EXPECT_THROW(BuildTables(options, Paper()), InputError);

@@ -1,9 +1,9 @@
 #include "bench/metrics/trace_metrics.h"
 
 #include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 
 #include <functional>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -112,48 +112,46 @@ TEST(TraceMetricsTest, WithoutVoltagesThereAreNoControlMetrics) {
 }
 
 TEST(TraceMetricsTest, MissingRequiredColumnIsNamed) {
-  const std::string message = InputErrorMessage([] {
-    FromText("t,qd1,qd2,qd3,q1,q3\n0,1,1,1,0,0\n1,1,1,1,0,0\n");
-  });
+  const std::string message =
+      InputErrorMessage([] { FromText("t,qd1,qd2,qd3,q1,q3\n0,1,1,1,0,0\n1,1,1,1,0,0\n"); });
   EXPECT_TRUE(Contains(message, "trace.csv")) << message;
   EXPECT_TRUE(Contains(message, "'q2'")) << message;
 }
 
 TEST(TraceMetricsTest, NonNumericCellNamesLineAndColumn) {
-  const std::string message = InputErrorMessage([] {
-    FromText("t,qd1,qd2,qd3,q1,q2,q3\n0,1,1,1,0,0,0\n1,1,1,1,abc,0,0\n");
-  });
+  const std::string message = InputErrorMessage(
+      [] { FromText("t,qd1,qd2,qd3,q1,q2,q3\n0,1,1,1,0,0,0\n1,1,1,1,abc,0,0\n"); });
   EXPECT_TRUE(Contains(message, "trace.csv")) << message;
   EXPECT_TRUE(Contains(message, "line 3")) << message;
   EXPECT_TRUE(Contains(message, "'q1'")) << message;
 }
 
 TEST(TraceMetricsTest, SomeButNotAllVoltagesIsAnError) {
-  const std::string message = InputErrorMessage([] {
-    FromText("t,qd1,qd2,qd3,q1,q2,q3,u1,u2\n0,1,1,1,0,0,0,1,1\n1,1,1,1,0,0,0,1,1\n");
-  });
+  const std::string message = InputErrorMessage(
+      [] { FromText("t,qd1,qd2,qd3,q1,q2,q3,u1,u2\n0,1,1,1,0,0,0,1,1\n1,1,1,1,0,0,0,1,1\n"); });
   EXPECT_TRUE(Contains(message, "'u3'")) << message;
 }
 
 TEST(TraceMetricsTest, BadSampleColumnIsNamed) {
   const std::string not_a_flag = InputErrorMessage([] {
-    FromText("t,qd1,qd2,qd3,q1,q2,q3,u1,u2,u3,sample\n"
-             "0,1,1,1,0,0,0,1,1,1,1\n"
-             "1,1,1,1,0,0,0,1,1,1,2\n");
+    FromText(
+        "t,qd1,qd2,qd3,q1,q2,q3,u1,u2,u3,sample\n"
+        "0,1,1,1,0,0,0,1,1,1,1\n"
+        "1,1,1,1,0,0,0,1,1,1,2\n");
   });
   EXPECT_TRUE(Contains(not_a_flag, "column 'sample', data row 2")) << not_a_flag;
   const std::string late_start = InputErrorMessage([] {
-    FromText("t,qd1,qd2,qd3,q1,q2,q3,u1,u2,u3,sample\n"
-             "0,1,1,1,0,0,0,1,1,1,0\n"
-             "1,1,1,1,0,0,0,1,1,1,1\n");
+    FromText(
+        "t,qd1,qd2,qd3,q1,q2,q3,u1,u2,u3,sample\n"
+        "0,1,1,1,0,0,0,1,1,1,0\n"
+        "1,1,1,1,0,0,0,1,1,1,1\n");
   });
   EXPECT_TRUE(Contains(late_start, "column 'sample', data row 1")) << late_start;
 }
 
 TEST(TraceMetricsTest, TimeMustIncrease) {
-  const std::string message = InputErrorMessage([] {
-    FromText("t,qd1,qd2,qd3,q1,q2,q3\n0,1,1,1,0,0,0\n1,1,1,1,0,0,0\n1,1,1,1,0,0,0\n");
-  });
+  const std::string message = InputErrorMessage(
+      [] { FromText("t,qd1,qd2,qd3,q1,q2,q3\n0,1,1,1,0,0,0\n1,1,1,1,0,0,0\n1,1,1,1,0,0,0\n"); });
   EXPECT_TRUE(Contains(message, "trace.csv")) << message;
   EXPECT_TRUE(Contains(message, "column 't', data row 3")) << message;
 }
@@ -165,7 +163,8 @@ TEST(TraceMetricsTest, OneRowIsNotARun) {
 }
 
 TEST(TraceMetricsTest, ReadsAFileAndWritesJson) {
-  const std::string path = std::string(build_paths::SourceDir()) + "/tests/bench/data/metrics_trace.csv";
+  const std::string path =
+      std::string(build_paths::SourceDir()) + "/tests/bench/data/metrics_trace.csv";
   const TraceMetrics m = ReadTraceMetrics(path);
   const nlohmann::json j = m;
   EXPECT_EQ(j.at("rows"), 4);

@@ -2,10 +2,10 @@
 // parameter's own range, contain the frozen default, and be searchable on its scale.
 #include "bench/catalog/tuning_box.h"
 
+#include <gtest/gtest.h>
+
 #include <set>
 #include <string>
-
-#include <gtest/gtest.h>
 
 #include "bench/catalog/control_laws.h"
 

@@ -3,12 +3,12 @@
 // the motor equation.
 #include "bench/plant/worm_gear.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <cstdio>
 #include <numbers>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "bench/plant/mujoco_model.h"
 #include "bench/plant/plant.h"
@@ -26,8 +26,8 @@ double EmfDamping() {
   const double kt = 12.0 / (2.0 * std::numbers::pi), r = 12.0 * kt / 20.0;
   return 400.0 * kt * kt / r;
 }
-constexpr double kDamping = 8.0;  // N^2 B_m
-constexpr double kDrag = 20.0;    // N m
+constexpr double kDamping = 8.0;              // N^2 B_m
+constexpr double kDrag = 20.0;                // N m
 constexpr double kNoLoadSpeed = 18.0 * kDeg;  // rad/s, omega_0 at the joint (no B_m, no drag)
 
 // --- The friction law alone -------------------------------------------------------------
@@ -59,20 +59,21 @@ TEST(WormGearLaw, EachBranchSatisfiesItsDefinitionWithTheSameStepsAcceleration) 
       ASSERT_NEAR(share, link / (link + rotor), 1e-15) << "no jam here";
       for (double drive : {-400.0, -150.0, -30.0, 0.0, 10.0, 80.0, 250.0, 400.0}) {
         for (double load : {-107.0, -40.0, 0.0, 15.0, 60.0, 107.0}) {
-         for (double d : {1.0, -1.0}) {
-          const double free_mesh = share * drive + (1.0 - share) * load;
-          const double bound = gear.FrictionBound(d * free_mesh, share);
-          const Mesh m = Solve(drive, load, rotor, link, d, bound);
-          if (m.tau_mesh * d > 1e-9) {  // driving: the link gets eta tau_w - drag
-            EXPECT_NEAR(m.tau_mesh, eta * m.tau_w - kDrag * d, 1e-9) << eta << " " << drive << " " << load;
-          } else if (m.tau_mesh * d < -1e-9) {  // back-driving: loss (1 - eta_b) |tau_mesh|
-            EXPECT_NEAR(bound, kDrag + (1.0 - gear.BackEfficiency()) * std::abs(m.tau_mesh), 1e-9)
-                << eta << " " << drive << " " << load;
-          } else {  // the mesh carries nothing: F = x / r_l, between drag and drag / eta
-            EXPECT_GE(bound, kDrag - 1e-9);
-            EXPECT_LE(bound, kDrag / eta + 1e-9);
+          for (double d : {1.0, -1.0}) {
+            const double free_mesh = share * drive + (1.0 - share) * load;
+            const double bound = gear.FrictionBound(d * free_mesh, share);
+            const Mesh m = Solve(drive, load, rotor, link, d, bound);
+            if (m.tau_mesh * d > 1e-9) {  // driving: the link gets eta tau_w - drag
+              EXPECT_NEAR(m.tau_mesh, eta * m.tau_w - kDrag * d, 1e-9)
+                  << eta << " " << drive << " " << load;
+            } else if (m.tau_mesh * d < -1e-9) {  // back-driving: loss (1 - eta_b) |tau_mesh|
+              EXPECT_NEAR(bound, kDrag + (1.0 - gear.BackEfficiency()) * std::abs(m.tau_mesh), 1e-9)
+                  << eta << " " << drive << " " << load;
+            } else {  // the mesh carries nothing: F = x / r_l, between drag and drag / eta
+              EXPECT_GE(bound, kDrag - 1e-9);
+              EXPECT_LE(bound, kDrag / eta + 1e-9);
+            }
           }
-         }
         }
       }
     }
@@ -232,10 +233,13 @@ TEST(WormGearPlant, LoweringAtMinusTwelveVoltsNeverFallsFasterThanNoLoadSpeed) {
       });
       EXPECT_LE(fastest, 1.05 * kNoLoadSpeed) << "eta " << eta << " payload " << payload;
       const double g = HorizontalGravityQ2(payload);
-      const double expected = (kStall + g - kDrag - (1.0 / eta - 1.0) * g) / (EmfDamping() + kDamping);
-      EXPECT_NEAR(at_horizontal, expected, 0.02 * expected) << "eta " << eta << " payload " << payload;
-      std::printf("lower eta %.2f payload %2.0f: fastest %.3f deg/s, at horizontal %.3f, predicted %.3f\n",
-                  eta, payload, fastest / kDeg, at_horizontal / kDeg, expected / kDeg);
+      const double expected =
+          (kStall + g - kDrag - (1.0 / eta - 1.0) * g) / (EmfDamping() + kDamping);
+      EXPECT_NEAR(at_horizontal, expected, 0.02 * expected)
+          << "eta " << eta << " payload " << payload;
+      std::printf(
+          "lower eta %.2f payload %2.0f: fastest %.3f deg/s, at horizontal %.3f, predicted %.3f\n",
+          eta, payload, fastest / kDeg, at_horizontal / kDeg, expected / kDeg);
     }
   }
 }
@@ -246,7 +250,8 @@ TEST(WormGearPlant, LowEfficiencyWithAHeavyLoadLowersSmoothly) {
   // acceleration changes sign a few times, not every step. (Friction computed from the
   // previous step's acceleration instead flips it about 200 times in these 3 s.)
   ModelPtr model = LoadModel(testing::ModelPath());
-  for (const auto& [eta, payload] : std::vector<std::pair<double, double>>{{0.25, 20.0}, {0.2, 10.0}}) {
+  for (const auto& [eta, payload] :
+       std::vector<std::pair<double, double>>{{0.25, 20.0}, {0.2, 10.0}}) {
     Plant plant(*model, payload, 0.001, Worm(eta));
     plant.Reset(Vec3(0, 20 * kDeg, 0));
     int flips = 0;

@@ -13,14 +13,14 @@
 //     about 2 / it.
 //
 //   build/tests/campaign_benchmark
+#include <benchmark/benchmark.h>
+#include <time.h>
+#include <unistd.h>
+
 #include <chrono>
 #include <cstdio>
 #include <fstream>
 #include <string>
-
-#include <benchmark/benchmark.h>
-#include <time.h>
-#include <unistd.h>
 
 #include "bench/campaign/campaign.h"
 #include "bench/campaign/sweep.h"
@@ -38,7 +38,8 @@ const std::string kSource = EODBENCH_SOURCE_DIR;
 // The 200-sample exp2 campaign, written next to nothing else in a private temporary file.
 const Campaign& Exp2Campaign() {
   static const Campaign campaign = [] {
-    const std::string path = "/tmp/eodbench-campaign-benchmark-" + std::to_string(::getpid()) + ".json";
+    const std::string path =
+        "/tmp/eodbench-campaign-benchmark-" + std::to_string(::getpid()) + ".json";
     std::ofstream(path) << R"({"scenarios": [")" << kSource << R"(/scenarios/exp2.json"],
       "controllers": ["pid", "rcsmc", "abftsmc"], "samples": 200, "seed": 1,
       "vary": {"/payload_mass": {"uniform": [0, 15]}, "/payload_attach_at": {"uniform": [0, 5]}}})";
@@ -100,8 +101,8 @@ void BM_CampaignJobsSpeedUp(benchmark::State& state) {
   long long first = 0;
   for (auto _ : state) {
     const auto job = [&](size_t k) {
-      benchmark::DoNotOptimize(RunCampaignRow(campaign, (first + static_cast<long long>(k)) %
-                                                            campaign.Runs()));
+      benchmark::DoNotOptimize(
+          RunCampaignRow(campaign, (first + static_cast<long long>(k)) % campaign.Runs()));
     };
     const double c0 = ProcessCpuSeconds();
     const auto t0 = Clock::now();
@@ -132,16 +133,18 @@ int main(int argc, char** argv) {
   eodbench::CounterReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
   if (reporter.has("ratio")) {
-    std::printf("campaign run / bare mj_step on the same steps, interleaved in one loop: %.3f "
-                "(%.1f ms / %.1f ms per run; goal <= 1.15)\n",
-                reporter.counter("ratio"), reporter.counter("run_ms"), reporter.counter("bare_ms"));
+    std::printf(
+        "campaign run / bare mj_step on the same steps, interleaved in one loop: %.3f "
+        "(%.1f ms / %.1f ms per run; goal <= 1.15)\n",
+        reporter.counter("ratio"), reporter.counter("run_ms"), reporter.counter("bare_ms"));
   }
   if (reporter.has("speed_up")) {
-    std::printf("campaign runs on 2 threads vs 1, alternately: speed-up %.2f (goal >= 1.9 on two "
-                "free cores; this machine has %ld); the 2 threads got %.2f cores and used %.3f "
-                "times 1 thread's CPU time per run\n",
-                reporter.counter("speed_up"), sysconf(_SC_NPROCESSORS_ONLN),
-                reporter.counter("cores_used"), reporter.counter("cpu_ratio"));
+    std::printf(
+        "campaign runs on 2 threads vs 1, alternately: speed-up %.2f (goal >= 1.9 on two "
+        "free cores; this machine has %ld); the 2 threads got %.2f cores and used %.3f "
+        "times 1 thread's CPU time per run\n",
+        reporter.counter("speed_up"), sysconf(_SC_NPROCESSORS_ONLN), reporter.counter("cores_used"),
+        reporter.counter("cpu_ratio"));
   }
   benchmark::Shutdown();
   return 0;

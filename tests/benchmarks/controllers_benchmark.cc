@@ -4,13 +4,13 @@
 //
 //   build/tests/controllers_benchmark --benchmark_min_time=0.5
 
+#include <benchmark/benchmark.h>
+
 #include <array>
 #include <string>
 
-#include <benchmark/benchmark.h>
-
-#include "controllers/common/nominal_model.h"
 #include "bench/catalog/control_laws.h"
+#include "controllers/common/nominal_model.h"
 #include "tests/controllers/test_plant.h"
 
 namespace eodbench {

@@ -5,13 +5,13 @@
 //
 //   build/tests/plant_effects_benchmark --benchmark_min_time=1
 
+#include <benchmark/benchmark.h>
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
 #include <string>
-
-#include <benchmark/benchmark.h>
 
 #include "bench/plant/plant.h"
 #include "bench/plant/plant_model.h"
@@ -122,10 +122,10 @@ int main(int argc, char** argv) {
   eodbench::CounterReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
   if (reporter.has("ratio")) {
-    std::printf("real-arm plant / ideal plant, per step, interleaved in one loop: %.3f "
-                "(%.0f ns / %.0f ns; goal <= 1.5)\n",
-                reporter.counter("ratio"), reporter.counter("real_arm_ns"),
-                reporter.counter("ideal_ns"));
+    std::printf(
+        "real-arm plant / ideal plant, per step, interleaved in one loop: %.3f "
+        "(%.0f ns / %.0f ns; goal <= 1.5)\n",
+        reporter.counter("ratio"), reporter.counter("real_arm_ns"), reporter.counter("ideal_ns"));
   }
   benchmark::Shutdown();
   return 0;

@@ -30,8 +30,8 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cstdlib>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <map>
 #include <optional>
@@ -179,15 +179,15 @@ class RenderLoop {
         trace_(SweepTrace()),
         ffmpeg_(std::move(ffmpeg)),
         out_(std::filesystem::temp_directory_path() /
-             ("eodbench_render_benchmark_" + std::to_string(getpid()) + (ffmpeg_ ? ".mp4" : ""))) {
-  }
+             ("eodbench_render_benchmark_" + std::to_string(getpid()) + (ffmpeg_ ? ".mp4" : ""))) {}
   ~RenderLoop() {
     std::error_code ignored;
     std::filesystem::remove_all(out_, ignored);
   }
 
   size_t Pass() {
-    if (!ffmpeg_) return WriteRunFrames(renderer_, trace_, {"exp3", "bench"}, kFps, {.folder = out_});
+    if (!ffmpeg_)
+      return WriteRunFrames(renderer_, trace_, {"exp3", "bench"}, kFps, {.folder = out_});
     VideoStream video(*ffmpeg_, out_, kWidth, kHeight, kFps);
     const size_t frames =
         WriteRunFrames(renderer_, trace_, {"exp3", "bench"}, kFps, {.video = &video});
@@ -347,8 +347,10 @@ int main(int argc, char** argv) {
   }
   if (pairs <= 0) return 0;
 
-  std::printf("\nframes/s over the bare loop's, %d passes of %d frames timed in pairs: median "
-              "[quartiles]\n", pairs, static_cast<int>(eodbench::kTraceSeconds * eodbench::kFps) + 1);
+  std::printf(
+      "\nframes/s over the bare loop's, %d passes of %d frames timed in pairs: median "
+      "[quartiles]\n",
+      pairs, static_cast<int>(eodbench::kTraceSeconds * eodbench::kFps) + 1);
   auto print = [](const char* what, const eodbench::PairedRatio& r, const char* goal) {
     std::printf("  %-52s %.3f [%.3f, %.3f]%s\n", what, r.median, r.q1, r.q3, goal);
     std::fflush(stdout);
@@ -360,7 +362,8 @@ int main(int argc, char** argv) {
   }
   {
     eodbench::DrawLoop loop(true, true);
-    print("drawing alone (ghost, captions, no files)", eodbench::MeasurePaired(bare_loop, loop, pairs), "");
+    print("drawing alone (ghost, captions, no files)",
+          eodbench::MeasurePaired(bare_loop, loop, pairs), "");
   }
   {
     eodbench::DrawLoop loop(false, true);
@@ -372,7 +375,8 @@ int main(int argc, char** argv) {
   }
   if (const auto ffmpeg = eodbench::FindOnPath("ffmpeg")) {
     eodbench::RenderLoop loop(*ffmpeg);
-    print("render --video (raw frames to ffmpeg, H.264)", eodbench::MeasurePaired(bare_loop, loop, pairs), "");
+    print("render --video (raw frames to ffmpeg, H.264)",
+          eodbench::MeasurePaired(bare_loop, loop, pairs), "");
   }
   return 0;
 }

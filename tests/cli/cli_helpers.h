@@ -1,6 +1,7 @@
 #ifndef EODBENCH_TESTS_CLI_CLI_HELPERS_H_
 #define EODBENCH_TESTS_CLI_CLI_HELPERS_H_
 
+#include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -8,10 +9,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <string>
-
-#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "tests/build_paths.h"
 
@@ -41,7 +40,8 @@ inline Outcome Shell(const std::string& command) {
 inline Outcome Eodbench(const std::string& arguments, const std::string& environment = "") {
   // The redirections come first, so that `arguments` may redirect stdout on its own
   // ("> /dev/full", ">&-") while stderr still reaches us.
-  return Shell("/usr/bin/timeout -k 5 120 " + (environment.empty() ? "" : "env " + environment + " ") +
+  return Shell("/usr/bin/timeout -k 5 120 " +
+               (environment.empty() ? "" : "env " + environment + " ") +
                std::string(build_paths::EodbenchBinary()) + " 2>&1 < /dev/null " + arguments);
 }
 
@@ -72,14 +72,14 @@ inline std::filesystem::path ScratchFolder(const std::string& name) {
   // (A short hash of the test's name, so that paths stay short enough for a socket's.)
   std::string test;
   if (const ::testing::TestInfo* info = ::testing::UnitTest::GetInstance()->current_test_info()) {
-    const size_t h = std::hash<std::string>{}(std::string(info->test_suite_name()) + "." + info->name());
+    const size_t h =
+        std::hash<std::string>{}(std::string(info->test_suite_name()) + "." + info->name());
     char hex[16];
     std::snprintf(hex, sizeof hex, "_%08zx", h & 0xffffffffu);
     test = hex;
   }
-  const std::filesystem::path dir =
-      std::filesystem::temp_directory_path() /
-      ("eodbench_" + name + test + "_" + std::to_string(::getpid()));
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
+                                    ("eodbench_" + name + test + "_" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;

@@ -1,13 +1,12 @@
 // The eodbench binary as a user meets it: exit codes, messages, nothing half-written.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
 #include <string>
 
-#include <gtest/gtest.h>
-
 #include "bench/catalog/control_laws.h"
-#include <unistd.h>
-
 #include "tests/build_paths.h"
 #include "tests/cli/cli_helpers.h"
 
@@ -24,8 +23,9 @@ class Cli : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = fs::temp_directory_path() /
-           ("eodbench_cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) +
-            "_" + std::to_string(::getpid()));
+           ("eodbench_cli_" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "_" +
+            std::to_string(::getpid()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
@@ -45,8 +45,9 @@ class Cli : public ::testing::Test {
 TEST_F(Cli, ReplayWritesATraceStartingAtTheInitialState) {
   const fs::path voltages = Write("v.csv", "t,u1,u2,u3\n0,12,0,0\n0.5,0,0,0\n");
   const fs::path trace = dir_ / "out" / "trace.csv";
-  const Outcome r = Eodbench("run --scenario " + Scenario("exp2") + " --controller replay --voltages " +
-                        voltages.string() + " --trace " + trace.string());
+  const Outcome r =
+      Eodbench("run --scenario " + Scenario("exp2") + " --controller replay --voltages " +
+               voltages.string() + " --trace " + trace.string());
   ASSERT_EQ(r.code, 0) << r.output;
   std::ifstream in(trace);
   std::string header, first;
@@ -61,7 +62,8 @@ TEST_F(Cli, ReplayWritesATraceStartingAtTheInitialState) {
 }
 
 TEST_F(Cli, MissingScenarioFileIsExitTwoNamingTheFile) {
-  const Outcome r = Eodbench("run --scenario " + (dir_ / "nope.json").string() + " --controller replay");
+  const Outcome r =
+      Eodbench("run --scenario " + (dir_ / "nope.json").string() + " --controller replay");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.output.find("nope.json"), std::string::npos) << r.output;
 }
@@ -76,7 +78,7 @@ TEST_F(Cli, BrokenScenarioJsonNamesLine) {
 TEST_F(Cli, OutOfRangeFieldNamesFieldAndExpectation) {
   const fs::path s = Write("bad.json", ScenarioWith("\"payload_mass\": -1"));
   const Outcome r = Eodbench("run --scenario " + s.string() + " --controller replay --trace " +
-                        (dir_ / "out" / "t.csv").string());
+                             (dir_ / "out" / "t.csv").string());
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.output.find("bad.json: payload_mass: expected a number in [0, 50] kg, got -1"),
             std::string::npos)
@@ -88,7 +90,8 @@ TEST_F(Cli, ControlPeriodMustBeAWholeMultipleOfTheTimestep) {
   const fs::path s = Write("ratio.json", ScenarioWith("\"control_period\": 0.0015"));
   const Outcome r = Eodbench("run --scenario " + s.string() + " --controller replay");
   EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.output.find("control_period: expected a whole multiple of timestep"), std::string::npos)
+  EXPECT_NE(r.output.find("control_period: expected a whole multiple of timestep"),
+            std::string::npos)
       << r.output;
 }
 
@@ -96,13 +99,15 @@ TEST_F(Cli, UnknownKeyIsRejectedListingKnownOnes) {
   const fs::path s = Write("typo.json", ScenarioWith("\"durtion\": 3"));
   const Outcome r = Eodbench("run --scenario " + s.string() + " --controller replay");
   EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.output.find("durtion: unknown key; known keys here are:"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("durtion: unknown key; known keys here are:"), std::string::npos)
+      << r.output;
 }
 
 TEST_F(Cli, BrokenVoltageFileNamesLineAndColumn) {
   const fs::path v = Write("v.csv", "t,u1,u2,u3\n0,1,2,3\n0.5,1,x,3\n");
-  const Outcome r = Eodbench("run --scenario " + Scenario("exp2") + " --controller replay --voltages " +
-                        v.string() + " --trace " + (dir_ / "out" / "t.csv").string());
+  const Outcome r =
+      Eodbench("run --scenario " + Scenario("exp2") + " --controller replay --voltages " +
+               v.string() + " --trace " + (dir_ / "out" / "t.csv").string());
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.output.find("v.csv: line 3, column 'u2': expected a finite number, got 'x'"),
             std::string::npos)
@@ -112,14 +117,15 @@ TEST_F(Cli, BrokenVoltageFileNamesLineAndColumn) {
 
 TEST_F(Cli, VoltageFileWithoutAColumnNamesIt) {
   const fs::path v = Write("v.csv", "t,u1,u3\n0,1,3\n");
-  const Outcome r = Eodbench("run --scenario " + Scenario("exp2") + " --controller replay --voltages " + v.string());
+  const Outcome r = Eodbench("run --scenario " + Scenario("exp2") +
+                             " --controller replay --voltages " + v.string());
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.output.find("column 'u2'"), std::string::npos) << r.output;
 }
 
 TEST_F(Cli, MissingVoltageFileNamesIt) {
-  const Outcome r = Eodbench("run --scenario " + Scenario("exp2") + " --controller replay --voltages " +
-                        (dir_ / "absent.csv").string());
+  const Outcome r = Eodbench("run --scenario " + Scenario("exp2") +
+                             " --controller replay --voltages " + (dir_ / "absent.csv").string());
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.output.find("absent.csv: no such file"), std::string::npos) << r.output;
 }
@@ -127,7 +133,8 @@ TEST_F(Cli, MissingVoltageFileNamesIt) {
 TEST_F(Cli, UnknownControllerListsTheValidOnes) {
   const Outcome r = Eodbench("run --scenario " + Scenario("exp2") + " --controller lqr");
   EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.output.find("unknown controller 'lqr'; expected one of"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("unknown controller 'lqr'; expected one of"), std::string::npos)
+      << r.output;
   EXPECT_NE(r.output.find("replay"), std::string::npos);
 }
 
@@ -161,7 +168,8 @@ TEST_F(Cli, NoVerbAndNoListIsExitTwo) {
 }
 
 TEST_F(Cli, UnknownFlagIsExitTwo) {
-  const Outcome r = Eodbench("run --scenario " + Scenario("exp2") + " --controller replay --bogus 1");
+  const Outcome r =
+      Eodbench("run --scenario " + Scenario("exp2") + " --controller replay --bogus 1");
   EXPECT_EQ(r.code, 2);
 }
 
@@ -184,15 +192,16 @@ namespace {
 // formatting, writing) on different machines; the property holds at every one of them.
 TEST(Interrupt, CtrlCLeavesNoHalfWrittenFile) {
   const fs::path dir = testing::ScratchFolder("interrupt");
-  const fs::path scenario = testing::WriteText(dir / "long.json", testing::ScenarioWith("\"duration\": 120"));
+  const fs::path scenario =
+      testing::WriteText(dir / "long.json", testing::ScenarioWith("\"duration\": 120"));
   const fs::path voltages = testing::WriteText(dir / "v.csv", "t,u1,u2,u3\n0,6,3,-2\n");
   for (const char* delay : {"0.3", "0.6", "0.9", "1.2"}) {
     const fs::path trace = dir / "out" / "trace.csv";
     fs::remove_all(dir / "out");
-    const std::string command = "timeout -s INT " + std::string(delay) + " " + build_paths::EodbenchBinary() +
-                                " run --scenario " + scenario.string() +
-                                " --controller replay --voltages " + voltages.string() +
-                                " --trace " + trace.string() + " > /dev/null 2>&1";
+    const std::string command =
+        "timeout -s INT " + std::string(delay) + " " + build_paths::EodbenchBinary() +
+        " run --scenario " + scenario.string() + " --controller replay --voltages " +
+        voltages.string() + " --trace " + trace.string() + " > /dev/null 2>&1";
     std::system(command.c_str());
     if (fs::exists(dir / "out")) {
       for (const auto& entry : fs::directory_iterator(dir / "out")) {
@@ -229,16 +238,17 @@ class MujocoRuntimeError : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = testing::ScratchFolder("mujoco_runtime_error");
-    testing::WriteText(dir_ / "fails.json",
-                       testing::ScenarioWith("\"model\": \"" + std::string(build_paths::SourceDir()) +
-                                             "/tests/cli/data/stack_overflow.xml\", "
-                                             "\"initial_pose\": [0, -60, 0]"));
+    testing::WriteText(
+        dir_ / "fails.json",
+        testing::ScenarioWith("\"model\": \"" + std::string(build_paths::SourceDir()) +
+                              "/tests/cli/data/stack_overflow.xml\", "
+                              "\"initial_pose\": [0, -60, 0]"));
   }
   void TearDown() override { fs::remove_all(dir_); }
   // Runs in the scratch folder, where MuJoCo would put its log.
   Outcome InScratch(const std::string& arguments) const {
-    return testing::Shell("cd " + dir_.string() + " && timeout -k 5 120 " + build_paths::EodbenchBinary() +
-                          " " + arguments + " 2>&1 < /dev/null");
+    return testing::Shell("cd " + dir_.string() + " && timeout -k 5 120 " +
+                          build_paths::EodbenchBinary() + " " + arguments + " 2>&1 < /dev/null");
   }
   void ExpectRefused(const Outcome& r) const {
     EXPECT_EQ(r.code, 2) << r.output;
@@ -259,16 +269,18 @@ TEST_F(MujocoRuntimeError, RunIsExitTwoWithMujocosMessage) {
 }
 
 TEST_F(MujocoRuntimeError, TablesIsExitTwoWithMujocosMessage) {
-  ExpectRefused(InScratch("tables --controllers pid --paper " + std::string(build_paths::SourceDir()) +
+  ExpectRefused(InScratch("tables --controllers pid --paper " +
+                          std::string(build_paths::SourceDir()) +
                           "/reports/paper.json --scenarios fails.json --out out"));
 }
 
 TEST_F(MujocoRuntimeError, TheSameModelRunsWhereItHasNoContact) {
-  testing::WriteText(dir_ / "level.json",
-                     testing::ScenarioWith("\"model\": \"" + std::string(build_paths::SourceDir()) +
-                                           "/tests/cli/data/stack_overflow.xml\", "
-                                           "\"initial_pose\": [0, 0, 0], \"reference\": {\"type\": "
-                                           "\"steps\", \"table\": [{\"t\": 0, \"q\": [0, 0, 0]}]}"));
+  testing::WriteText(
+      dir_ / "level.json",
+      testing::ScenarioWith("\"model\": \"" + std::string(build_paths::SourceDir()) +
+                            "/tests/cli/data/stack_overflow.xml\", "
+                            "\"initial_pose\": [0, 0, 0], \"reference\": {\"type\": "
+                            "\"steps\", \"table\": [{\"t\": 0, \"q\": [0, 0, 0]}]}"));
   const Outcome r = InScratch("run --controller pid --scenario level.json");
   EXPECT_EQ(r.code, 0) << r.output;
 }
@@ -295,9 +307,9 @@ TEST(MemoryBudget, RunTooLargeForTheBudgetIsRefusedUpFront) {
   const fs::path dir = testing::ScratchFolder("memory_budget_run");
   const fs::path scenario = testing::WriteText(
       dir / "huge.json", testing::ScenarioWith("\"duration\": 600, \"timestep\": 1e-5"));
-  const Outcome r = testing::Shell(AddressSpaceLimit() + "timeout 60 " + build_paths::EodbenchBinary() +
-                                   " run --controller pid --scenario " + scenario.string() +
-                                   " 2>&1 < /dev/null");
+  const Outcome r =
+      testing::Shell(AddressSpaceLimit() + "timeout 60 " + build_paths::EodbenchBinary() +
+                     " run --controller pid --scenario " + scenario.string() + " 2>&1 < /dev/null");
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find("huge.json: duration, timestep: a run of 600 s at 1e-05 s keeps "
                           "60000001 rows"),
@@ -310,12 +322,14 @@ TEST(MemoryBudget, RunTooLargeForTheBudgetIsRefusedUpFront) {
 TEST(MemoryBudget, TablesCountsTheJobsRunningAtOnce) {
   const fs::path dir = testing::ScratchFolder("memory_budget_tables");
   // 2 scenarios x 4 controllers of 600 s at 1 ms with their traces: 8 runs of about 0.9 GiB.
-  const fs::path one = testing::WriteText(dir / "long1.json", testing::ScenarioWith("\"duration\": 600"));
-  const fs::path two = testing::WriteText(dir / "long2.json", testing::ScenarioWith("\"duration\": 600"));
-  const Outcome r = Eodbench("tables --jobs 8 --paper " + std::string(build_paths::SourceDir()) +
-                             "/reports/paper.json --scenarios " + one.string() + " " + two.string() +
-                             " --out " + (dir / "out").string() + " --traces " +
-                             (dir / "traces").string());
+  const fs::path one =
+      testing::WriteText(dir / "long1.json", testing::ScenarioWith("\"duration\": 600"));
+  const fs::path two =
+      testing::WriteText(dir / "long2.json", testing::ScenarioWith("\"duration\": 600"));
+  const Outcome r =
+      Eodbench("tables --jobs 8 --paper " + std::string(build_paths::SourceDir()) +
+               "/reports/paper.json --scenarios " + one.string() + " " + two.string() + " --out " +
+               (dir / "out").string() + " --traces " + (dir / "traces").string());
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find("at once need"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("or --jobs "), std::string::npos) << r.output;
@@ -338,11 +352,12 @@ TEST(ByteOrderMark, ScenarioAndVoltagesWithABomAreAccepted) {
 TEST(Jobs, MoreJobsThanRunsSaysHowManyThreadsItUses) {
   const fs::path dir = testing::ScratchFolder("jobs");
   const fs::path scenario = testing::WriteText(dir / "s.json", testing::ScenarioWith(""));
-  const Outcome r = Eodbench("tables --jobs 64 --controllers pid --paper " +
-                             std::string(build_paths::SourceDir()) + "/reports/paper.json --scenarios " +
-                             scenario.string() + " --out " + (dir / "out").string());
+  const Outcome r = Eodbench(
+      "tables --jobs 64 --controllers pid --paper " + std::string(build_paths::SourceDir()) +
+      "/reports/paper.json --scenarios " + scenario.string() + " --out " + (dir / "out").string());
   EXPECT_EQ(r.code, 0) << r.output;
-  EXPECT_NE(r.output.find("on 1 thread (--jobs 64 asks for more than the 1 run)"), std::string::npos)
+  EXPECT_NE(r.output.find("on 1 thread (--jobs 64 asks for more than the 1 run)"),
+            std::string::npos)
       << r.output;
   fs::remove_all(dir);
 }

@@ -1,12 +1,12 @@
 // The regression gate with a controller it has no thresholds for (a plugin's, a new law's):
 // `check` lists it, `--require-all` fails on it, `thresholds --merge` adds its bounds and leaves
 // the others alone. And `tables --params`, `tune --bound/--start`, refused when malformed.
+#include <gtest/gtest.h>
+
 #include <filesystem>
 #include <fstream>
-#include <string>
-
-#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "tests/cli/cli_helpers.h"
 
@@ -33,8 +33,9 @@ class GateCli : public ::testing::Test {
 
   // tables for `controllers` on exp1 into dir_/name; returns its tables.json.
   fs::path Tables(const std::string& name, const std::string& controllers) {
-    const testing::Outcome r = Eodbench("tables --controllers " + controllers + " --scenarios " +
-                                        testing::RepoScenario("exp1") + " --out " + (dir_ / name).string());
+    const testing::Outcome r =
+        Eodbench("tables --controllers " + controllers + " --scenarios " +
+                 testing::RepoScenario("exp1") + " --out " + (dir_ / name).string());
     EXPECT_EQ(r.code, 0) << r.output;
     return dir_ / name / "tables.json";
   }
@@ -49,10 +50,12 @@ TEST_F(GateCli, CheckListsAControllerWithoutThresholdsAndRequireAllFailsOnIt) {
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_FALSE(ReadJson(thresholds)["thresholds"]["exp1"].contains("ctpd"));
 
-  const std::string check = "check --thresholds " + thresholds.string() + " --results " + tables.string();
+  const std::string check =
+      "check --thresholds " + thresholds.string() + " --results " + tables.string();
   r = Eodbench(check);
   EXPECT_EQ(r.code, 0) << r.output;
-  EXPECT_NE(r.output.find("1 run(s) without thresholds, not checked:\n  exp1 ctpd\n"), std::string::npos)
+  EXPECT_NE(r.output.find("1 run(s) without thresholds, not checked:\n  exp1 ctpd\n"),
+            std::string::npos)
       << r.output;
   r = Eodbench(check + " --require-all");
   EXPECT_EQ(r.code, 1) << r.output;
@@ -70,14 +73,16 @@ TEST_F(GateCli, CheckListsAControllerWithoutThresholdsAndRequireAllFailsOnIt) {
   EXPECT_EQ(after["rule"], before["rule"]);
   r = Eodbench(check + " --require-all");
   EXPECT_EQ(r.code, 0) << r.output;
-  EXPECT_NE(r.output.find("check: every metric within its threshold"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("check: every metric within its threshold"), std::string::npos)
+      << r.output;
 }
 
 TEST_F(GateCli, AThresholdWithoutAResultSaysNoResult) {
   const fs::path both = Tables("both", "pid ctpd");
   const fs::path pid_only = Tables("pid", "pid");
   const fs::path thresholds = dir_ / "thresholds.json";
-  ASSERT_EQ(Eodbench("thresholds --results " + both.string() + " --out " + thresholds.string()).code, 0);
+  ASSERT_EQ(
+      Eodbench("thresholds --results " + both.string() + " --out " + thresholds.string()).code, 0);
   const testing::Outcome r =
       Eodbench("check --thresholds " + thresholds.string() + " --results " + pid_only.string());
   EXPECT_EQ(r.code, 1) << r.output;
@@ -89,16 +94,20 @@ TEST_F(GateCli, BadMergesExitTwoAndLeaveTheFileAsItWas) {
   const fs::path tables = Tables("both", "pid ctpd");
   const fs::path thresholds = dir_ / "thresholds.json";
   ASSERT_EQ(Eodbench("thresholds --controllers pid --results " + tables.string() + " --out " +
-                     thresholds.string()).code, 0);
+                     thresholds.string())
+                .code,
+            0);
   const std::string before = ReadText(thresholds);
-  const std::string base = "thresholds --results " + tables.string() + " --out " + thresholds.string();
+  const std::string base =
+      "thresholds --results " + tables.string() + " --out " + thresholds.string();
   struct Case {
     std::string arguments;
     std::string expected;
   };
   for (const Case& c : {
            Case{" --merge", "--merge: expected --controllers too"},
-           Case{" --merge --controllers ctpd --relative 0.2", "rule: expected the rule of these bounds"},
+           Case{" --merge --controllers ctpd --relative 0.2",
+                "rule: expected the rule of these bounds"},
            Case{" --merge --controllers abftsmc", "'abftsmc' has no bound to derive"},
            Case{" --merge --controllers ctpd ctpd", "'ctpd' is given twice"},
        }) {
@@ -107,8 +116,9 @@ TEST_F(GateCli, BadMergesExitTwoAndLeaveTheFileAsItWas) {
     EXPECT_NE(r.output.find(c.expected), std::string::npos) << c.arguments << ": " << r.output;
     EXPECT_EQ(ReadText(thresholds), before) << c.arguments;
   }
-  const testing::Outcome r = Eodbench("thresholds --controllers ctpd --merge --results " + tables.string() +
-                                      " --out " + (dir_ / "missing.json").string());
+  const testing::Outcome r =
+      Eodbench("thresholds --controllers ctpd --merge --results " + tables.string() + " --out " +
+               (dir_ / "missing.json").string());
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find("missing.json"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(dir_ / "missing.json"));
@@ -132,9 +142,11 @@ TEST_F(GateCli, BadParamsAndBoxesExitTwoWritingNothing) {
   const fs::path params = testing::WriteText(dir_ / "pid.json", "{\"kp\": 500}\n");
   const fs::path unknown = testing::WriteText(dir_ / "unknown.json", "{\"kq\": 500}\n");
   const fs::path out = dir_ / "out";
-  const std::string tables = "tables --controllers pid --scenarios " + testing::RepoScenario("exp1") +
-                             " --out " + out.string() + " --params ";
-  const std::string tune = "tune --controller pid --budget 2 --out " + (out / "t.json").string() + " ";
+  const std::string tables = "tables --controllers pid --scenarios " +
+                             testing::RepoScenario("exp1") + " --out " + out.string() +
+                             " --params ";
+  const std::string tune =
+      "tune --controller pid --budget 2 --out " + (out / "t.json").string() + " ";
   struct Case {
     std::string arguments;
     std::string expected;
@@ -143,7 +155,8 @@ TEST_F(GateCli, BadParamsAndBoxesExitTwoWritingNothing) {
            Case{tables + "pid", "--params: expected NAME=FILE"},
            Case{tables + "=" + params.string(), "--params: expected NAME=FILE"},
            Case{tables + "ctpd=" + params.string(), "'ctpd' is not one of the tables' controllers"},
-           Case{tables + "pid=" + params.string() + " --params pid=" + params.string(), "'pid' is given twice"},
+           Case{tables + "pid=" + params.string() + " --params pid=" + params.string(),
+                "'pid' is given twice"},
            Case{tables + "pid=" + unknown.string(), "kq"},
            Case{tables + "pid=" + (dir_ / "nothing.json").string(), "nothing.json"},
            Case{tune + "--bound kp=5", "--bound: expected NAME=LOWER:UPPER"},
@@ -164,8 +177,9 @@ TEST_F(GateCli, TuneBoxFileAddsAParameterAndWarnsWhenWorseThanTheDefaults) {
   // A box that only allows a far too small kp: the result is on its bound and worse than
   // the defaults (kp 400), and tune says both.
   const fs::path box = testing::WriteText(
-      dir_ / "box.json", "{\"kp\": {\"lower\": 10, \"upper\": 20, \"start\": 20}, "
-                         "\"derivative_time\": {\"lower\": 0.005, \"upper\": 0.02, \"start\": 0.01}}\n");
+      dir_ / "box.json",
+      "{\"kp\": {\"lower\": 10, \"upper\": 20, \"start\": 20}, "
+      "\"derivative_time\": {\"lower\": 0.005, \"upper\": 0.02, \"start\": 0.01}}\n");
   const testing::Outcome r = Eodbench("tune --controller pid --budget 3 --box " + box.string() +
                                       " --scenario " + testing::RepoScenario("exp1"));
   ASSERT_EQ(r.code, 0) << r.output;

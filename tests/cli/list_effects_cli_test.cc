@@ -1,9 +1,9 @@
 // eodbench --list-effects [--json]: the effect table (bench/plant/effect_table.h) as it is, for
 // people and for scripts.
-#include <string>
-
 #include <gtest/gtest.h>
+
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "bench/plant/effect_table.h"
 #include "tests/cli/cli_helpers.h"
@@ -39,7 +39,8 @@ TEST(ListEffects, TextNamesEveryKeyWhereverTheFlagStands) {
   for (const char* arguments : {"--list-effects", "--list-effects run"}) {
     const testing::Outcome out = Eodbench(arguments);
     ASSERT_EQ(out.code, 0) << arguments << ": " << out.output;
-    for (const EffectEntry& e : Effects()) EXPECT_NE(out.output.find(e.Path()), std::string::npos) << e.key;
+    for (const EffectEntry& e : Effects())
+      EXPECT_NE(out.output.find(e.Path()), std::string::npos) << e.key;
   }
 }
 

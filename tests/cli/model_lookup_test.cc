@@ -1,10 +1,10 @@
 // A scenario without "model", outside scenarios/, finds the arm in eodbench's data folder; and
 // --model replaces a scenario's own model.
-#include <filesystem>
-#include <string>
-
 #include <gtest/gtest.h>
+
+#include <filesystem>
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "tests/build_paths.h"
 #include "tests/cli/cli_helpers.h"
@@ -25,9 +25,9 @@ TEST(ModelLookup, AScenarioWithoutModelFindsTheArmInTheDataFolder) {
   const fs::path dir = testing::ScratchFolder("model_lookup");
   const fs::path scenario = testing::WriteText(dir / "mine.json", ScenarioWithout("model"));
   // The data folder named explicitly, as an installed eodbench finds its share/eodbench.
-  const testing::Outcome r = Eodbench("run --controller pid --scenario " + scenario.string() +
-                                          " --out " + (dir / "out").string(),
-                                      "EODBENCH_DATA_DIR=" + std::string(build_paths::SourceDir()));
+  const testing::Outcome r = Eodbench(
+      "run --controller pid --scenario " + scenario.string() + " --out " + (dir / "out").string(),
+      "EODBENCH_DATA_DIR=" + std::string(build_paths::SourceDir()));
   EXPECT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("mine-pid: ok"), std::string::npos) << r.output;
   fs::remove_all(dir);

@@ -1,21 +1,20 @@
 // What eodbench writes, and where: special files written but never replaced, modes kept, sets
 // of files replaced together under a lock, orphans of killed runs removed, stdout checked.
+#include <fcntl.h>
+#include <gtest/gtest.h>
 #include <sys/file.h>
 #include <sys/stat.h>
 #include <sys/sysmacros.h>
 #include <sys/wait.h>
-#include <fcntl.h>
 #include <unistd.h>
 
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 #include <thread>
-
-#include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 
 #include "tests/build_paths.h"
 #include "tests/cli/cli_helpers.h"
@@ -33,8 +32,8 @@ const std::string kTables = std::string(build_paths::SourceDir()) + "/reports/ta
 class Outputs : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = testing::ScratchFolder(
-        std::string("outputs_") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    dir_ = testing::ScratchFolder(std::string("outputs_") +
+                                  ::testing::UnitTest::GetInstance()->current_test_info()->name());
     scenario_ = testing::WriteText(dir_ / "short.json", testing::ScenarioWith(""));
   }
   void TearDown() override { fs::remove_all(dir_); }
@@ -138,7 +137,8 @@ TEST_F(Outputs, MetricsFailsWhenStdoutIsFull) {
   EXPECT_NE(full.output.find("stdout: cannot write"), std::string::npos) << full.output;
   const Outcome closed = Eodbench("metrics --trace " + trace.string() + " >&-");
   EXPECT_EQ(closed.code, 2) << closed.output;
-  EXPECT_NE(closed.output.find("stdout: cannot write: it is closed"), std::string::npos) << closed.output;
+  EXPECT_NE(closed.output.find("stdout: cannot write: it is closed"), std::string::npos)
+      << closed.output;
 }
 
 TEST_F(Outputs, TuneFailsWhenStdoutIsFull) {
@@ -191,8 +191,8 @@ TEST_F(Outputs, SecondWriterWaitsForTheFolderLock) {
   const fs::path log = dir_ / "log.txt";
   const std::string command = "timeout -k 5 120 " + std::string(build_paths::EodbenchBinary()) +
                               " tables --controllers pid --paper " + kPaper + " --scenarios " +
-                              scenario_.string() + " --out " + out.string() + " > " +
-                              log.string() + " 2>&1 < /dev/null";
+                              scenario_.string() + " --out " + out.string() + " > " + log.string() +
+                              " 2>&1 < /dev/null";
   const pid_t child = ::fork();
   if (child == 0) {
     ::close(lock);
@@ -221,9 +221,9 @@ TEST_F(Outputs, SecondWriterWaitsForTheFolderLock) {
 TEST_F(Outputs, ConcurrentWritersLeaveOneWholeSet) {
   const fs::path out = dir_ / "out";
   auto command = [&](const std::string& controller) {
-    return "timeout -k 5 120 " + std::string(build_paths::EodbenchBinary()) + " tables --controllers " +
-           controller + " --paper " + kPaper + " --scenarios " + scenario_.string() + " --out " +
-           out.string() + " > /dev/null 2>&1 < /dev/null";
+    return "timeout -k 5 120 " + std::string(build_paths::EodbenchBinary()) +
+           " tables --controllers " + controller + " --paper " + kPaper + " --scenarios " +
+           scenario_.string() + " --out " + out.string() + " > /dev/null 2>&1 < /dev/null";
   };
   for (int round = 0; round < 3; ++round) {
     const std::string both = "(" + command("pid") + ") & (" + command("abftsmc") + ") & wait";
@@ -242,7 +242,8 @@ TEST_F(Outputs, ConcurrentWritersLeaveOneWholeSet) {
 
 // Ctrl-C while `tables` runs: no output replaced, no temporary or staging folder left.
 TEST_F(Outputs, CtrlCDuringTablesLeavesNoStagingBehind) {
-  const fs::path longer = testing::WriteText(dir_ / "longer.json", testing::ScenarioWith("\"duration\": 60"));
+  const fs::path longer =
+      testing::WriteText(dir_ / "longer.json", testing::ScenarioWith("\"duration\": 60"));
   const fs::path out = dir_ / "out";
   fs::create_directories(out / "traces");
   const std::string command = "timeout -s INT 1.5 " + std::string(build_paths::EodbenchBinary()) +

@@ -1,12 +1,12 @@
 // eodbench sensitivity on the command line: a tiny study writes both files, the same bytes on
 // one and on two threads; bad input is exit 2, one line naming the file or flag, the field and
 // what was expected, and nothing written.
+#include <gtest/gtest.h>
+
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
-
-#include <gtest/gtest.h>
 
 #include "tests/cli/cli_helpers.h"
 
@@ -29,21 +29,23 @@ class SensitivityCli : public ::testing::Test {
   void SetUp() override {
     dir_ = testing::ScratchFolder("sensitivity");
     std::ofstream(dir_ / "step.json") << ScenarioWith("\"name\": \"step\"");
-    std::ofstream(dir_ / "hold.json")
-        << ScenarioWith("\"name\": \"hold\", \"initial_pose\": [100, 130, 100], \"payload_mass\": 10");
+    std::ofstream(dir_ / "hold.json") << ScenarioWith(
+        "\"name\": \"hold\", \"initial_pose\": [100, 130, 100], \"payload_mass\": 10");
   }
   void TearDown() override { fs::remove_all(dir_); }
 
   std::string Tiny(const std::string& out, const std::string& extra = "") const {
-    return "sensitivity --controllers pid,rcsmc --effects deadband_v,latency_samples --paper-scenarios " +
-           (dir_ / "step.json").string() + " --precision-scenarios " + (dir_ / "hold.json").string() +
-           " --out " + (dir_ / out).string() + " " + extra;
+    return "sensitivity --controllers pid,rcsmc --effects deadband_v,latency_samples "
+           "--paper-scenarios " +
+           (dir_ / "step.json").string() + " --precision-scenarios " +
+           (dir_ / "hold.json").string() + " --out " + (dir_ / out).string() + " " + extra;
   }
   void ExpectRefused(const std::string& arguments, const std::vector<std::string>& expected) const {
     const testing::Outcome o = Eodbench(arguments);
     EXPECT_EQ(o.code, 2) << o.output;
     EXPECT_EQ(std::count(o.output.begin(), o.output.end(), '\n'), 1) << o.output;
-    for (const std::string& e : expected) EXPECT_NE(o.output.find(e), std::string::npos) << e << " in " << o.output;
+    for (const std::string& e : expected)
+      EXPECT_NE(o.output.find(e), std::string::npos) << e << " in " << o.output;
     EXPECT_FALSE(fs::exists(dir_ / "out")) << "something was written";
   }
 
@@ -70,21 +72,24 @@ TEST_F(SensitivityCli, TinyStudyIsTheSameOnOneAndTwoThreads) {
 }
 
 TEST_F(SensitivityCli, UnknownEffectIsRefused) {
-  ExpectRefused(Tiny("out", "--effects backlash"),
-                {"command line: --effects: unknown effect 'backlash'", "backlash_deg", "latency_samples"});
+  ExpectRefused(
+      Tiny("out", "--effects backlash"),
+      {"command line: --effects: unknown effect 'backlash'", "backlash_deg", "latency_samples"});
 }
 
 TEST_F(SensitivityCli, LevelOutsideTheLegalRangeIsRefused) {
   ExpectRefused(Tiny("out", "--level deadband_v=0.5:7"),
                 {"command line: --level deadband_v (high): expected a number in [0, 6] V, got 7"});
-  ExpectRefused(Tiny("out", "--level latency_samples=1.5:2"),
-                {"--level latency_samples (low): expected a whole number in [0, 20] samples, got 1.5"});
+  ExpectRefused(
+      Tiny("out", "--level latency_samples=1.5:2"),
+      {"--level latency_samples (low): expected a whole number in [0, 20] samples, got 1.5"});
   ExpectRefused(Tiny("out", "--level deadband_v=1"), {"--level: expected KEY=LOW:HIGH"});
   ExpectRefused(Tiny("out", "--level backlash_deg=1:2"), {"--level", "not among --effects"});
 }
 
 TEST_F(SensitivityCli, BadScenarioIsRefusedEvenWhereTheStudyWouldStripIt) {
-  std::ofstream(dir_ / "step.json") << ScenarioWith("\"name\": \"step\", \"plant\": {\"backlash_deg\": 20}");
+  std::ofstream(dir_ / "step.json")
+      << ScenarioWith("\"name\": \"step\", \"plant\": {\"backlash_deg\": 20}");
   ExpectRefused(Tiny("out"), {(dir_ / "step.json").string() + ": plant.backlash_deg", "[0, 10]"});
 }
 

@@ -2,6 +2,7 @@
 // SIGKILL at any moment, shards merged into the one-machine result, and bad input refused.
 // A finished sweep spends most of its time in the figure script: a test sweeps the one-machine
 // reference only if it compares with it, and SIGKILLs one folder's sweeps again and again.
+#include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -16,8 +17,6 @@
 #include <string>
 #include <thread>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "tests/build_paths.h"
 #include "tests/cli/cli_helpers.h"
@@ -64,7 +63,8 @@ std::map<std::string, std::string> Outputs(const fs::path& dir) {
 // The complete lines of `file` (0 if it does not exist): a journal's finished rows.
 int Lines(const fs::path& file) {
   std::ifstream in(file, std::ios::binary);
-  return static_cast<int>(std::count(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>(), '\n'));
+  return static_cast<int>(
+      std::count(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>(), '\n'));
 }
 
 // Whether process `pid` has a staging folder (bench/io/temporaries.h) in `dir`: its figure
@@ -73,7 +73,8 @@ bool HasStagingFolder(const fs::path& dir, pid_t pid) {
   const std::string prefix = ".eodbench-tmp-" + std::to_string(pid) + "-";
   std::error_code ec;
   for (const auto& entry : fs::directory_iterator(dir, ec)) {
-    if (entry.path().filename().string().rfind(prefix, 0) == 0 && entry.is_directory(ec)) return true;
+    if (entry.path().filename().string().rfind(prefix, 0) == 0 && entry.is_directory(ec))
+      return true;
   }
   return false;
 }
@@ -86,11 +87,10 @@ bool KillSweepWhen(const fs::path& out, const std::function<bool(pid_t)>& ready,
                    const std::string& extra = "") {
   const pid_t child = ::fork();
   if (child == 0) {
-    const std::string command = std::string(build_paths::EodbenchBinary()) + " sweep --campaign " + Campaign() +
-                                " --out " + out.string() +
+    const std::string command = std::string(build_paths::EodbenchBinary()) + " sweep --campaign " +
+                                Campaign() + " --out " + out.string() +
                                 (extra.find("--jobs") == std::string::npos ? " --jobs 2 " : " ") +
-                                extra +
-                                " >/dev/null 2>&1";
+                                extra + " >/dev/null 2>&1";
     ::execl("/bin/sh", "sh", "-c", ("exec " + command).c_str(), static_cast<char*>(nullptr));
     std::_Exit(127);
   }
@@ -123,8 +123,8 @@ class SweepCli : public ::testing::Test {
   void TearDown() override { fs::remove_all(dir_); }
   // The one-machine run on one thread into reference_, for the tests that need it.
   void SweepReference() {
-    const testing::Outcome r = Eodbench("sweep --campaign " + Campaign() + " --out " +
-                                        reference_.string() + " --jobs 1");
+    const testing::Outcome r =
+        Eodbench("sweep --campaign " + Campaign() + " --out " + reference_.string() + " --jobs 1");
     ASSERT_EQ(r.code, 0) << r.output;
   }
   fs::path dir_, reference_;
@@ -246,9 +246,9 @@ TEST_F(SweepCli, MergedShardsEqualTheOneMachineRun) {
   for (int n : {1, 3, 4}) {
     const fs::path out = dir_ / ("sharded_" + std::to_string(n));
     for (int k = n - 1; k >= 0; --k) {  // any order
-      const testing::Outcome r = Eodbench("sweep --campaign " + Campaign() + " --out " +
-                                          out.string() + " --shard " + std::to_string(k) + "/" +
-                                          std::to_string(n));
+      const testing::Outcome r =
+          Eodbench("sweep --campaign " + Campaign() + " --out " + out.string() + " --shard " +
+                   std::to_string(k) + "/" + std::to_string(n));
       ASSERT_EQ(r.code, 0) << r.output;
     }
     EXPECT_FALSE(fs::exists(out / "runs.csv")) << "a shard wrote the campaign's outputs";
@@ -263,10 +263,11 @@ TEST_F(SweepCli, MergedShardsEqualTheOneMachineRun) {
 TEST_F(SweepCli, ShardsRunAtOnceIntoOneFolder) {
   ASSERT_NO_FATAL_FAILURE(SweepReference());
   const fs::path out = dir_ / "together";
-  const std::string script =
-      "pids=''; for k in 0 1 2 3; do " + std::string(build_paths::EodbenchBinary()) + " sweep --campaign " +
-      Campaign() + " --out " + out.string() + " --shard $k/4 --jobs 1 & pids=\"$pids $!\"; "
-      "done; rc=0; for p in $pids; do wait $p || rc=1; done; exit $rc";
+  const std::string script = "pids=''; for k in 0 1 2 3; do " +
+                             std::string(build_paths::EodbenchBinary()) + " sweep --campaign " +
+                             Campaign() + " --out " + out.string() +
+                             " --shard $k/4 --jobs 1 & pids=\"$pids $!\"; "
+                             "done; rc=0; for p in $pids; do wait $p || rc=1; done; exit $rc";
   const int status = std::system(script.c_str());
   ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "a shard was refused";
   const testing::Outcome merged = Eodbench("merge --out " + out.string());
@@ -277,7 +278,8 @@ TEST_F(SweepCli, ShardsRunAtOnceIntoOneFolder) {
 TEST_F(SweepCli, MergeRefusesAMissingPartialOrForeignShardAndWritesNothing) {
   const fs::path out = dir_ / "bad_merge";
   auto sweep = [&](const std::string& shard) {
-    return Eodbench("sweep --campaign " + Campaign() + " --out " + out.string() + " --shard " + shard);
+    return Eodbench("sweep --campaign " + Campaign() + " --out " + out.string() + " --shard " +
+                    shard);
   };
   ASSERT_EQ(sweep("0/3").code, 0);
   ASSERT_EQ(sweep("2/3").code, 0);
@@ -329,10 +331,12 @@ TEST_P(BadCampaignTest, ExitsTwoNamingTheFieldAndWritesNothing) {
   const size_t at = text.find(c.replace);
   ASSERT_NE(at, std::string::npos) << c.replace;
   text.replace(at, c.replace.size(), c.with);
-  const fs::path file = fs::path(SmallCampaign()).parent_path() / ("bad_campaign_" + c.name + ".json");
+  const fs::path file =
+      fs::path(SmallCampaign()).parent_path() / ("bad_campaign_" + c.name + ".json");
   std::ofstream(file) << text;
   const fs::path out = testing::ScratchFolder("bad_campaign_" + c.name) / "out";
-  const testing::Outcome r = Eodbench("sweep --campaign " + file.string() + " --out " + out.string());
+  const testing::Outcome r =
+      Eodbench("sweep --campaign " + file.string() + " --out " + out.string());
   fs::remove(file);
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find(file.filename().string()), std::string::npos) << r.output;
@@ -345,8 +349,7 @@ TEST_P(BadCampaignTest, ExitsTwoNamingTheFieldAndWritesNothing) {
 INSTANTIATE_TEST_SUITE_P(
     Inputs, BadCampaignTest,
     ::testing::Values(
-        BadCampaign{"UnknownPointer", "\"/payload_mass\"", "\"/payload_mas\"",
-                    "vary./payload_mas"},
+        BadCampaign{"UnknownPointer", "\"/payload_mass\"", "\"/payload_mas\"", "vary./payload_mas"},
         BadCampaign{"PointerIntoANumber", "\"/initial_pose/0\"", "\"/duration/0/x\"",
                     "vary./duration/0/x"},
         BadCampaign{"OutOfRangeValue", "\"uniform\": [0, 15]", "\"uniform\": [0, 80]",
@@ -364,11 +367,12 @@ INSTANTIATE_TEST_SUITE_P(
                     "\"observer_bandwidth\": -20", "observer_bandwidth"},
         BadCampaign{"DuplicateLabel", "\"label\": \"rcsmc-slow\"", "\"label\": \"pid\"",
                     "used twice"},
-        BadCampaign{"UnknownKey", "\"seed\": 11", "\"seed\": 11, \"seeds\": 3", "seeds: unknown key"},
-        BadCampaign{"MissingScenario", "../../../scenarios/exp3.json", "../../../scenarios/exp9.json",
-                    "exp9.json"},
-        BadCampaign{"RunTooBigForMemory", "\"/duration\": 3", "\"/duration\": 600, \"/timestep\": 1e-5",
-                    "over the memory budget of 4 GiB"},
+        BadCampaign{"UnknownKey", "\"seed\": 11", "\"seed\": 11, \"seeds\": 3",
+                    "seeds: unknown key"},
+        BadCampaign{"MissingScenario", "../../../scenarios/exp3.json",
+                    "../../../scenarios/exp9.json", "exp9.json"},
+        BadCampaign{"RunTooBigForMemory", "\"/duration\": 3",
+                    "\"/duration\": 600, \"/timestep\": 1e-5", "over the memory budget of 4 GiB"},
         BadCampaign{"BadScore", "\"seed\": 11", "\"seed\": 11, \"score\": \"speed\"", "score"}),
     [](const auto& info) { return info.param.name; });
 

@@ -1,9 +1,9 @@
 // Every registered control law on the MuJoCo plant (tests mirror bench/runner).
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <numbers>
 #include <set>
-
-#include <gtest/gtest.h>
 
 #include "bench/runner/experiment.h"
 #include "bench/runner/run_report.h"
@@ -15,9 +15,7 @@ namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-std::vector<std::string> LawNames() {
-  return ClosedLoopLawNames();
-}
+std::vector<std::string> LawNames() { return ClosedLoopLawNames(); }
 
 // A 10 degree step on every joint from rest, ideal sensors, no payload.
 PreparedScenario StepScenario() {

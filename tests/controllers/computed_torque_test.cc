@@ -2,9 +2,9 @@
 
 #include "controllers/computed_torque/computed_torque.h"
 
-#include <algorithm>
-
 #include <gtest/gtest.h>
+
+#include <algorithm>
 
 #include "tests/controllers/test_plant.h"
 

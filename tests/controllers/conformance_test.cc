@@ -2,11 +2,11 @@
 // checked for every built-in law: one test per law and check, so that ctest names the failure.
 #include "controllers/conformance/conformance.h"
 
+#include <gtest/gtest.h>
+
 #include <ostream>
 #include <string>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "bench/catalog/control_laws.h"
 #include "controllers/registry.h"

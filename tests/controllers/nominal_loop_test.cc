@@ -3,16 +3,16 @@
 // voltage held for the 10 ms control period and clamped to +-12 V. A sanity check of the
 // laws' signs and gains; tests/closed_loop/ repeats it on the MuJoCo plant.
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <ostream>
 #include <string>
 #include <vector>
 
-#include <gtest/gtest.h>
-
+#include "bench/catalog/control_laws.h"
 #include "controllers/abftsmc/abftsmc.h"
 #include "controllers/rcsmc/rcsmc.h"
-#include "bench/catalog/control_laws.h"
 #include "tests/controllers/test_plant.h"
 
 namespace eodbench {
@@ -85,8 +85,8 @@ TEST_P(NominalStepTest, SettlesWithinAQuarterDegreeAndHolds) {
 INSTANTIATE_TEST_SUITE_P(EveryRegisteredLaw, NominalStepTest, ::testing::ValuesIn(Cases()),
                          CaseName);
 
-// Runs `controller` on the exp1 reference (scenarios/exp1.json, paper eq. 48) for `duration` s, calling
-// `check` after every update.
+// Runs `controller` on the exp1 reference (scenarios/exp1.json, paper eq. 48) for `duration` s,
+// calling `check` after every update.
 template <typename Check>
 void RunExp1(Controller& controller, const Vec3& disturbance, double duration, Check check) {
   auto reference_at = [](double t) {
@@ -130,19 +130,23 @@ TEST(AbftsmcNominalTest, AdaptiveGainsStayInsideTheirBoundsOnExp1) {
     AbftsmcController controller(parameters, TestContext());
     const AbftsmcParameters& p = controller.parameters();
     bool any_at_a_bound = false;
-    RunExp1(controller, Vec3(0.6, -0.6, 0.6), 30.0, [&](const Measurement& m, const Reference&, const Vec3& u) {
-      ASSERT_TRUE(u.allFinite());
-      const AbftsmcState& x = controller.state();
-      const std::pair<const Vec3*, const Vec3*> gains[] = {
-          {&x.alpha_hat, &p.alpha0}, {&x.beta_hat, &p.beta0}, {&x.eta_hat, &p.eta0}, {&x.k_hat, &p.k0}};
-      for (const auto& [gain, initial] : gains) {
-        for (int i = 0; i < kJoints; ++i) {
-          ASSERT_GE((*gain)[i], 0.1 * (*initial)[i]) << "t = " << m.t;
-          ASSERT_LE((*gain)[i], 10.0 * (*initial)[i]) << "t = " << m.t;
-          any_at_a_bound |= (*gain)[i] == 10.0 * (*initial)[i] || (*gain)[i] == 0.1 * (*initial)[i];
-        }
-      }
-    });
+    RunExp1(controller, Vec3(0.6, -0.6, 0.6), 30.0,
+            [&](const Measurement& m, const Reference&, const Vec3& u) {
+              ASSERT_TRUE(u.allFinite());
+              const AbftsmcState& x = controller.state();
+              const std::pair<const Vec3*, const Vec3*> gains[] = {{&x.alpha_hat, &p.alpha0},
+                                                                   {&x.beta_hat, &p.beta0},
+                                                                   {&x.eta_hat, &p.eta0},
+                                                                   {&x.k_hat, &p.k0}};
+              for (const auto& [gain, initial] : gains) {
+                for (int i = 0; i < kJoints; ++i) {
+                  ASSERT_GE((*gain)[i], 0.1 * (*initial)[i]) << "t = " << m.t;
+                  ASSERT_LE((*gain)[i], 10.0 * (*initial)[i]) << "t = " << m.t;
+                  any_at_a_bound |=
+                      (*gain)[i] == 10.0 * (*initial)[i] || (*gain)[i] == 0.1 * (*initial)[i];
+                }
+              }
+            });
     if (learning_rate > 1e4) {
       EXPECT_TRUE(any_at_a_bound) << "projection never engaged";
     }

@@ -2,12 +2,12 @@
 
 #include "controllers/pid/pid.h"
 
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "tests/controllers/test_plant.h"
 
@@ -80,8 +80,8 @@ TEST(PidTest, TwoSamplesMatchTheLawWorkedOutByHand) {
   m2.t = 0.02;
   m2.q = Vec3(0.9, 1.97, 0.53);
   m2.qdot = Vec3(0.0, 0.0, 0.1);
-  m2.u_applied = Vec3(std::clamp(w1, -12.0, 12.0), std::clamp(w2, -12.0, 12.0),
-                      std::clamp(w3, -12.0, 12.0));
+  m2.u_applied =
+      Vec3(std::clamp(w1, -12.0, 12.0), std::clamp(w2, -12.0, 12.0), std::clamp(w3, -12.0, 12.0));
   Reference r2 = r1;
   r2.q = Vec3(1.2, 1.95, 0.51);
   const Vec3 u2 = pid.Update(m2, r2);

@@ -2,13 +2,13 @@
 
 #include "controllers/rcsmc/rcsmc.h"
 
+#include <gtest/gtest.h>
+
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <complex>
 #include <vector>
-
-#include <Eigen/Eigenvalues>
-#include <gtest/gtest.h>
 
 #include "tests/controllers/test_plant.h"
 

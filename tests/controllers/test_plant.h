@@ -57,7 +57,9 @@ inline const NominalModel& TestModel() {
   return model;
 }
 
-inline ControllerContext TestContext() { return ControllerContext{&TestModel(), kTestControlPeriod}; }
+inline ControllerContext TestContext() {
+  return ControllerContext{&TestModel(), kTestControlPeriod};
+}
 
 // The deterministic generator and the nominal plant of the conformance library.
 using TestRandom = SplitMix;

@@ -16,7 +16,6 @@
 #include <string>
 #include <string_view>
 
-
 #include "bench/io/csv.h"
 #include "bench/io/input_error.h"
 #include "bench/metrics/trace_metrics.h"

@@ -9,11 +9,10 @@
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <string_view>
 #include <typeinfo>
-
-#include <nlohmann/json.hpp>
 
 #include "bench/io/input_error.h"
 #include "bench/io/json_reader.h"

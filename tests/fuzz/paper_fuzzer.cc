@@ -12,9 +12,8 @@
 #include <cstddef>
 #include <cstdint>
 #include <exception>
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "bench/io/input_error.h"
 #include "bench/report/claims.h"

@@ -12,14 +12,13 @@
 #include <cstdint>
 #include <exception>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
 
-#include <nlohmann/json.hpp>
-
+#include "bench/catalog/control_laws.h"
 #include "bench/io/input_error.h"
 #include "bench/runner/controller_setup.h"
-#include "bench/catalog/control_laws.h"
 #include "tests/controllers/test_plant.h"
 #include "tests/fuzz/fuzz_support.h"
 

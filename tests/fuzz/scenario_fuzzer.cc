@@ -11,10 +11,9 @@
 #include <cstddef>
 #include <cstdint>
 #include <exception>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
-
-#include <nlohmann/json.hpp>
 
 #include "bench/io/input_error.h"
 #include "bench/plant/effect_table.h"

@@ -1,11 +1,11 @@
 // eodbench identify end to end: repeatable for any thread count, and bad input refused with
 // nothing written. Small budgets and short copies of the scenarios keep it cheap; the procedure
 // is the same.
+#include <gtest/gtest.h>
+
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-
-#include <gtest/gtest.h>
 
 #include "tests/build_paths.h"
 #include "tests/cli/cli_helpers.h"
@@ -30,7 +30,8 @@ fs::path CopyScenarios(const fs::path& root) {
   fs::create_directories(root / "scenarios" / "real-arm");
   fs::create_directory_symlink(fs::path(build_paths::SourceDir()) / "models", root / "models");
   for (const char* e : {"exp1.json", "exp2.json", "exp3.json"}) {
-    auto scenario = nlohmann::ordered_json::parse(Read(fs::path(build_paths::SourceDir()) / "scenarios" / "real-arm" / e));
+    auto scenario = nlohmann::ordered_json::parse(
+        Read(fs::path(build_paths::SourceDir()) / "scenarios" / "real-arm" / e));
     const double duration = scenario["reference"]["type"] == "steps" ? 4.0 : 3.0;
     if (scenario["reference"]["type"] == "steps") {
       for (auto& step : scenario["reference"]["table"]) {
@@ -58,13 +59,16 @@ TEST(IdentifyCli, SameSeedSameReportsAndScenariosForOneOrTwoJobs) {
   for (int jobs = 1; jobs <= 2; ++jobs) {
     fs::remove_all(root);
     const fs::path scenarios = CopyScenarios(root);
-    const Outcome o = Eodbench("identify --scenarios " + scenarios.string() + " --paper " +
-                               std::string(build_paths::SourceDir()) + "/reports/paper.json --out " +
-                               (root / "out").string() + " --bounds " + (dir / "bounds.json").string() +
-                               kSmall + "--write-scenarios --jobs " + std::to_string(jobs));
+    const Outcome o =
+        Eodbench("identify --scenarios " + scenarios.string() + " --paper " +
+                 std::string(build_paths::SourceDir()) + "/reports/paper.json --out " +
+                 (root / "out").string() + " --bounds " + (dir / "bounds.json").string() + kSmall +
+                 "--write-scenarios --jobs " + std::to_string(jobs));
     ASSERT_EQ(o.code, 0) << o.output;
-    outputs[jobs - 1] = Read(root / "out" / "identification.json") + Read(root / "out" / "real-arm.md");
-    for (const char* e : {"exp1.json", "exp2.json", "exp3.json"}) outputs[jobs - 1] += Read(scenarios / e);
+    outputs[jobs - 1] =
+        Read(root / "out" / "identification.json") + Read(root / "out" / "real-arm.md");
+    for (const char* e : {"exp1.json", "exp2.json", "exp3.json"})
+      outputs[jobs - 1] += Read(scenarios / e);
     report = nlohmann::json::parse(Read(root / "out" / "identification.json"));
     scenario = nlohmann::json::parse(Read(scenarios / "exp2.json"));
   }
@@ -73,7 +77,8 @@ TEST(IdentifyCli, SameSeedSameReportsAndScenariosForOneOrTwoJobs) {
   EXPECT_EQ(j["procedure"]["seed"], 1);
   EXPECT_EQ(j["procedure"]["budget"], 2);
   EXPECT_EQ(j["fit"]["values"].size(), 6u);
-  EXPECT_EQ(j["out_of_sample"]["cells"].size(), 81u);  // 3 experiments x 3 controllers x 3 metrics x 3 joints
+  EXPECT_EQ(j["out_of_sample"]["cells"].size(),
+            81u);  // 3 experiments x 3 controllers x 3 metrics x 3 joints
   // The written scenarios carry the fit and the re-tuned gains.
   const nlohmann::json& s = scenario;
   EXPECT_EQ(s["plant"]["worm_efficiency"], j["fit"]["values"]["worm_efficiency"]);
@@ -90,7 +95,8 @@ TEST(IdentifyCli, OutOfRangeBoundIsExit2NamingFileKeyAndRangeWritingNothing) {
                              (dir / "bounds.json").string());
   EXPECT_EQ(o.code, 2) << o.output;
   EXPECT_NE(o.output.find("bounds.json: backlash_deg: expected lower <= upper within [0, 10] deg"),
-            std::string::npos) << o.output;
+            std::string::npos)
+      << o.output;
   EXPECT_FALSE(fs::exists(dir / "out"));
   fs::remove_all(dir);
 }
@@ -108,13 +114,15 @@ TEST(IdentifyCli, MissingPaperFileIsExit2NamingItWritingNothing) {
 
 TEST(IdentifyCli, PaperWithoutAPositiveTargetIsExit2) {
   const fs::path dir = ScratchFolder("identify_bad_paper");
-  nlohmann::json paper = nlohmann::json::parse(Read(fs::path(build_paths::SourceDir()) / "reports" / "paper.json"));
+  nlohmann::json paper =
+      nlohmann::json::parse(Read(fs::path(build_paths::SourceDir()) / "reports" / "paper.json"));
   paper["experiments"]["exp1"]["settling_time"]["abftsmc"][1] = nullptr;
   std::ofstream(dir / "paper.json") << paper.dump();
   const Outcome o = Eodbench("identify --out " + (dir / "out").string() + " --paper " +
                              (dir / "paper.json").string());
   EXPECT_EQ(o.code, 2) << o.output;
-  EXPECT_NE(o.output.find("abftsmc[1]: expected a positive settling time"), std::string::npos) << o.output;
+  EXPECT_NE(o.output.find("abftsmc[1]: expected a positive settling time"), std::string::npos)
+      << o.output;
   EXPECT_FALSE(fs::exists(dir / "out"));
   fs::remove_all(dir);
 }

@@ -2,10 +2,10 @@
 // from synthetic "paper" numbers generated on the simulator.
 #include "bench/identify/identify.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <fstream>
-
-#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include "bench/identify/prediction.h"
@@ -30,7 +30,8 @@ std::filesystem::path RealArmExp1() {
 std::filesystem::path RealArmExp1FirstTenSeconds(const std::filesystem::path& dir) {
   nlohmann::json exp1 = ReadJsonFile(RealArmExp1());
   exp1["duration"] = 10;
-  exp1["model"] = (std::filesystem::path(build_paths::SourceDir()) / "models" / "eod3.xml").string();
+  exp1["model"] =
+      (std::filesystem::path(build_paths::SourceDir()) / "models" / "eod3.xml").string();
   std::ofstream(dir / "exp1.json") << exp1.dump(2);
   return dir / "exp1.json";
 }
@@ -58,7 +59,8 @@ TEST(FitPoint, TypedPointEqualsThePointWrittenIntoTheFile) {
                                         RealArmExp1().parent_path());
   for (const EffectEntry& e : Effects()) {
     EXPECT_EQ(EffectValue(e.effect, typed.plant, typed.sensors),
-              EffectValue(e.effect, parsed.plant, parsed.sensors)) << e.key;
+              EffectValue(e.effect, parsed.plant, parsed.sensors))
+        << e.key;
   }
   EXPECT_EQ(typed.plant.backlash_deg, Vec3::Constant(0.75));
   EXPECT_EQ(typed.sensors.latency_samples, 3);
@@ -74,11 +76,15 @@ TEST(FitBounds, RefusesABoundOutsideTheLegalRangeNamingFileKeyAndRange) {
     EXPECT_NE(m.find("worm_efficiency"), std::string::npos) << m;
     EXPECT_NE(m.find("[0.2, 1]"), std::string::npos) << m;
   }
-  EXPECT_THROW(ParseFitBounds(nlohmann::json::parse(R"({"drag_nm": [20, 10]})"), "b.json"), InputError);
-  EXPECT_THROW(ParseFitBounds(nlohmann::json::parse(R"({"latency_samples": [1.5]})"), "b.json"), InputError);
-  EXPECT_THROW(ParseFitBounds(nlohmann::json::parse(R"({"latency_samples": []})"), "b.json"), InputError);
+  EXPECT_THROW(ParseFitBounds(nlohmann::json::parse(R"({"drag_nm": [20, 10]})"), "b.json"),
+               InputError);
+  EXPECT_THROW(ParseFitBounds(nlohmann::json::parse(R"({"latency_samples": [1.5]})"), "b.json"),
+               InputError);
+  EXPECT_THROW(ParseFitBounds(nlohmann::json::parse(R"({"latency_samples": []})"), "b.json"),
+               InputError);
   EXPECT_THROW(ParseFitBounds(nlohmann::json::parse(R"({"mass": [1, 1]})"), "b.json"), InputError);
-  const FitBounds ok = ParseFitBounds(nlohmann::json::parse(R"({"drag_nm": [10, 10], "latency_samples": [3, 1, 3]})"), "b.json");
+  const FitBounds ok = ParseFitBounds(
+      nlohmann::json::parse(R"({"drag_nm": [10, 10], "latency_samples": [3, 1, 3]})"), "b.json");
   EXPECT_EQ(ok.continuous[1].lower, 10.0);
   EXPECT_EQ(ok.latency, (std::vector<int>{1, 3}));
 }

@@ -1,11 +1,11 @@
 // A law from outside the tree, loaded with --plugin, works like a built-in in every verb and
 // gives the numbers of the same law compiled in; broken plugins are refused by name.
+#include <gtest/gtest.h>
+
 #include <filesystem>
 #include <fstream>
-#include <string>
-
-#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "bench/catalog/control_laws.h"
 #include "bench/runner/experiment.h"
@@ -21,13 +21,15 @@ using testing::Eodbench;
 
 const std::string kPlugin = EODBENCH_EXAMPLE_PLUGIN;
 
-std::string WithPlugin(const std::string& arguments) { return "--plugin " + kPlugin + " " + arguments; }
+std::string WithPlugin(const std::string& arguments) {
+  return "--plugin " + kPlugin + " " + arguments;
+}
 
 class PluginCli : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = testing::ScratchFolder(
-        std::string("plugin_cli_") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    dir_ = testing::ScratchFolder(std::string("plugin_cli_") +
+                                  ::testing::UnitTest::GetInstance()->current_test_info()->name());
   }
   void TearDown() override { fs::remove_all(dir_); }
   fs::path dir_;
@@ -61,7 +63,8 @@ TEST_F(PluginCli, TablesListItsRowAndTuneSearchesItsBox) {
   const std::string text((std::istreambuf_iterator<char>(md)), std::istreambuf_iterator<char>());
   EXPECT_NE(text.find("| smc |"), std::string::npos);
 
-  r = Eodbench(WithPlugin("tune --controller smc --budget 4 --scenario " + testing::RepoScenario("exp2")));
+  r = Eodbench(
+      WithPlugin("tune --controller smc --budget 4 --scenario " + testing::RepoScenario("exp2")));
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("\"lambda\""), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("\"k\""), std::string::npos) << r.output;
@@ -71,25 +74,28 @@ TEST_F(PluginCli, TablesListItsRowAndTuneSearchesItsBox) {
 // with the numbers of the same law compiled in and given the same file.
 TEST_F(PluginCli, TablesRunTheTunedParametersOfTune) {
   const fs::path tuned = dir_ / "smc.json";
-  testing::Outcome r = Eodbench(WithPlugin("tune --controller smc --budget 6 --scenario " +
-                                           testing::RepoScenario("exp2") + " --out " + tuned.string()));
+  testing::Outcome r =
+      Eodbench(WithPlugin("tune --controller smc --budget 6 --scenario " +
+                          testing::RepoScenario("exp2") + " --out " + tuned.string()));
   ASSERT_EQ(r.code, 0) << r.output;
   std::ifstream tuned_in(tuned);
   const nlohmann::json values = nlohmann::json::parse(tuned_in);
-  r = Eodbench(WithPlugin("tables --controllers pid smc --params smc=" + tuned.string() + " --out " +
-                          (dir_ / "t").string() + " --scenarios " + testing::RepoScenario("exp1") + " " +
-                          testing::RepoScenario("exp2")));
+  r = Eodbench(WithPlugin("tables --controllers pid smc --params smc=" + tuned.string() +
+                          " --out " + (dir_ / "t").string() + " --scenarios " +
+                          testing::RepoScenario("exp1") + " " + testing::RepoScenario("exp2")));
   ASSERT_EQ(r.code, 0) << r.output;
   std::ifstream in(dir_ / "t" / "tables.json");
   const nlohmann::json tables = nlohmann::json::parse(in);
   for (const char* experiment : {"exp1", "exp2"}) {
     const nlohmann::json& run = tables["experiments"][experiment]["smc"];
-    for (const auto& [name, value] : values.items()) EXPECT_EQ(run["parameters"][name], value) << name;
+    for (const auto& [name, value] : values.items())
+      EXPECT_EQ(run["parameters"][name], value) << name;
   }
   if (FindInCatalog("smc") == nullptr) {
     AppendToCatalog({{MakeControlLaw<my_controller::SlidingModeController>("in-tree copy"), {}}});
   }
-  const ExperimentRun in_tree = RunExperiment(PrepareScenario(testing::ScenarioPath("exp2")), {.law = "smc", .params_file = tuned});
+  const ExperimentRun in_tree = RunExperiment(PrepareScenario(testing::ScenarioPath("exp2")),
+                                              {.law = "smc", .params_file = tuned});
   EXPECT_EQ(tables["experiments"]["exp2"]["smc"]["joints"].dump(),
             in_tree.report["metrics"]["joints"].dump());
 }
@@ -97,13 +103,14 @@ TEST_F(PluginCli, TablesRunTheTunedParametersOfTune) {
 // The plugin's box, changed from the command line: the report shows the box searched, and a
 // value that ends on a bound is warned about.
 TEST_F(PluginCli, TuneTakesBoundsAndStartsAndWarnsOnABound) {
-  const testing::Outcome r = Eodbench(WithPlugin(
-      "tune --controller smc --budget 4 --scenario " + testing::RepoScenario("exp2") +
-      " --bound lambda=2:3 --start lambda=3"));
+  const testing::Outcome r =
+      Eodbench(WithPlugin("tune --controller smc --budget 4 --scenario " +
+                          testing::RepoScenario("exp2") + " --bound lambda=2:3 --start lambda=3"));
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("\"upper\": 3.0"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("tune: warning: lambda = 3 is on the upper bound of its box [2, 3]"),
-            std::string::npos) << r.output;
+            std::string::npos)
+      << r.output;
 }
 
 TEST_F(PluginCli, ConformPassesAndThePluginPathVariableLoadsItToo) {
@@ -147,15 +154,16 @@ TEST_P(BadPluginTest, ExitsTwoWithOneLineNamingTheLibrary) {
 
 INSTANTIATE_TEST_SUITE_P(
     Libraries, BadPluginTest,
-    ::testing::Values(BadPlugin{"NotALibrary", "", "cannot load it"},
-                      BadPlugin{"MissingSymbol", BAD_PLUGIN_missing_symbol, "no eodbench_plugin_v1"},
-                      BadPlugin{"WrongAbi", BAD_PLUGIN_abi, "built for plugin ABI 99"},
-                      BadPlugin{"DuplicateName", BAD_PLUGIN_duplicate, "a second law called 'pid'"},
-                      BadPlugin{"ThrowingRegistration", BAD_PLUGIN_throws, "registration threw"},
-                      BadPlugin{"NoLaws", BAD_PLUGIN_empty, "registered no control law"},
-                      BadPlugin{"StartOutsideItsBox", BAD_PLUGIN_bad_start,
-                                "law 'pid_copy', tuning box: 'kp': expected a start in [10, 3000], got 0"},
-                      BadPlugin{"NoSuchFile", "/nonexistent/libnothing.so", "no such file"}),
+    ::testing::Values(
+        BadPlugin{"NotALibrary", "", "cannot load it"},
+        BadPlugin{"MissingSymbol", BAD_PLUGIN_missing_symbol, "no eodbench_plugin_v1"},
+        BadPlugin{"WrongAbi", BAD_PLUGIN_abi, "built for plugin ABI 99"},
+        BadPlugin{"DuplicateName", BAD_PLUGIN_duplicate, "a second law called 'pid'"},
+        BadPlugin{"ThrowingRegistration", BAD_PLUGIN_throws, "registration threw"},
+        BadPlugin{"NoLaws", BAD_PLUGIN_empty, "registered no control law"},
+        BadPlugin{"StartOutsideItsBox", BAD_PLUGIN_bad_start,
+                  "law 'pid_copy', tuning box: 'kp': expected a start in [10, 3000], got 0"},
+        BadPlugin{"NoSuchFile", "/nonexistent/libnothing.so", "no such file"}),
     [](const auto& info) { return info.param.name; });
 
 }  // namespace

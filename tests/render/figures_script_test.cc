@@ -26,9 +26,10 @@ namespace fs = std::filesystem;
 // is there but cannot be imported fails the tests, with the script's message.
 bool HaveMatplotlib() {
   static const bool have =
-      std::system("/usr/bin/python3 -c 'import importlib.util as u, sys; "
-                  "sys.exit(not (u.find_spec(\"matplotlib\") and u.find_spec(\"numpy\")))' "
-                  ">/dev/null 2>&1") == 0;
+      std::system(
+          "/usr/bin/python3 -c 'import importlib.util as u, sys; "
+          "sys.exit(not (u.find_spec(\"matplotlib\") and u.find_spec(\"numpy\")))' "
+          ">/dev/null 2>&1") == 0;
   return have;
 }
 
@@ -204,7 +205,8 @@ TEST_F(FiguresScript, RegeneratingWritesTheSameBytes) {
 // the paper's controllers', and the same one whatever order they come in.
 TEST_F(FiguresScript, EveryControllerGetsItsOwnColour) {
   const std::string check =
-      "import sys; sys.path.insert(0, '" + std::string(build_paths::SourceDir()) + "/scripts'); import figures\n"
+      "import sys; sys.path.insert(0, '" + std::string(build_paths::SourceDir()) +
+      "/scripts'); import figures\n"
       "figures.use_laws(figures.eodbench_laws.read_laws())\n"
       "names = ['law%02d' % i for i in range(40)] + ['pid', 'rcsmc', 'abftsmc', 'ctpd']\n"
       "figures.assign_colours(reversed(names))\n"

@@ -113,7 +113,6 @@ TEST(RunFrames, ThePayloadIsDrawnOnlyWhenTheScenarioHasOne) {
   EXPECT_LT(bare[0], 2 * bare[1] + 10) << "expected no payload";
 }
 
-
 TEST(RunFrames, TheGhostIsGreenAtTheReferenceCastsNoShadowAndIsAHaloOnTheArm) {
   const ModelPtr model = LoadModel(testing::ModelPath());
   const Vec3 q(1.75, 2.27, 1.75);  // exp2's first reference, rad

@@ -237,9 +237,9 @@ TEST_F(RenderCli, CtrlCDuringAVideoLeavesNoPartialFile) {
                            "exec sleep 60\n");
   const testing::PathPrepended path(bin);
   fs::create_directories(dir_ / "videos");
-  testing::Process render({build_paths::EodbenchBinary(), "render", "--scenario", scenario_, "--controller",
-                           "replay", "--fps", "30", "--width", "64", "--height", "48", "--video",
-                           (dir_ / "videos" / "run.mp4").string()});
+  testing::Process render({build_paths::EodbenchBinary(), "render", "--scenario", scenario_,
+                           "--controller", "replay", "--fps", "30", "--width", "64", "--height",
+                           "48", "--video", (dir_ / "videos" / "run.mp4").string()});
   ASSERT_TRUE(testing::WaitFor(started)) << "the stand-in ffmpeg never started";
   const std::set<std::string> during = testing::Names(dir_ / "videos");
   ASSERT_EQ(during.size(), 1u);
@@ -259,8 +259,9 @@ TEST_F(RenderCli, RealFfmpegMakesAVideoOfEveryFrame) {
                " --controller replay --fps 5 --width 64 --height 48 --video " + video.string());
   ASSERT_EQ(r.code, 0) << r.output;
   // Decoded back to raw RGB: every frame is there, at the size drawn.
-  const testing::Outcome decoded = testing::Shell(ffmpeg->string() + " -v error -i " + video.string() +
-                                         " -f rawvideo -pix_fmt rgb24 - | wc -c");
+  const testing::Outcome decoded =
+      testing::Shell(ffmpeg->string() + " -v error -i " + video.string() +
+                     " -f rawvideo -pix_fmt rgb24 - | wc -c");
   ASSERT_EQ(decoded.code, 0) << decoded.output;
   EXPECT_EQ(std::stoul(decoded.output), static_cast<size_t>(kVideoFrames) * 64 * 48 * 3);
   EXPECT_EQ(testing::Names(dir_), (std::set<std::string>{"run.mp4", "short.json"}));

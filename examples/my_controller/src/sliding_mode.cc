@@ -32,8 +32,8 @@ Vec3 SlidingModeController::Update(const Measurement& m, const Reference& r) noe
   const Vec3 e_rate = r.qdot - m.qdot;
   s_ = e_rate + p.lambda.cwiseProduct(e);
   const Vec3 mass = loop_.model->VoltageMassMatrix(m.q).diagonal();
-  const Vec3 model_terms = loop_.model->VoltageCoriolisTimesRate(m.q, m.qdot) +
-                           loop_.model->VoltageGravity(m.q);
+  const Vec3 model_terms =
+      loop_.model->VoltageCoriolisTimesRate(m.q, m.qdot) + loop_.model->VoltageGravity(m.q);
   Vec3 u;
   for (int i = 0; i < eodbench::kJoints; ++i) {
     const double sat = std::clamp(s_[i] / p.phi[i], -1.0, 1.0);

@@ -3,6 +3,8 @@
 // index of where each run's row is.
 #include "bench/campaign/journal.h"
 
+#include <gtest/gtest.h>
+
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -10,8 +12,6 @@
 #include <string>
 #include <thread>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "bench/campaign/campaign.h"
 #include "bench/campaign/run_row.h"

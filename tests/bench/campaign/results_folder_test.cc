@@ -2,16 +2,15 @@
 // campaign.json) and is written by one eodbench at a time (a lock on DIR/.lock).
 #include "bench/campaign/results_folder.h"
 
+#include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <chrono>
 #include <filesystem>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <thread>
-
-#include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 
 #include "bench/campaign/campaign.h"
 #include "bench/io/input_error.h"
@@ -72,9 +71,9 @@ TEST_F(ResultsFolderTest, AFolderHoldingOnlyALockAndOurTemporariesIsClaimed) {
 TEST_F(ResultsFolderTest, AFolderOfOtherFilesOrAFileIsRefused) {
   fs::create_directory(Out());
   Write("out/notes.txt", "mine");
-  EXPECT_EQ(ClaimError(Out(), ours_),
-            Out().string() + ": --out: expected a new or empty folder (or one of this "
-                             "campaign's), found other files in it");
+  EXPECT_EQ(ClaimError(Out(), ours_), Out().string() +
+                                          ": --out: expected a new or empty folder (or one of this "
+                                          "campaign's), found other files in it");
   const fs::path file = Write("plain", "x");
   EXPECT_EQ(ClaimError(file, ours_), file.string() + ": --out: expected a folder, found a file");
   EXPECT_EQ(Read(folder() / "out" / "notes.txt"), "mine");
@@ -85,10 +84,10 @@ TEST_F(ResultsFolderTest, WriteMetaRecordsTheCampaignAndClaimsTheFolderForItAlon
   WriteMeta(Out(), ours_);
   const nlohmann::json meta = ReadJsonFile(Out() / kCampaignMetaFile);
   const std::string campaign = fs::absolute(ours_.file).lexically_normal().string();
-  EXPECT_EQ(meta, nlohmann::json({{"campaign", campaign},
-                                  {"hash", ours_.hash},
-                                  {"runs", 3},
-                                  {"eodbench", kVersion}}));
+  EXPECT_EQ(
+      meta,
+      nlohmann::json(
+          {{"campaign", campaign}, {"hash", ours_.hash}, {"runs", 3}, {"eodbench", kVersion}}));
   Write("out/runs.csv", "run\n");  // the campaign's own files do not matter then
   EXPECT_NO_THROW(ClaimFolder(Out(), ours_));
   EXPECT_EQ(ClaimError(Out(), theirs_), AnotherCampaigns("aaaaaaaaaaaa", "bbbbbbbbbbbb"));
@@ -110,8 +109,9 @@ TEST_F(ResultsFolderTest, OneLockAtATime) {
     const FolderLock first(folder());
     EXPECT_TRUE(fs::is_regular_file(folder() / ".lock"));
     EXPECT_EQ(MessageOf<InputError>([&] { FolderLock second(folder()); }),
-              folder().string() + ": another eodbench is writing this folder (it holds .lock); "
-                                  "wait for it or use another --out");
+              folder().string() +
+                  ": another eodbench is writing this folder (it holds .lock); "
+                  "wait for it or use another --out");
   }
   EXPECT_NO_THROW(FolderLock again(folder()));
 }

@@ -2,12 +2,12 @@
 // the column.
 #include "bench/io/csv.h"
 
+#include <gtest/gtest.h>
+
 #include <filesystem>
 #include <fstream>
 #include <string>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "bench/io/files.h"
 #include "bench/io/input_error.h"
@@ -129,8 +129,9 @@ TEST_F(CsvReadTest, ReadsTracesUpToTheTraceCap) {
   EXPECT_EQ(CsvTable::Read(big).Column("a"), (std::vector<double>{1}));
   std::filesystem::resize_file(big, kMaxTraceBytes + 1);
   EXPECT_EQ(MessageOf<InputError>([&] { CsvTable::Read(big); }),
-            big.string() + ": expected a file of at most 512 MiB (the input size cap), this one is "
-                           "512 MiB");
+            big.string() +
+                ": expected a file of at most 512 MiB (the input size cap), this one is "
+                "512 MiB");
 }
 
 }  // namespace

@@ -3,11 +3,12 @@
 // descriptors.
 #include "bench/io/files.h"
 
+#include <fcntl.h>
+#include <gtest/gtest.h>
 #include <sys/resource.h>
 #include <sys/socket.h>
 #include <sys/stat.h>
 #include <sys/un.h>
-#include <fcntl.h>
 #include <unistd.h>
 
 #include <csignal>
@@ -15,8 +16,6 @@
 #include <filesystem>
 #include <iostream>
 #include <string>
-
-#include <gtest/gtest.h>
 
 #include "bench/io/input_error.h"
 #include "tests/bench/scratch_folder.h"
@@ -82,15 +81,17 @@ TEST_F(FilesTest, AFifoIsRefusedWithoutOpeningIt) {
   const fs::path fifo = folder() / "pipe";
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0644), 0);
   const std::string expected =
-      fifo.string() + ": expected a regular file, found a FIFO (named pipe) (inputs are read from "
-                      "regular files only)";
+      fifo.string() +
+      ": expected a regular file, found a FIFO (named pipe) (inputs are read from "
+      "regular files only)";
   EXPECT_EQ(CheckError(fifo), expected);
   EXPECT_EQ(ReadError(fifo), expected);
 }
 
 TEST_F(FilesTest, ADeviceAndASocketAreRefused) {
-  EXPECT_EQ(CheckError("/dev/null"), "/dev/null: expected a regular file, found a character device "
-                                     "(inputs are read from regular files only)");
+  EXPECT_EQ(CheckError("/dev/null"),
+            "/dev/null: expected a regular file, found a character device "
+            "(inputs are read from regular files only)");
   const fs::path socket_path = folder() / "socket";
   const int fd = ::socket(AF_UNIX, SOCK_STREAM, 0);
   ASSERT_GE(fd, 0);
@@ -99,17 +100,19 @@ TEST_F(FilesTest, ADeviceAndASocketAreRefused) {
   ASSERT_LT(socket_path.string().size(), sizeof address.sun_path);
   socket_path.string().copy(address.sun_path, sizeof address.sun_path - 1);
   ASSERT_EQ(::bind(fd, reinterpret_cast<const sockaddr*>(&address), sizeof address), 0);
-  EXPECT_EQ(CheckError(socket_path), socket_path.string() + ": expected a regular file, found a "
-                                                            "socket (inputs are read from regular "
-                                                            "files only)");
+  EXPECT_EQ(CheckError(socket_path), socket_path.string() +
+                                         ": expected a regular file, found a "
+                                         "socket (inputs are read from regular "
+                                         "files only)");
   ::close(fd);
 }
 
 TEST_F(FilesTest, TheSizeCapIsInclusiveAndAnEmptyFileIsRefused) {
   const fs::path path = Write("ten.txt", "0123456789");
   EXPECT_EQ(ReadTextFile(path, 10), "0123456789");
-  EXPECT_EQ(CheckError(path, 9), path.string() + ": expected a file of at most 9 B (the input "
-                                                 "size cap), this one is 10 B");
+  EXPECT_EQ(CheckError(path, 9), path.string() +
+                                     ": expected a file of at most 9 B (the input "
+                                     "size cap), this one is 10 B");
   EXPECT_EQ(ReadError(path, 9), CheckError(path, 9));
   const fs::path empty = Write("empty.txt", "");
   EXPECT_NO_THROW(CheckInputFile(empty));
@@ -120,8 +123,9 @@ TEST_F(FilesTest, TheSizeCapIsInclusiveAndAnEmptyFileIsRefused) {
 TEST_F(FilesTest, AFileAboveTheInputCapIsRefusedUnread) {
   const fs::path big = Write("big.json", "");
   fs::resize_file(big, kMaxInputBytes + 1);
-  EXPECT_EQ(ReadError(big), big.string() + ": expected a file of at most 64 MiB (the input size "
-                                           "cap), this one is 64 MiB");
+  EXPECT_EQ(ReadError(big), big.string() +
+                                ": expected a file of at most 64 MiB (the input size "
+                                "cap), this one is 64 MiB");
 }
 
 TEST_F(FilesTest, IdentifyFileSeesOneFileThroughEveryName) {

@@ -2,12 +2,12 @@
 // reader whose messages name the file, the dotted field and what was expected.
 #include "bench/io/json_reader.h"
 
+#include <gtest/gtest.h>
+
 #include <climits>
 #include <cmath>
-#include <string>
-
-#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "bench/io/input_error.h"
 #include "tests/bench/scratch_folder.h"
@@ -27,7 +27,10 @@ std::string Nested(int levels) { return std::string(levels, '[') + std::string(l
 TEST(ParseJsonText, ParsesAnObjectAndSkipsAByteOrderMark) {
   const json plain = ParseJsonText(R"({"a": 1.5, "b": [true, "x"]})", "f.json");
   EXPECT_EQ(plain, json({{"a", 1.5}, {"b", {true, "x"}}}));
-  EXPECT_EQ(ParseJsonText("\xEF\xBB\xBF" R"({"a": 1.5, "b": [true, "x"]})", "f.json"), plain);
+  EXPECT_EQ(ParseJsonText("\xEF\xBB\xBF"
+                          R"({"a": 1.5, "b": [true, "x"]})",
+                          "f.json"),
+            plain);
 }
 
 TEST(ParseJsonText, ASyntaxErrorNamesTheFileLineAndColumn) {
@@ -79,8 +82,9 @@ using ReadJsonFileTest = testing::ScratchFolder;
 TEST_F(ReadJsonFileTest, ReadsAFileAndNamesItInErrors) {
   EXPECT_EQ(ReadJsonFile(Write("good.json", R"({"k": [1, 2]})")), json({{"k", {1, 2}}}));
   const auto bad = Write("bad.json", "{\"k\": }");
-  EXPECT_TRUE(MessageOf<InputError>([&] { ReadJsonFile(bad); })
-                  .starts_with(bad.string() + ": line 1, column 7: expected valid JSON ("));
+  EXPECT_TRUE(MessageOf<InputError>([&] {
+                ReadJsonFile(bad);
+              }).starts_with(bad.string() + ": line 1, column 7: expected valid JSON ("));
 }
 
 TEST_F(ReadJsonFileTest, RefusesAMissingFileAFolderAndAnEmptyFile) {
@@ -161,8 +165,7 @@ TEST(JsonObjectReader, TheOrFormsGiveTheFallbackOnlyWhenTheKeyIsAbsent) {
 TEST(JsonObjectReader, AnOptionalKeyGivenAsNullIsRefused) {
   const std::string expected = "f.json: sensors.k: expected a value or no key at all, got null";
   const std::string null = R"({"k": null})";
-  EXPECT_EQ(ReaderError(null, [](JsonObjectReader& r) { r.NumberOr("k", 0, 0, 1, ""); }),
-            expected);
+  EXPECT_EQ(ReaderError(null, [](JsonObjectReader& r) { r.NumberOr("k", 0, 0, 1, ""); }), expected);
   EXPECT_EQ(ReaderError(null, [](JsonObjectReader& r) { r.IntegerOr("k", 0, 0, 1); }), expected);
   EXPECT_EQ(ReaderError(null, [](JsonObjectReader& r) { r.StringOr("k", ""); }), expected);
   EXPECT_EQ(ReaderError(null, [](JsonObjectReader& r) { r.Optional("k"); }), expected);

@@ -3,11 +3,11 @@
 // that counts zero allocations proves nothing. Over-aligned types (Eigen's, or alignas(64))
 // use the std::align_val_t overloads, which libstdc++'s default does not route through the
 // plain operator new: a counter without them misses those allocations.
+#include <gtest/gtest.h>
+
 #include <cstdint>
 #include <new>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "controllers/conformance/conformance.h"
 
