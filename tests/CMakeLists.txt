@@ -113,6 +113,44 @@ foreach(suite closed_loop_tests bench_tests)
 endforeach()
 set_tests_properties(FifthLaw.closed_loop_tests PROPERTIES LABELS slow)
 
+# The in-tree fifth law: what adding a law to this repository touches, made by the build. The
+# catalog, bench/catalog/control_laws.cc, is copied with one entry (and its #include) added for
+# the example law of examples/my_controller/src/ (standing for its folder under controllers/),
+# and the suites that go over the catalog run on the copy: five closed-loop laws, which no other
+# file was told about. The copy's object comes before libcatalog.a on the link line, so the
+# linker takes its catalog and not the library's.
+set(fifth_law_catalog ${PROJECT_SOURCE_DIR}/bench/catalog/control_laws.cc)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${fifth_law_catalog})
+file(READ ${fifth_law_catalog} catalog_source)
+set(replay_entry "      {.law = ReplayLaw(), .needs_schedule = true},")
+set(replay_include "#include \"controllers/replay/replay.h\"")
+foreach(anchor "${replay_entry}" "${replay_include}")
+  string(FIND "${catalog_source}" "${anchor}" at)
+  if(at EQUAL -1)
+    message(FATAL_ERROR "tests/CMakeLists.txt (FifthLaw.in_tree): ${fifth_law_catalog} no longer "
+                        "has the line '${anchor}' that the fifth law is added beside")
+  endif()
+endforeach()
+string(REPLACE "${replay_entry}"
+  "      {.law = MakeControlLaw<my_controller::SlidingModeController>(\"sliding mode, the in-tree fifth law\"), .tuning = {{\"lambda\", 2.0, 200.0, true, 20.0}, {\"k\", 0.5, 12.0, true, 6.0}}, .label = \"SMC\"},\n${replay_entry}"
+  catalog_source "${catalog_source}")
+string(REPLACE "${replay_include}" "${replay_include}\n#include \"sliding_mode.h\"" catalog_source
+  "${catalog_source}")
+file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/fifth_law/control_laws.cc
+     CONTENT "${catalog_source}" @ONLY)
+add_executable(fifth_law_tests ${CMAKE_CURRENT_BINARY_DIR}/fifth_law/control_laws.cc
+               ${PROJECT_SOURCE_DIR}/examples/my_controller/src/sliding_mode.cc
+               closed_loop/closed_loop_test.cc bench/tuning_box_test.cc
+               controllers/conformance_test.cc)
+target_link_libraries(fifth_law_tests PRIVATE bench conformance test_build_paths test_main)
+target_precompile_headers(fifth_law_tests REUSE_FROM test_pch)
+target_compile_options(fifth_law_tests PRIVATE ${eodbench_test_options})
+target_include_directories(fifth_law_tests PRIVATE ${PROJECT_SOURCE_DIR}
+                           ${PROJECT_SOURCE_DIR}/examples/my_controller/src)
+add_test(NAME FifthLaw.in_tree COMMAND fifth_law_tests)
+set_tests_properties(FifthLaw.in_tree PROPERTIES ENVIRONMENT "EODBENCH_EXPECT_LAWS=5"
+                     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} LABELS slow)
+
 if(EODBENCH_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   file(GLOB benchmark_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/benchmarks/*_benchmark.cc)

@@ -4,6 +4,7 @@
 #include <sstream>
 #include <utility>
 
+#include "bench/catalog/control_laws.h"
 #include "bench/io/format.h"
 #include "bench/metrics/metric_table.h"
 
@@ -15,12 +16,11 @@ std::string Cell(const std::optional<double>& value, int digits = 3) {
   return value ? FormatFixed(*value, digits) : "—";
 }
 
-// The paper's name of a controller of its tables, else ours.
+// The name of a controller in the tables: the catalog's label for a law of the paper, else its
+// CLI name.
 std::string Label(const std::string& controller) {
-  if (controller == "pid") return "PID";
-  if (controller == "rcsmc") return "RCSMC";
-  if (controller == "abftsmc") return "ABFTSMC";
-  return controller;
+  const LawEntry* entry = FindInCatalog(controller);
+  return entry != nullptr && entry->paper != PaperRole::kNone ? entry->Label() : controller;
 }
 
 // "a / b / c" of one metric over the three joints.
