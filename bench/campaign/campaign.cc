@@ -168,15 +168,14 @@ std::vector<CampaignController> ReadControllers(const nlohmann::json& value,
 void CheckScenario(const Campaign& campaign, size_t s, const nlohmann::json& document,
                    const std::string& field, const std::string& what) {
   const CampaignScenario& scenario = campaign.scenarios[s];
-  try {
+  Translate<InputError>({campaign.file, field, what + ": "}, [&] {
     const PreparedScenario prepared = PrepareScenario(
         ParseScenario(document, scenario.path.string(), scenario.path.parent_path()));
     // One run must fit the memory budget (values drawn together past it make invalid rows).
-    for (const CampaignController& c : campaign.controllers)
+    for (const CampaignController& c : campaign.controllers) {
       MakeRunPlan(prepared, CampaignRequest(campaign, c));
-  } catch (const InputError& e) {
-    throw InputError(campaign.file, field, what + ": " + e.what());
-  }
+    }
+  });
 }
 
 }  // namespace

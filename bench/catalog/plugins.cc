@@ -81,11 +81,8 @@ std::vector<std::string> LoadPlugin(const std::filesystem::path& library) {
     }
     names.push_back(e.law.name);
   }
-  try {
-    AppendToCatalog(std::move(collector.laws));
-  } catch (const std::invalid_argument& e) {
-    throw InputError(file, "--plugin", e.what());
-  }
+  Translate<std::invalid_argument>({file, "--plugin", ""},
+                                   [&] { AppendToCatalog(std::move(collector.laws)); });
   Loaded().push_back({library, name, names});
   return names;
 }

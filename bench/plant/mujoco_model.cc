@@ -122,11 +122,8 @@ void CheckModelFiles(const std::filesystem::path& model) {
       for (const fs::path& candidate : candidates) {
         struct stat st {};
         if (::stat(candidate.c_str(), &st) != 0) continue;
-        try {
-          CheckInputFile(candidate, kMaxInputBytes, "file");
-        } catch (const InputError& e) {
-          throw InputError(model.string(), "file \"" + file + "\"", e.what());
-        }
+        Translate<InputError>({model.string(), "file \"" + file + "\"", ""},
+                              [&] { CheckInputFile(candidate, kMaxInputBytes, "file"); });
       }
     }
     // MuJoCo 2.2 resolves <include> against the model's folder.
@@ -157,11 +154,8 @@ ModelPtr LoadModel(const std::filesystem::path& path) {
     throw InputError(path.string(), "", "MuJoCo could not compile it: " + OneLine(error));
   }
   ModelPtr model(raw, mj_deleteModel);
-  try {
-    ReadPlantParameters(*model);
-  } catch (const std::invalid_argument& e) {
-    throw InputError(path.string(), "", std::string("not an EOD-3 model: ") + e.what());
-  }
+  Translate<std::invalid_argument>({path.string(), "", "not an EOD-3 model: "},
+                                   [&] { ReadPlantParameters(*model); });
   return model;
 }
 

@@ -254,11 +254,7 @@ ModelPtr CompileBacklashModel(const std::filesystem::path& mjcf, const Vec3& pla
                      std::string("backlash: MuJoCo could not compile the edited model: ") + error);
   }
   ModelPtr model(raw, mj_deleteModel);
-  try {
-    ReadPlantLayout(*model);
-  } catch (const std::invalid_argument& e) {
-    throw InputError(file, "", std::string("backlash: ") + e.what());
-  }
+  Translate<std::invalid_argument>({file, "", "backlash: "}, [&] { ReadPlantLayout(*model); });
   return model;
 }
 

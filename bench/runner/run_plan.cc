@@ -66,11 +66,9 @@ RunPlan MakeRunPlan(const Scenario& scenario, const ControllerContext& base_cont
       source = request.overrides_file;
     }
   }
-  try {
-    plan.controller = entry.law.make(plan.parameters, context);
-  } catch (const std::invalid_argument& e) {
-    throw InputError(source, entry.needs_schedule ? "voltages" : "controllers." + name, e.what());
-  }
+  plan.controller = Translate<std::invalid_argument>(
+      {source, entry.needs_schedule ? "voltages" : "controllers." + name, ""},
+      [&] { return entry.law.make(plan.parameters, context); });
   plan.memory =
       EstimateRunMemory(scenario, plan.controller->SignalNames().size(), request.csv_trace);
   CheckMemoryBudget(scenario, plan.memory, request.runs_at_once, request.budget_flag);

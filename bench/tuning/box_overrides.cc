@@ -62,11 +62,8 @@ TuningBox OverrideTuningBox(TuningBox box, const nlohmann::json& overrides, cons
       }
     }
   }
-  try {
-    ValidateTuningBox(box, parameters);
-  } catch (const std::invalid_argument& e) {
-    throw InputError(file, "tuning box", e.what());
-  }
+  Translate<std::invalid_argument>({file, "tuning box", ""},
+                                   [&] { ValidateTuningBox(box, parameters); });
   return box;
 }
 
