@@ -1,4 +1,4 @@
-// Every registered control law on the MuJoCo plant (tests mirror bench/runner).
+// Every closed-loop law of the catalog on the MuJoCo plant (bench/runner).
 #include <gtest/gtest.h>
 
 #include <cmath>
