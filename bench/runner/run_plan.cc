@@ -35,6 +35,11 @@ RunPlan MakeRunPlan(const Scenario& scenario, const ControllerContext& base_cont
                          " controller has no parameters; its schedule comes from "
                          "--voltages or the scenario's \"voltages\"");
   }
+  if (entry.needs_schedule && request.overrides != nullptr && !request.overrides->empty()) {
+    throw InputError(request.overrides_file, request.overrides_field,
+                     "the " + name + " controller has no parameters; expected none, got " +
+                         request.overrides->dump());
+  }
   if (!entry.needs_schedule && request.voltages_file) {
     throw InputError(
         "command line", "--voltages",
