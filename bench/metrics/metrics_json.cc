@@ -50,7 +50,10 @@ void to_json(nlohmann::json& j, const DisturbanceMetrics& m) {
 }
 
 void to_json(nlohmann::json& j, const JointMetrics& m) {
-  j = nlohmann::json{
+  // Built aside and moved into `j` once complete: a value refused half-way (a non-finite
+  // metric throws) leaves `j` as it was, and nothing leaks when `j` is being constructed
+  // (json's converting constructor does not destroy what a throwing to_json put into it).
+  nlohmann::json out{
       {"joint", m.tracking.joint},
       {"measured_segments", m.tracking.measured_segments},
       {"unsettled_segments", m.tracking.unsettled_segments},
@@ -58,8 +61,9 @@ void to_json(nlohmann::json& j, const JointMetrics& m) {
       {"disturbances", m.disturbances},
   };
   for (const MetricInfo& info : Metrics()) {
-    if (info.joint_key) j[std::string(info.key)] = Optional(info.value(m), info.key);
+    if (info.joint_key) out[std::string(info.key)] = Optional(info.value(m), info.key);
   }
+  j = std::move(out);
 }
 
 void to_json(nlohmann::json& j, const TraceMetrics& m) {
