@@ -256,9 +256,10 @@ Campaign ReadCampaign(const fs::path& path) {
   for (size_t s = 0; s < campaign.scenarios.size(); ++s) {
     const std::string name = campaign.scenarios[s].name;
     nlohmann::json document = campaign.scenarios[s].source;
-    for (const auto& [pointer, value] : campaign.set) {
-      Translate<std::invalid_argument>({file, "set." + pointer, "in " + name + ": "},
-                                       [&] { SetAtPointer(document, pointer, value); });
+    // A pair, not a structured binding: clang 14 cannot capture a binding in a lambda.
+    for (const auto& set : campaign.set) {
+      Translate<std::invalid_argument>({file, "set." + set.first, "in " + name + ": "},
+                                       [&] { SetAtPointer(document, set.first, set.second); });
     }
     CheckScenario(campaign, s, document,
                   campaign.set.empty() ? "scenarios[" + std::to_string(s) + "]" : "set",

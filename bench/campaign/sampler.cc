@@ -49,9 +49,10 @@ nlohmann::json SampleScenario(const Campaign& campaign, size_t scenario,
                               const std::vector<nlohmann::json>& values) {
   nlohmann::json document = campaign.scenarios[scenario].source;
   const std::string in = "in " + campaign.scenarios[scenario].name + ": ";
-  for (const auto& [pointer, value] : campaign.set) {
-    Translate<std::invalid_argument>({campaign.file, "set." + pointer, in},
-                                     [&] { SetAtPointer(document, pointer, value); });
+  // A pair, not a structured binding: clang 14 cannot capture a binding in a lambda.
+  for (const auto& set : campaign.set) {
+    Translate<std::invalid_argument>({campaign.file, "set." + set.first, in},
+                                     [&] { SetAtPointer(document, set.first, set.second); });
   }
   for (size_t k = 0; k < campaign.vary.size(); ++k) {
     const std::string& pointer = campaign.vary[k].pointer;

@@ -18,6 +18,7 @@
 #include "bench/io/input_error.h"
 #include "bench/plant/effect_table.h"
 #include "bench/runner/controller_setup.h"
+#include "bench/runner/run_plan.h"
 #include "bench/scenario/scenario.h"
 #include "tests/controllers/test_plant.h"
 #include "tests/fuzz/fuzz_support.h"
