@@ -41,17 +41,27 @@ void AddIdentifyCommand(CLI::App& app) {
   cmd->add_option("--bounds", args->bounds,
                   "JSON file of search bounds ({\"worm_efficiency\": [lo, hi], ..., "
                   "\"latency_samples\": [1, 2]}); "
-                  "default: the plausible ranges");
-  cmd->add_option("--starts", args->fit.starts, "Latin-hypercube points per latency")
+                  "default: what physics allows (--list-effects, column physical)");
+  cmd->add_option("--starts", args->fit.starts,
+                  "Latin-hypercube points per latency, every one polished")
       ->capture_default_str()
       ->check(CLI::Range(1, 1000));
-  cmd->add_option("--budget", args->fit.budget, "Nelder-Mead simulations per latency")
+  cmd->add_option("--budget", args->fit.budget, "Nelder-Mead simulations per start")
       ->capture_default_str()
       ->check(CLI::Range(0, 100000));
   cmd->add_option("--seed", args->fit.seed, "Search seed")->capture_default_str();
-  cmd->add_option("--profile-points", args->fit.profile_points, "Points per parameter profile")
+  cmd->add_option("--profile-points", args->fit.profile_points,
+                  "Grid points per parameter profile (the fit's value added)")
       ->capture_default_str()
       ->check(CLI::Range(2, 1000));
+  cmd->add_option("--profile-budget", args->fit.profile_budget,
+                  "Nelder-Mead simulations re-optimising the others at each profile point")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 100000));
+  cmd->add_option("--refine", args->fit.refine,
+                  "Bisections of each end of an identified range")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 30));
   cmd->add_option("--tune-budget", args->tune_budget,
                   "Simulations per re-tuned controller (as tune --budget)")
       ->capture_default_str()

@@ -24,6 +24,7 @@ nlohmann::json EffectsJson() {
                        {"unit", e.unit},
                        {"legal", RangeJson(e.legal)},
                        {"prior", RangeJson(e.prior)},
+                       {"physical", RangeJson(e.physical)},
                        {"off", e.off},
                        {"absent_is_off", e.optional()},
                        {"per_joint", e.per_joint()},
@@ -36,11 +37,13 @@ nlohmann::json EffectsJson() {
 void PrintEffectsText() {
   std::cout << "The real arm's effects (bench/plant/effect_table.h). A plant key takes one number "
                "for every joint or [q1, q2, q3]; legal: what a scenario accepts; prior: the real "
-               "arm's plausible range.\n\n";
+               "arm's plausible range before any data; physical: what physics allows (the "
+               "identification's search bounds).\n\n";
   auto column = [](const std::string& text, int width) {
     std::cout << std::left << std::setw(width) << text;
   };
   column("key", 29), column("unit", 9), column("off", 14), column("legal", 13), column("prior", 14);
+  column("physical", 14);
   std::cout << "meaning\n";
   for (const EffectEntry& e : Effects()) {
     column(e.Path(), 29);
@@ -48,6 +51,7 @@ void PrintEffectsText() {
     column(FormatExact(e.off) + (e.optional() ? " (absent)" : ""), 14);
     column(FormatRange(e.legal.min, e.legal.max, ""), 13);
     column(FormatRange(e.prior.min, e.prior.max, ""), 14);
+    column(FormatRange(e.physical.min, e.physical.max, ""), 14);
     std::cout << e.meaning << (e.whole() ? " (whole numbers)" : "") << "\n";
   }
 }

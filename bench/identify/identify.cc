@@ -1,6 +1,7 @@
 #include "bench/identify/identify.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <numeric>
 #include <span>
@@ -102,19 +103,19 @@ double FromUnit(const FitBound& b, double u) { return b.lower + u * (b.upper - b
 
 }  // namespace
 
-std::array<FitBound, kFitDimensions> PriorFitBounds() {
+std::array<FitBound, kFitDimensions> PhysicalFitBounds() {
   std::array<FitBound, kFitDimensions> bounds;
   for (int k = 0; k < kFitDimensions; ++k) {
-    const EffectRange& prior = EffectInfo(kFitEffects[k]).prior;
-    bounds[k] = {prior.min, prior.max};
+    const EffectRange& physical = EffectInfo(kFitEffects[k]).physical;
+    bounds[k] = {physical.min, physical.max};
   }
   return bounds;
 }
 
-std::vector<int> PriorLatencyGrid() {
-  const EffectRange& prior = EffectInfo(kFitLatency).prior;
+std::vector<int> PhysicalLatencyGrid() {
+  const EffectRange& physical = EffectInfo(kFitLatency).physical;
   std::vector<int> grid;
-  for (int d = static_cast<int>(prior.min); d <= static_cast<int>(prior.max); ++d)
+  for (int d = static_cast<int>(physical.min); d <= static_cast<int>(physical.max); ++d)
     grid.push_back(d);
   return grid;
 }
@@ -216,49 +217,133 @@ FitEvaluation EvaluatePoint(const std::filesystem::path& scenario_file, const Fi
   return Evaluator(scenario_file, target)(point);
 }
 
-std::string ProfileVerdict(const Profile& profile, double best_value, double best_objective) {
-  double left = -1.0;   // the largest rise below the fit; -1: the fit is at the lower end
-  double right = -1.0;  // above it; -1: at the upper end
-  for (size_t i = 0; i < profile.values.size(); ++i) {
-    const double rise = profile.objective[i] - best_objective;
-    if (profile.values[i] < best_value) left = std::max(left, rise);
-    if (profile.values[i] > best_value) right = std::max(right, rise);
-  }
-  if (profile.values.size() <= 1) return "held fixed";
-  const bool at_lower = left == -1.0;
-  const bool at_upper = right == -1.0;
-  const double rise = std::max(kProfileRise, kProfileRelativeRise * best_objective);
-  const bool rises_left = left >= rise;
-  const bool rises_right = right >= rise;
-  if (rises_left && rises_right) return "identified";
-  if (at_lower && rises_right) return "at its lower bound";
-  if (at_upper && rises_left) return "at its upper bound";
-  if (rises_left || rises_right) return "bounded on one side only";
-  return "flat";
+std::string RangeVerdict(double identified_min, double identified_max, const FitBound& searched,
+                         const EffectRange& prior, bool flat) {
+  if (!(searched.lower < searched.upper)) return "held fixed";
+  if (flat) return "flat: not identified";
+  if (identified_min <= prior.min && identified_max >= prior.max) return "not identified";
+  const bool at_lower = identified_min <= searched.lower;
+  const bool at_upper = identified_max >= searched.upper;
+  if (at_lower && at_upper) return "flat: not identified";
+  if (at_lower) return "bounded above only";
+  if (at_upper) return "bounded below only";
+  return "identified";
 }
 
-FitResult FitRealArm(const std::filesystem::path& scenario_file, const FitNumbers& target,
-                     const FitBounds& bounds, const FitOptions& options) {
-  const Evaluator evaluate(scenario_file, target);
+namespace {
+
+// Evaluations are counted as they are made, from any thread; the count is the same for any
+// thread count because every search spends a fixed budget.
+class CountedObjective {
+ public:
+  explicit CountedObjective(const PointObjective& objective) : objective_(objective) {}
+  FitEvaluation operator()(const FitPoint& point) const {
+    count_.fetch_add(1, std::memory_order_relaxed);
+    return objective_(point);
+  }
+  double J(const FitPoint& point) const { return (*this)(point).objective; }
+  int count() const { return count_.load(); }
+
+ private:
+  const PointObjective& objective_;
+  mutable std::atomic<int> count_{0};
+};
+
+// A search over some of the continuous dimensions at a fixed latency: Nelder-Mead from `from`
+// over `dims` of the box, returning the better of `from` (scored `from_value`) and its result.
+struct Searched {
+  FitPoint point;
+  double value = kFailedObjective;
+};
+
+Searched Polish(const CountedObjective& evaluate, const FitBounds& bounds, const FitPoint& from,
+                double from_value, const std::vector<int>& dims, int budget, double step,
+                std::uint64_t seed) {
+  Searched r{from, from_value};
+  if (dims.empty() || budget <= 0) return r;
+  std::vector<SearchDimension> box;
+  std::vector<double> start;
+  for (int k : dims) {
+    box.push_back({bounds.continuous[k].lower, bounds.continuous[k].upper, SearchScale::kLinear});
+    start.push_back(from.x[k]);
+  }
+  NelderMeadOptions nm;
+  nm.budget = budget;
+  nm.seed = seed;
+  nm.initial_step = step;
+  const NelderMeadResult m = MinimizeNelderMead(
+      [&](std::span<const double> x) {
+        FitPoint p = from;
+        for (size_t i = 0; i < dims.size(); ++i) p.x[dims[i]] = x[i];
+        return evaluate.J(p);
+      },
+      start, box, nm);
+  if (m.value < r.value) {
+    for (size_t i = 0; i < dims.size(); ++i) r.point.x[dims[i]] = m.x[i];
+    r.value = m.value;
+  }
+  return r;
+}
+
+std::uint64_t SeedOf(std::uint64_t seed, std::uint64_t a, std::uint64_t b) {
+  return seed * 1000003ULL + a * 7919ULL + b;
+}
+
+// The distance of two points in the box's unit coordinates, over the free dimensions.
+double UnitDistance(const FitBounds& bounds, const std::vector<int>& free, const FitPoint& a,
+                    const FitPoint& b) {
+  double sum = 0.0;
+  for (int k : free) {
+    const double side = bounds.continuous[k].upper - bounds.continuous[k].lower;
+    const double d = (a.x[k] - b.x[k]) / side;
+    sum += d * d;
+  }
+  return std::sqrt(sum);
+}
+
+// Below this unit distance two polished points are the same minimum, no path checked.
+constexpr double kSamePoint = 0.02;
+// Fractions of the path between two minima where a barrier is looked for.
+constexpr std::array<double, 3> kPathFractions = {0.25, 0.5, 0.75};
+
+FitPoint Rounded(FitPoint p, const FitBounds& bounds) {
+  for (int k = 0; k < kFitDimensions; ++k) {
+    p.x[k] = std::clamp(Round(p.x[k], kFitDecimals[k]), bounds.continuous[k].lower,
+                        bounds.continuous[k].upper);
+  }
+  return p;
+}
+
+// One parameter's profile being built: value -> (J re-optimised, where).
+struct ProfileRow {
+  double value;
+  double objective;
+  FitPoint argmin;
+};
+
+}  // namespace
+
+FitResult FitObjective(const PointObjective& objective, const FitNumbers& target,
+                       const FitBounds& bounds, const FitOptions& options,
+                       const FitPoint& start) {
+  const CountedObjective evaluate(objective);
   FitResult r;
   r.target = target;
   const int threads = options.jobs;
+  const double delta = options.delta;
 
-  // Which dimensions are free (lower < upper); fixed ones sit at their value.
-  std::vector<int> free;
+  std::vector<int> free;  // dimensions with lower < upper; fixed ones sit at their value
   for (int k = 0; k < kFitDimensions; ++k) {
     if (bounds.continuous[k].lower < bounds.continuous[k].upper) free.push_back(k);
   }
   const std::vector<int>& grid = bounds.latency;
   const int starts = std::max(1, options.starts);
 
-  r.start = kHandPickedProfile;
+  r.start = start;
   r.at_start = evaluate(r.start);
-  r.evaluations += 1;
-  Say(options,
-      "identify: at the hand-picked mid-range values J = " + FormatFixed(r.at_start.objective, 4));
+  Say(options, "identify: at the hand-picked values J = " + FormatFixed(r.at_start.objective, 4));
 
-  // 1. Latin hypercube per latency, all in parallel.
+  // 1. Multistart: a Latin hypercube per latency, every start polished, all in parallel.
   std::vector<FitPoint> lhs;
   for (int d : grid) {
     for (const auto& u : LatinHypercube(starts, options.seed, d)) {
@@ -268,114 +353,334 @@ FitResult FitRealArm(const std::filesystem::path& scenario_file, const FitNumber
       lhs.push_back(p);
     }
   }
-  std::vector<FitEvaluation> lhs_values(lhs.size());
-  RunJobs(lhs.size(), JobThreads(threads, lhs.size()),
-          [&](size_t i) { lhs_values[i] = evaluate(lhs[i]); });
-  r.evaluations += static_cast<int>(lhs.size());
-  Say(options, "identify: " + std::to_string(lhs.size()) + " Latin-hypercube starts done");
-
-  // 2. Nelder-Mead per latency from its best start, one job per latency.
-  std::vector<SearchDimension> box;
-  for (int k : free)
-    box.push_back({bounds.continuous[k].lower, bounds.continuous[k].upper, SearchScale::kLinear});
-  std::vector<FitPoint> searched(grid.size());
-  std::vector<double> searched_value(grid.size());
-  RunJobs(grid.size(), JobThreads(threads, grid.size()), [&](size_t g) {
-    size_t best = g * starts;
-    for (size_t i = g * starts; i < (g + 1) * starts; ++i) {
-      if (lhs_values[i].objective < lhs_values[best].objective) best = i;
+  std::vector<Searched> polished(lhs.size());
+  std::atomic<int> done{0};
+  RunJobs(lhs.size(), JobThreads(threads, lhs.size()), [&](size_t i) {
+    polished[i] = Polish(evaluate, bounds, lhs[i], evaluate.J(lhs[i]), free, options.budget, 0.15,
+                         SeedOf(options.seed, 1, i));
+    const int n = ++done;
+    if (n % std::max<size_t>(1, lhs.size() / 4) == 0 || n == static_cast<int>(lhs.size())) {
+      Say(options, "identify: multistart " + std::to_string(n) + "/" +
+                       std::to_string(lhs.size()) + " starts polished");
     }
-    FitPoint point = lhs[best];
-    double value = lhs_values[best].objective;
-    if (!free.empty() && options.budget > 0) {
-      std::vector<double> start;
-      for (int k : free) start.push_back(point.x[k]);
-      NelderMeadOptions nm;
-      nm.budget = options.budget;
-      nm.seed = options.seed * 1000003ULL + static_cast<std::uint64_t>(grid[g]);
-      const NelderMeadResult m = MinimizeNelderMead(
-          [&](std::span<const double> x) {
-            FitPoint p = point;
-            for (size_t i = 0; i < free.size(); ++i) p.x[free[i]] = x[i];
-            return evaluate(p).objective;
-          },
-          start, box, nm);
-      if (m.value < value) {
-        for (size_t i = 0; i < free.size(); ++i) point.x[free[i]] = m.x[i];
-        value = m.value;
+  });
+  r.polished = static_cast<int>(lhs.size());
+  size_t winner = 0;
+  for (size_t i = 1; i < polished.size(); ++i) {
+    if (polished[i].value < polished[winner].value) winner = i;
+  }
+  const double best_value = polished[winner].value;
+  r.best_unrounded = best_value;
+
+  // 2. The fit: the best, rounded to the files' precision and scored there.
+  r.best = Rounded(polished[winner].point, bounds);
+  r.at_best = evaluate(r.best);
+  Say(options, "identify: fit J = " + FormatFixed(r.at_best.objective, 4) + " (" +
+                   FormatFixed(best_value, 4) + " before rounding)");
+  const double threshold = std::min(r.at_best.objective, best_value) + delta;
+
+  // 3. Basins among the polished starts within Δ of the best, best first.
+  std::vector<size_t> candidates;
+  for (size_t i = 0; i < polished.size(); ++i) {
+    if (polished[i].value <= best_value + delta) candidates.push_back(i);
+  }
+  std::stable_sort(candidates.begin(), candidates.end(),
+                   [&](size_t a, size_t b) { return polished[a].value < polished[b].value; });
+  for (size_t c : candidates) {
+    const Searched& s = polished[c];
+    bool joined = false;
+    for (Basin& basin : r.basins) {
+      bool same = UnitDistance(bounds, free, basin.point, s.point) < kSamePoint;
+      if (!same) {
+        // The path from the basin's best to this point, at the basin's latency.
+        std::vector<FitPoint> path;
+        FitPoint end = s.point;
+        end.latency = basin.point.latency;
+        path.push_back(end);
+        for (double f : kPathFractions) {
+          FitPoint p = basin.point;
+          for (int k : free) p.x[k] += f * (s.point.x[k] - basin.point.x[k]);
+          path.push_back(p);
+        }
+        std::vector<double> values(path.size());
+        RunJobs(path.size(), JobThreads(threads, path.size()),
+                [&](size_t i) { values[i] = evaluate.J(path[i]); });
+        const double ends = std::max(basin.at.objective, std::min(values[0], s.value));
+        const double barrier = *std::max_element(values.begin() + 1, values.end());
+        same = barrier <= ends + delta;
+      }
+      if (same) {
+        if (std::find(basin.latencies.begin(), basin.latencies.end(), s.point.latency) ==
+            basin.latencies.end()) {
+          basin.latencies.push_back(s.point.latency);
+          std::sort(basin.latencies.begin(), basin.latencies.end());
+        }
+        ++basin.starts;
+        joined = true;
+        break;
       }
     }
-    searched[g] = point;
-    searched_value[g] = value;
-  });
-  r.evaluations += static_cast<int>(grid.size()) * (free.empty() ? 0 : options.budget);
-  r.best_per_latency = searched_value;
-  size_t winner = 0;
-  for (size_t g = 1; g < grid.size(); ++g) {
-    if (searched_value[g] < searched_value[winner]) winner = g;
+    if (!joined) {
+      Basin basin;
+      basin.point = s.point;
+      basin.at = evaluate(s.point);
+      basin.latencies = {s.point.latency};
+      basin.starts = 1;
+      r.basins.push_back(basin);
+    }
   }
-  for (size_t g = 0; g < grid.size(); ++g) {
-    Say(options, "identify: latency " + std::to_string(grid[g]) +
-                     " samples: best J = " + FormatFixed(searched_value[g], 4));
-  }
+  Say(options, "identify: " + std::to_string(candidates.size()) + " polished starts within " +
+                   FormatExact(delta) + " of the best, in " + std::to_string(r.basins.size()) +
+                   " basin(s)");
 
-  // 3. Rounded to the files' precision, and scored there.
-  r.best = searched[winner];
-  for (int k = 0; k < kFitDimensions; ++k) {
-    r.best.x[k] = std::clamp(Round(r.best.x[k], kFitDecimals[k]), bounds.continuous[k].lower,
-                             bounds.continuous[k].upper);
-  }
-  r.at_best = evaluate(r.best);
-  r.evaluations += 1;
-  Say(options, "identify: fit J = " + FormatFixed(r.at_best.objective, 4));
+  // The re-optimisation at one value of parameter k: from the best of the warm starts (each
+  // with x_k = value), a Nelder-Mead over the other free dimensions at that start's latency.
+  auto reoptimise = [&](int k, double value, std::vector<FitPoint> warm, std::uint64_t seed) {
+    Searched best;
+    for (FitPoint& w : warm) {
+      w.x[k] = value;
+      const double v = evaluate.J(w);
+      if (v < best.value) best = {w, v};
+    }
+    std::vector<int> others;
+    for (int f : free) {
+      if (f != k) others.push_back(f);
+    }
+    return Polish(evaluate, bounds, best.point, best.value, others, options.profile_budget, 0.1,
+                  seed);
+  };
+  auto basin_points = [&]() {
+    std::vector<FitPoint> points;
+    for (const Basin& b : r.basins) points.push_back(b.point);
+    return points;
+  };
 
-  // 4. Profiles: each parameter across its whole range, the others at the fit.
-  std::vector<FitPoint> profile_points;
-  std::vector<size_t> owner;
+  // 4. Profiles of the continuous parameters: from the fit outwards along a grid, each point
+  //    warm-started from its inner neighbour and every basin; one job per parameter and side.
   const int n = std::max(2, options.profile_points);
+  std::vector<std::vector<ProfileRow>> rows(kFitDimensions);
+  std::vector<size_t> centre(kFitDimensions, 0);
   for (int k = 0; k < kFitDimensions; ++k) {
-    Profile p;
-    p.key = EffectInfo(kFitEffects[k]).key;
     const FitBound& b = bounds.continuous[k];
-    const int count = b.lower < b.upper ? n : 1;
-    for (int i = 0; i < count; ++i) {
+    std::vector<double> values;
+    if (b.lower < b.upper) {
+      for (int i = 0; i < n; ++i) values.push_back(b.lower + (b.upper - b.lower) * i / (n - 1));
+    }
+    values.push_back(r.best.x[k]);
+    std::sort(values.begin(), values.end());
+    values.erase(std::unique(values.begin(), values.end(),
+                             [](double a, double c) { return std::abs(a - c) < 1e-12; }),
+                 values.end());
+    for (double v : values) rows[k].push_back({v, kFailedObjective, r.best});
+    centre[k] = static_cast<size_t>(
+        std::min_element(values.begin(), values.end(),
+                         [&](double a, double c) {
+                           return std::abs(a - r.best.x[k]) < std::abs(c - r.best.x[k]);
+                         }) -
+        values.begin());
+    rows[k][centre[k]] = {r.best.x[k], r.at_best.objective, r.best};
+  }
+  std::vector<std::pair<int, int>> chains;  // (parameter, side: -1 left, +1 right)
+  for (int k : free) {
+    chains.emplace_back(k, -1);
+    chains.emplace_back(k, +1);
+  }
+  RunJobs(chains.size(), JobThreads(threads, chains.size()), [&](size_t c) {
+    const auto [k, side] = chains[c];
+    std::vector<ProfileRow>& row = rows[k];
+    for (long i = static_cast<long>(centre[k]) + side; i >= 0 && i < static_cast<long>(row.size());
+         i += side) {
+      std::vector<FitPoint> warm = basin_points();
+      warm.insert(warm.begin(), row[i - side].argmin);
+      const Searched s = reoptimise(k, row[i].value, warm, SeedOf(options.seed, 2 + k, i));
+      row[i].objective = s.value;
+      row[i].argmin = s.point;
+    }
+  });
+  Say(options, "identify: profiles on the grid done");
+
+  // 5. Each end of {θ : profile ≤ threshold} refined by bisection between the outermost value
+  //    inside and the next one outside; one job per parameter and side.
+  std::vector<std::vector<ProfileRow>> added(chains.size());
+  std::vector<double> ends(chains.size());
+  RunJobs(chains.size(), JobThreads(threads, chains.size()), [&](size_t c) {
+    const auto [k, side] = chains[c];
+    const std::vector<ProfileRow>& row = rows[k];
+    long inside = static_cast<long>(centre[k]);
+    for (long i = inside; i >= 0 && i < static_cast<long>(row.size()); i += side) {
+      if (row[i].objective <= threshold) inside = i;
+    }
+    const long outside = inside + side;
+    if (outside < 0 || outside >= static_cast<long>(row.size())) {
+      ends[c] = side < 0 ? bounds.continuous[k].lower : bounds.continuous[k].upper;
+      return;
+    }
+    ProfileRow in = row[inside];
+    ProfileRow out = row[outside];
+    for (int step = 0; step < options.refine; ++step) {
+      const double mid = 0.5 * (in.value + out.value);
+      std::vector<FitPoint> warm = basin_points();
+      warm.insert(warm.begin(), in.argmin);
+      const Searched s = reoptimise(k, mid, warm, SeedOf(options.seed, 20 + k, step));
+      const ProfileRow m{mid, s.value, s.point};
+      added[c].push_back(m);
+      (s.value <= threshold ? in : out) = m;
+    }
+    ends[c] =
+        in.value + (threshold - in.objective) / (out.objective - in.objective) * (out.value - in.value);
+  });
+
+  // 6. Slices, for comparison: each parameter on the same grid, the others held at the fit.
+  std::vector<std::pair<int, size_t>> slice_points;
+  for (int k : free) {
+    for (size_t i = 0; i < rows[k].size(); ++i) slice_points.emplace_back(k, i);
+  }
+  std::vector<double> slice_values(slice_points.size());
+  RunJobs(slice_points.size(), JobThreads(threads, slice_points.size()), [&](size_t i) {
+    FitPoint p = r.best;
+    p.x[slice_points[i].first] = rows[slice_points[i].first][slice_points[i].second].value;
+    slice_values[i] = evaluate.J(p);
+  });
+
+  // The continuous profiles assembled, with their ranges and verdicts.
+  for (int k = 0; k < kFitDimensions; ++k) {
+    const EffectEntry& effect = EffectInfo(kFitEffects[k]);
+    Profile p;
+    p.key = effect.key;
+    std::vector<ProfileRow> all = rows[k];
+    for (size_t c = 0; c < chains.size(); ++c) {
+      if (chains[c].first == k) all.insert(all.end(), added[c].begin(), added[c].end());
+    }
+    std::stable_sort(all.begin(), all.end(),
+                     [](const ProfileRow& a, const ProfileRow& b) { return a.value < b.value; });
+    bool flat = true;
+    for (const ProfileRow& row : all) {
+      p.values.push_back(row.value);
+      p.objective.push_back(row.objective);
+      p.argmin.push_back(row.argmin);
+      flat = flat && row.objective <= threshold;
+    }
+    p.identified_min = p.identified_max = r.best.x[k];
+    for (size_t c = 0; c < chains.size(); ++c) {
+      if (chains[c].first != k) continue;
+      (chains[c].second < 0 ? p.identified_min : p.identified_max) = ends[c];
+    }
+    const FitBound& searched = bounds.continuous[k];
+    p.verdict = RangeVerdict(p.identified_min, p.identified_max, searched, effect.prior, flat);
+    // The slice read the same way, on its grid (no refinement: grid resolution).
+    double slice_min = r.best.x[k];
+    double slice_max = r.best.x[k];
+    bool slice_flat = true;
+    for (size_t i = 0; i < slice_points.size(); ++i) {
+      if (slice_points[i].first != k) continue;
+      const double v = rows[k][slice_points[i].second].value;
+      p.slice_values.push_back(v);
+      p.slice.push_back(slice_values[i]);
+      if (slice_values[i] <= threshold) {
+        slice_min = std::min(slice_min, v);
+        slice_max = std::max(slice_max, v);
+      } else {
+        slice_flat = false;
+      }
+    }
+    p.slice_verdict = RangeVerdict(slice_min, slice_max, searched, effect.prior, slice_flat);
+    r.profiles.push_back(std::move(p));
+  }
+
+  // 7. The latency's profile: at each latency of the grid, the best polished start there and
+  //    the fit moved there, the better of them polished once more.
+  {
+    const EffectEntry& effect = EffectInfo(kFitLatency);
+    std::vector<Searched> at(grid.size());
+    RunJobs(grid.size(), JobThreads(threads, grid.size()), [&](size_t g) {
+      Searched best;
+      for (size_t i = 0; i < polished.size(); ++i) {
+        if (polished[i].point.latency == grid[g] && polished[i].value < best.value)
+          best = polished[i];
+      }
+      FitPoint moved = r.best;
+      moved.latency = grid[g];
+      const double v = grid[g] == r.best.latency ? r.at_best.objective : evaluate.J(moved);
+      if (v <= best.value) best = {moved, v};
+      at[g] = grid[g] == r.best.latency
+                  ? best
+                  : Polish(evaluate, bounds, best.point, best.value, free, options.profile_budget,
+                           0.1, SeedOf(options.seed, 40, g));
+    });
+    Profile p;
+    p.key = effect.key;
+    bool flat = true;
+    p.identified_min = r.best.latency;
+    p.identified_max = r.best.latency;
+    for (size_t g = 0; g < grid.size(); ++g) {
+      const double value = grid[g] == r.best.latency ? r.at_best.objective : at[g].value;
+      p.values.push_back(grid[g]);
+      p.objective.push_back(value);
+      p.argmin.push_back(grid[g] == r.best.latency ? r.best : at[g].point);
+      r.best_per_latency.push_back(value);
+      if (value <= threshold) {
+        p.identified_min = std::min<double>(p.identified_min, grid[g]);
+        p.identified_max = std::max<double>(p.identified_max, grid[g]);
+      } else {
+        flat = false;
+      }
       FitPoint q = r.best;
-      q.x[k] = count == 1 ? b.lower : b.lower + (b.upper - b.lower) * i / (count - 1);
-      p.values.push_back(q.x[k]);
-      profile_points.push_back(q);
-      owner.push_back(r.profiles.size());
+      q.latency = grid[g];
+      p.slice_values.push_back(grid[g]);
+      p.slice.push_back(grid[g] == r.best.latency ? r.at_best.objective : evaluate.J(q));
     }
-    r.profiles.push_back(p);
-  }
-  Profile latency{std::string(EffectInfo(kFitLatency).key), {}, {}, ""};
-  for (int d : grid) {
-    FitPoint q = r.best;
-    q.latency = d;
-    latency.values.push_back(d);
-    profile_points.push_back(q);
-    owner.push_back(r.profiles.size());
-  }
-  r.profiles.push_back(latency);
-  std::vector<double> profile_values(profile_points.size());
-  RunJobs(profile_points.size(), JobThreads(threads, profile_points.size()),
-          [&](size_t i) { profile_values[i] = evaluate(profile_points[i]).objective; });
-  r.evaluations += static_cast<int>(profile_points.size());
-  for (size_t i = 0; i < profile_points.size(); ++i)
-    r.profiles[owner[i]].objective.push_back(profile_values[i]);
-  for (size_t k = 0; k < r.profiles.size(); ++k) {
-    Profile& p = r.profiles[k];
-    const double at = k < kFitDimensions ? r.best.x[k] : r.best.latency;
-    // Insert the fit itself, so that the profile shows its minimum.
-    const auto pos = std::lower_bound(p.values.begin(), p.values.end(), at);
-    if (pos == p.values.end() || *pos != at) {
-      const auto i = pos - p.values.begin();
-      p.values.insert(pos, at);
-      p.objective.insert(p.objective.begin() + i, r.at_best.objective);
+    bool slice_flat = true;
+    double slice_min = r.best.latency;
+    double slice_max = r.best.latency;
+    for (size_t g = 0; g < grid.size(); ++g) {
+      if (p.slice[g] <= threshold) {
+        slice_min = std::min<double>(slice_min, grid[g]);
+        slice_max = std::max<double>(slice_max, grid[g]);
+      } else {
+        slice_flat = false;
+      }
     }
-    p.verdict = ProfileVerdict(p, at, r.at_best.objective);
+    const FitBound searched{static_cast<double>(grid.front()), static_cast<double>(grid.back())};
+    p.verdict = RangeVerdict(p.identified_min, p.identified_max, searched, effect.prior, flat);
+    p.slice_verdict = RangeVerdict(slice_min, slice_max, searched, effect.prior, slice_flat);
+    r.profiles.push_back(std::move(p));
   }
-  Say(options, "identify: profiles done (" + std::to_string(profile_points.size()) + " runs)");
+  Say(options, "identify: profiles done");
+
+  // 8. The evidence set: the fit, every other basin, and the arm at each end of every
+  //    identified range (the profile's re-optimised point at its outermost value inside).
+  auto add = [&](const std::string& label, const FitPoint& point, double value) {
+    for (const EvidenceArm& arm : r.evidence) {
+      if (arm.point.latency == point.latency && arm.point.x == point.x) return;
+    }
+    r.evidence.push_back({label, point, value});
+  };
+  add("fit", r.best, r.at_best.objective);
+  for (size_t b = 0; b < r.basins.size(); ++b) {
+    add("basin " + std::to_string(b + 1), r.basins[b].point, r.basins[b].at.objective);
+  }
+  for (const Profile& p : r.profiles) {
+    size_t low = p.values.size();
+    size_t high = p.values.size();
+    for (size_t i = 0; i < p.values.size(); ++i) {
+      if (p.objective[i] > threshold) continue;
+      if (low == p.values.size()) low = i;
+      high = i;
+    }
+    if (low == p.values.size()) continue;
+    add(p.key + " at its lowest", p.argmin[low], p.objective[low]);
+    add(p.key + " at its highest", p.argmin[high], p.objective[high]);
+  }
+  r.evaluations = evaluate.count();
+  Say(options, "identify: " + std::to_string(r.evaluations) + " simulations for the fit, " +
+                   "basins and profiles");
   return r;
+}
+
+FitResult FitRealArm(const std::filesystem::path& scenario_file, const FitNumbers& target,
+                     const FitBounds& bounds, const FitOptions& options) {
+  const Evaluator evaluator(scenario_file, target);
+  return FitObjective([&](const FitPoint& p) { return evaluator(p); }, target, bounds, options);
 }
 
 }  // namespace eodbench

@@ -11,14 +11,22 @@
 //
 // with T_j the settling time (bench/metrics/metrics.h; a joint that never settles scores the
 // run's duration) and R_j the RMSE over the paper's 10 s window. A diverged run scores
-// kFailedObjective. p = (η, drag, backlash, deadband, R scale) in their plausible ranges, and
-// the latency d on a grid of whole samples. Every other plant key stays at the scenario's
-// value.
+// kFailedObjective. p = (η, drag, backlash, deadband, R scale) within what physics allows (the
+// effect table's physical ranges), and the latency d on a grid of whole samples. Every other
+// plant key stays at the scenario's value.
 //
-// Method: for every latency of the grid, a seeded Latin hypercube of `starts` points over
-// the 5-D box, then a seeded Nelder-Mead (bench/tuning/nelder_mead.h, with restarts) of
-// `budget` evaluations from the best of them; the best over the grid wins. The fit is then
-// rounded to the precision the scenario files carry (kFitDecimals) and re-evaluated there.
+// Method (FitObjective):
+//   1. multistart: for every latency of the grid, a seeded Latin hypercube of `starts` points
+//      over the 5-D box, every one of them polished by a seeded Nelder-Mead
+//      (bench/tuning/nelder_mead.h) of `budget` evaluations;
+//   2. basins: the polished points within Δ of the best, merged when the straight path
+//      between them never rises more than Δ above its higher end;
+//   3. the best, rounded to the precision the scenario files carry (kFitDecimals) and scored
+//      there: the fit;
+//   4. profiles: each parameter on a grid over its range, every other parameter re-optimised
+//      at each point (warm-started from the neighbouring point and from every basin), the
+//      ends of {θ : J ≤ J_fit + Δ} refined by bisection: the identified range;
+//   5. the evidence set: the basins and the arms at the ends of each identified range.
 // Every evaluation is a pure function of its point; jobs store results by index, so the
 // outcome is the same for any thread count.
 
@@ -65,15 +73,20 @@ struct FitPoint {
 // scenario files already hold the fit.
 inline constexpr FitPoint kHandPickedProfile = {{0.4, 20.0, 1.0, 1.0, 1.2}, 2};
 
-// The defaults of FitBounds: the prior ranges of the fitted effects, and every whole number
-// of samples in the latency's.
-std::array<FitBound, kFitDimensions> PriorFitBounds();
-std::vector<int> PriorLatencyGrid();
+// Δ: a point whose J is within Δ of the fit's is as good an explanation of the paper's numbers
+// (bench/identify/README.md, "How close is close enough"). Basins, identified ranges and the
+// evidence set use it.
+inline constexpr double kEvidenceDelta = 0.05;
+
+// The defaults of FitBounds: the physical ranges of the fitted effects (the effect table's),
+// and every whole number of samples in the latency's.
+std::array<FitBound, kFitDimensions> PhysicalFitBounds();
+std::vector<int> PhysicalLatencyGrid();
 
 // Where the fit searches.
 struct FitBounds {
-  std::array<FitBound, kFitDimensions> continuous = PriorFitBounds();
-  std::vector<int> latency = PriorLatencyGrid();  // sensors.latency_samples
+  std::array<FitBound, kFitDimensions> continuous = PhysicalFitBounds();
+  std::vector<int> latency = PhysicalLatencyGrid();  // sensors.latency_samples
 };
 
 // Reads a bounds file: {"worm_efficiency": [lo, hi], ..., "latency_samples": [d, ...]}, every
@@ -93,20 +106,56 @@ struct FitEvaluation {
   FitNumbers log_ratio{};               // log(ours / paper)
 };
 
-// One parameter's profile: the objective along its range, the others held at the fit.
+// J of any point: the simulation (FitRealArm), or a synthetic function (the tests).
+using PointObjective = std::function<FitEvaluation(const FitPoint&)>;
+
+// One parameter's profile. `objective` is the true profile: at each value, J minimised over
+// every other parameter. `slice` is J with the others held at the fit, for comparison: a
+// slice is not a profile.
 struct Profile {
   std::string key;
-  std::vector<double> values;
-  std::vector<double> objective;
-  std::string verdict;  // "identified", "bounded on one side", "at its lower bound", ..., "flat"
+  std::vector<double> values;     // ascending, the fit's value among them
+  std::vector<double> objective;  // the profile, per value
+  std::vector<FitPoint> argmin;   // where each profile value was found
+  std::vector<double> slice_values;
+  std::vector<double> slice;
+  // {θ : profile(θ) <= J_fit + Δ}: its hull, the ends interpolated between the last value
+  // inside and the first outside (or the searched range's end when the profile stays inside).
+  double identified_min = 0.0;
+  double identified_max = 0.0;
+  // "identified" (both ends inside the searched range), "bounded above only" / "bounded below
+  // only" (one end on the searched range's), "not identified" (the identified range holds
+  // the whole prior range), "flat: not identified" (J stays within Δ across the whole searched
+  // range), "held fixed" (a range of one value).
+  std::string verdict;
+  std::string slice_verdict;  // the same reading applied to the slice
+};
+
+// A basin: a region of the parameters where J is within Δ of the best, with no barrier of more
+// than Δ inside it.
+struct Basin {
+  FitPoint point;  // its best point
+  FitEvaluation at;
+  std::vector<int> latencies;  // the latencies of the polished starts that ended in it
+  int starts = 0;              // how many polished starts ended in it
+};
+
+// An arm of the evidence set: a plant that explains the paper's numbers within Δ.
+struct EvidenceArm {
+  std::string label;  // "fit", "basin 2", "backlash_deg at its upper end", ...
+  FitPoint point;
+  double objective = 0.0;
 };
 
 struct FitOptions {
-  int starts = 16;  // Latin-hypercube points per latency
-  int budget = 80;  // Nelder-Mead evaluations per latency
+  int starts = 8;   // Latin-hypercube points per latency, every one polished
+  int budget = 50;  // Nelder-Mead evaluations per start
   std::uint64_t seed = 1;
-  int jobs = 0;            // worker threads (0: one per core); results do not depend on it
-  int profile_points = 9;  // per continuous parameter
+  int jobs = 0;              // worker threads (0: one per core); results do not depend on it
+  int profile_points = 7;    // grid points per continuous parameter (the fit's value added)
+  int profile_budget = 24;   // Nelder-Mead evaluations per profile point
+  int refine = 3;            // bisections of each end of an identified range
+  double delta = kEvidenceDelta;
   std::function<void(const std::string&)> progress;  // one line per stage (optional)
 };
 
@@ -116,9 +165,13 @@ struct FitResult {
   FitEvaluation at_start;
   FitPoint best;  // rounded to kFitDecimals
   FitEvaluation at_best;
-  std::vector<double> best_per_latency;  // objective of each grid latency's search
-  int evaluations = 0;                   // simulations spent, profiles included
+  double best_unrounded = 0.0;           // J before rounding
+  std::vector<Basin> basins;             // best first
+  std::vector<double> best_per_latency;  // the latency profile, per grid latency
   std::vector<Profile> profiles;         // kFitEffects order, then latency_samples
+  std::vector<EvidenceArm> evidence;     // the fit first
+  int polished = 0;                      // starts polished
+  int evaluations = 0;                   // simulations spent, profiles included
 };
 
 // The fit's target from the paper's exp1 ABFTSMC row. InputError naming `file` if a number
@@ -147,16 +200,20 @@ void SetPoint(const FitPoint& point, PlantEffects& plant, SensorConfig& sensors)
 FitResult FitRealArm(const std::filesystem::path& scenario_file, const FitNumbers& target,
                      const FitBounds& bounds, const FitOptions& options);
 
-// J for one point (one simulation), for tests and the profiles.
+// The same method on any objective (thread-safe: it is called from several threads). `start`
+// is the "before" point reported beside the fit.
+FitResult FitObjective(const PointObjective& objective, const FitNumbers& target,
+                       const FitBounds& bounds, const FitOptions& options,
+                       const FitPoint& start = kHandPickedProfile);
+
+// J for one point (one simulation), for tests and the reports.
 FitEvaluation EvaluatePoint(const std::filesystem::path& scenario_file, const FitNumbers& target,
                             const FitPoint& point);
 
-// The verdict of a profile whose minimum is at `best`: a side counts as rising if J climbs
-// there by at least max(kProfileRise, kProfileRelativeRise * J at the fit) — the relative
-// part keeps the simulator's jitter in a large J from passing for information.
-inline constexpr double kProfileRise = 0.05;
-inline constexpr double kProfileRelativeRise = 0.05;
-std::string ProfileVerdict(const Profile& profile, double best_value, double best_objective);
+// The verdict of a profile (or a slice) given its identified range, the searched range and the
+// prior range (see Profile::verdict).
+std::string RangeVerdict(double identified_min, double identified_max, const FitBound& searched,
+                         const EffectRange& prior, bool flat);
 
 }  // namespace eodbench
 

@@ -11,30 +11,35 @@ namespace eodbench {
 namespace {
 
 // Legal: what a scenario accepts, wide enough for any arm of this kind. Prior: the real arm
-// (models/README.md, "The real arm: effects on top of the reference plant", gives the source
-// of each); the sensitivity study
-// moves each effect to both ends of it, the identification searches it, and campaigns/real-arm
-// draws from it.
+// as one would guess it before any data (models/README.md, "The real arm: effects on top of the
+// reference plant", gives the source of each); the sensitivity study moves each effect to both
+// ends of it, and campaigns/real-arm-prior draws from it. Physical: what physics allows on an
+// arm of this kind, the identification's search bounds (bench/identify/README.md); for an
+// effect that is not fitted it is the prior.
 constexpr EffectRange kScaleLegal = {0.5, 2.0};  // –, mass, K_t, R, J_m, B_m
 
 constexpr std::array<EffectEntry, kEffectCount> kTable = {{
-    // legal: 1 is the ideal gear; prior: self-locking worm gearboxes
+    // legal: 1 is the ideal gear; prior: self-locking worm gearboxes; physical: a single-start
+    // steel-on-bronze worm of a few degrees' lead, dry (0.25) to well run in (0.6)
     {Effect::kWormEfficiency,
      "worm_efficiency",
      EffectSection::kPlant,
      "",
      {0.2, 1.0},
      {0.3, 0.5},
+     {0.25, 0.6},
      1.0,
      &PlantEffects::worm_efficiency,
      "forward efficiency of the self-locking worm gearbox"},
-    // legal: half the stall torque; prior: 1-8 % of the 400 N m stall torque
+    // legal: half the stall torque; prior: 1-8 % of the 400 N m stall torque; physical: none
+    // at all up to the prior's top
     {Effect::kDragNm,
      "drag_nm",
      EffectSection::kPlant,
      "N m",
      {0.0, 200.0},
      {5.0, 30.0},
+     {0.0, 30.0},
      20.0,
      &PlantEffects::drag_nm,
      "Coulomb drag at the joint (the MJCF's is 20)"},
@@ -43,7 +48,8 @@ constexpr std::array<EffectEntry, kEffectCount> kTable = {{
      EffectSection::kPlant,
      "deg",
      {0.0, 10.0},
-     {0.5, 3.0},
+     {0.0, 3.0},
+     {0.0, 3.0},
      0.0,
      &PlantEffects::backlash_deg,
      "play between gearbox output and link"},
@@ -52,7 +58,8 @@ constexpr std::array<EffectEntry, kEffectCount> kTable = {{
      EffectSection::kPlant,
      "V",
      {0.0, 6.0},
-     {0.5, 2.0},
+     {0.0, 2.0},
+     {0.0, 2.0},
      0.0,
      &PlantEffects::deadband_v,
      "H-bridge deadband"},
@@ -63,6 +70,7 @@ constexpr std::array<EffectEntry, kEffectCount> kTable = {{
      "V",
      {6.0, 14.4},
      {10.5, 12.6},
+     {10.5, 12.6},
      12.0,
      &PlantEffects::supply_v,
      "battery voltage (above 12 V it clamps nothing)"},
@@ -71,6 +79,7 @@ constexpr std::array<EffectEntry, kEffectCount> kTable = {{
      EffectSection::kPlant,
      "",
      kScaleLegal,
+     {0.8, 1.4},
      {0.8, 1.4},
      1.0,
      &PlantEffects::mass_scale,
@@ -81,16 +90,19 @@ constexpr std::array<EffectEntry, kEffectCount> kTable = {{
      "",
      kScaleLegal,
      {0.8, 1.2},
+     {0.8, 1.2},
      1.0,
      &PlantEffects::kt_scale,
      "motor torque constant"},
-    // prior: hot windings
+    // prior: hot windings; physical: copper from 20 % below nominal (tolerance, cold) to
+    // +50 % (about 130 K above ambient at 0.39 %/K)
     {Effect::kResistanceScale,
      "resistance_scale",
      EffectSection::kPlant,
      "",
      kScaleLegal,
      {1.0, 1.4},
+     {0.8, 1.5},
      1.0,
      &PlantEffects::resistance_scale,
      "winding resistance (hot windings)"},
@@ -99,6 +111,7 @@ constexpr std::array<EffectEntry, kEffectCount> kTable = {{
      EffectSection::kPlant,
      "",
      kScaleLegal,
+     {0.8, 1.4},
      {0.8, 1.4},
      1.0,
      &PlantEffects::rotor_inertia_scale,
@@ -109,16 +122,18 @@ constexpr std::array<EffectEntry, kEffectCount> kTable = {{
      "",
      kScaleLegal,
      {0.8, 1.4},
+     {0.8, 1.4},
      1.0,
      &PlantEffects::damping_scale,
      "viscous friction"},
-    // prior: the I2C -> RS485 -> RS232 chain
+    // prior and physical: the I2C -> RS485 -> RS232 chain, none to 3 samples (30 ms)
     {Effect::kLatencySamples,
      "latency_samples",
      EffectSection::kSensors,
      "samples",
      {0.0, 20.0},
-     {1.0, 3.0},
+     {0.0, 3.0},
+     {0.0, 3.0},
      0.0,
      &SensorConfig::latency_samples,
      "sensing-chain delay"},

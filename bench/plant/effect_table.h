@@ -3,7 +3,8 @@
 
 // The real arm's effects, each described once: its scenario key, its unit, the range a
 // scenario may give it (legal), the range the real arm plausibly has (prior: models/README.md
-// gives each range's source), the value that means "off", and the setting it writes. The
+// gives each range's source), the range physics allows (physical: what the identification
+// searches), the value that means "off", and the setting it writes. The
 // scenario reader, the sensitivity study, the identification, `eodbench --list-effects` and
 // the docs' tables take the effects from here; none spells a key or a range again.
 //
@@ -77,7 +78,8 @@ struct EffectEntry {
   EffectSection section;
   std::string_view unit;  // "" for a ratio
   EffectRange legal;      // what a scenario may give it
-  EffectRange prior;      // plausible on the real arm; inside `legal`
+  EffectRange prior;      // plausible on the real arm before any data; inside `legal`
+  EffectRange physical;   // what physics allows (the identification's bounds); holds `prior`
   // The ideal arm's value. For a field that may be absent, off is absent and this is what
   // absence amounts to on models/eod3.xml (its frictionloss, the controllers' 12 V).
   double off;

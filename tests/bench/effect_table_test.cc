@@ -121,15 +121,18 @@ TEST(EffectTable, EveryEntryWritesTheMemberItNames) {
   }
 }
 
-TEST(EffectTable, PriorRangesSitInsideTheLegalOnesAroundTheOffValue) {
+TEST(EffectTable, PriorRangesSitInsideThePhysicalOnesInsideTheLegalOnes) {
   for (const EffectEntry& e : Effects()) {
     SCOPED_TRACE(e.key);
-    EXPECT_LE(e.legal.min, e.prior.min);
+    EXPECT_LE(e.legal.min, e.physical.min);
+    EXPECT_LE(e.physical.min, e.prior.min);
     EXPECT_LT(e.prior.min, e.prior.max);
-    EXPECT_LE(e.prior.max, e.legal.max);
+    EXPECT_LE(e.prior.max, e.physical.max);
+    EXPECT_LE(e.physical.max, e.legal.max);
     EXPECT_TRUE(e.legal.Contains(e.off));
     if (e.whole()) {
-      for (double v : {e.legal.min, e.legal.max, e.prior.min, e.prior.max, e.off}) {
+      for (double v : {e.legal.min, e.legal.max, e.prior.min, e.prior.max, e.physical.min,
+                       e.physical.max, e.off}) {
         EXPECT_EQ(v, std::floor(v));
       }
     }

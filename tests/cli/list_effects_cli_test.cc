@@ -28,6 +28,7 @@ TEST(ListEffects, JsonIsTheTableInItsOrder) {
     EXPECT_EQ(j["unit"], e.unit);
     EXPECT_EQ(j["legal"], nlohmann::json({e.legal.min, e.legal.max}));
     EXPECT_EQ(j["prior"], nlohmann::json({e.prior.min, e.prior.max}));
+    EXPECT_EQ(j["physical"], nlohmann::json({e.physical.min, e.physical.max}));
     EXPECT_EQ(j["off"], e.off);
     EXPECT_EQ(j["absent_is_off"], e.optional());
     EXPECT_EQ(j["whole"], e.whole());
