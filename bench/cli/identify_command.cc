@@ -49,6 +49,14 @@ void AddIdentifyCommand(CLI::App& app) {
   cmd->add_option("--budget", args->fit.budget, "Nelder-Mead simulations per start")
       ->capture_default_str()
       ->check(CLI::Range(0, 100000));
+  cmd->add_option("--finalists", args->fit.finalists,
+                  "The best polished starts, polished further")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 100000));
+  cmd->add_option("--final-budget", args->fit.final_budget,
+                  "Nelder-Mead simulations per finalist")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 100000));
   cmd->add_option("--seed", args->fit.seed, "Search seed")->capture_default_str();
   cmd->add_option("--profile-points", args->fit.profile_points,
                   "Grid points per parameter profile (the fit's value added)")

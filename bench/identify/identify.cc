@@ -365,6 +365,20 @@ FitResult FitObjective(const PointObjective& objective, const FitNumbers& target
     }
   });
   r.polished = static_cast<int>(lhs.size());
+  // The finalists: the best polished points (ties by index), each polished further.
+  {
+    std::vector<size_t> order(polished.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(),
+                     [&](size_t a, size_t b) { return polished[a].value < polished[b].value; });
+    order.resize(std::min<size_t>(order.size(), static_cast<size_t>(std::max(0, options.finalists))));
+    RunJobs(order.size(), JobThreads(threads, order.size()), [&](size_t f) {
+      const size_t i = order[f];
+      polished[i] = Polish(evaluate, bounds, polished[i].point, polished[i].value, free,
+                           options.final_budget, 0.05, SeedOf(options.seed, 3, i));
+    });
+    Say(options, "identify: the best " + std::to_string(order.size()) + " polished further");
+  }
   size_t winner = 0;
   for (size_t i = 1; i < polished.size(); ++i) {
     if (polished[i].value < polished[winner].value) winner = i;

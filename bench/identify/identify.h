@@ -18,7 +18,8 @@
 // Method (FitObjective):
 //   1. multistart: for every latency of the grid, a seeded Latin hypercube of `starts` points
 //      over the 5-D box, every one of them polished by a seeded Nelder-Mead
-//      (bench/tuning/nelder_mead.h) of `budget` evaluations;
+//      (bench/tuning/nelder_mead.h) of `budget` evaluations, and the best `finalists` of them
+//      polished further by `final_budget` more;
 //   2. basins: the polished points within Δ of the best, merged when the straight path
 //      between them never rises more than Δ above its higher end;
 //   3. the best, rounded to the precision the scenario files carry (kFitDecimals) and scored
@@ -148,13 +149,15 @@ struct EvidenceArm {
 };
 
 struct FitOptions {
-  int starts = 8;   // Latin-hypercube points per latency, every one polished
-  int budget = 50;  // Nelder-Mead evaluations per start
+  int starts = 6;          // Latin-hypercube points per latency, every one polished
+  int budget = 30;         // Nelder-Mead evaluations per start
+  int finalists = 4;       // the best polished points, polished further
+  int final_budget = 80;   // Nelder-Mead evaluations per finalist
   std::uint64_t seed = 1;
   int jobs = 0;              // worker threads (0: one per core); results do not depend on it
   int profile_points = 7;    // grid points per continuous parameter (the fit's value added)
-  int profile_budget = 24;   // Nelder-Mead evaluations per profile point
-  int refine = 3;            // bisections of each end of an identified range
+  int profile_budget = 16;   // Nelder-Mead evaluations per profile point
+  int refine = 2;            // bisections of each end of an identified range
   double delta = kEvidenceDelta;
   std::function<void(const std::string&)> progress;  // one line per stage (optional)
 };

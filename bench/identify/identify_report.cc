@@ -214,7 +214,8 @@ nlohmann::json IdentificationJson(const IdentifyProcedure& procedure, const FitR
              FormatExact(kFailedObjective)},
         {"method",
          "per latency of the grid: seeded Latin hypercube of `starts` points, every one "
-         "polished by a seeded Nelder-Mead of `budget` evaluations; basins: polished points "
+         "polished by a seeded Nelder-Mead of `budget` evaluations, the best `finalists` by "
+         "`final_budget` more; basins: polished points "
          "within delta of the best, merged when the path between them rises less than delta; "
          "the best, rounded to the scenario files' decimals; profiles re-optimise every other "
          "parameter (`profile_budget` evaluations) at each of `profile_points` values, the ends "
@@ -222,6 +223,8 @@ nlohmann::json IdentificationJson(const IdentifyProcedure& procedure, const FitR
         {"bounds", bounds},
         {"starts", procedure.options.starts},
         {"budget", procedure.options.budget},
+        {"finalists", procedure.options.finalists},
+        {"final_budget", procedure.options.final_budget},
         {"seed", procedure.options.seed},
         {"profile_points", procedure.options.profile_points},
         {"profile_budget", procedure.options.profile_budget},
@@ -280,7 +283,8 @@ std::string RealArmMarkdown(const IdentifyProcedure& procedure, const FitResult&
         "paper's Tables 4-5 ABFTSMC row: J = Σ log²(ours / paper) over those six numbers. "
      << "Method: for each latency of the grid, a seeded Latin hypercube of " << o.starts
      << " points, every one polished by " << o.budget << " Nelder-Mead evaluations ("
-     << fit.polished << " starts in all); then every parameter's profile, the others "
+     << fit.polished << " starts in all), the best " << o.finalists << " by " << o.final_budget
+     << " more; then every parameter's profile, the others "
         "re-optimised at each point ("
      << o.profile_budget << " evaluations each) on " << o.profile_points
      << " values plus the fit's, each end of its identified range bisected " << o.refine

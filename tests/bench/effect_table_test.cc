@@ -295,12 +295,15 @@ std::vector<std::string> Row(const std::string& file, size_t column, const std::
   return {};
 }
 
-// The prior range as a docs cell gives it: its two ends, or every whole number of it.
-std::vector<double> PriorNumbers(const EffectEntry& e, bool grid) {
-  if (!grid || !e.whole()) return {e.prior.min, e.prior.max};
+// A range as a docs cell gives it: its two ends, or every whole number of it.
+std::vector<double> RangeNumbers(const EffectRange& r, bool whole, bool grid) {
+  if (!grid || !whole) return {r.min, r.max};
   std::vector<double> every;
-  for (double d = e.prior.min; d <= e.prior.max; d += 1.0) every.push_back(d);
+  for (double d = r.min; d <= r.max; d += 1.0) every.push_back(d);
   return every;
+}
+std::vector<double> PriorNumbers(const EffectEntry& e, bool grid) {
+  return RangeNumbers(e.prior, e.whole(), grid);
 }
 
 // The docs' tables of the effects give the table's numbers.
@@ -316,20 +319,23 @@ TEST(EffectTable, TheDocsGiveTheTablesRanges) {
       EXPECT_EQ(Numbers(row[4]), (std::vector<double>{e.legal.min, e.legal.max})) << row[4];
       EXPECT_EQ(Numbers(row[5]), PriorNumbers(e, false)) << row[5];
     }
-    // | effect | key | off | plausible on the real arm | source of the range |
+    // | effect | key | off | prior range | what physics allows | source of the ranges |
     const std::vector<std::string> models = Row("models/README.md", 2, path);
-    ASSERT_GE(models.size(), 5u);
+    ASSERT_GE(models.size(), 6u);
     EXPECT_EQ(Numbers(models[4]), PriorNumbers(e, false)) << models[4];
+    EXPECT_EQ(Numbers(models[5]), RangeNumbers(e.physical, e.whole(), false)) << models[5];
     // | key | scenario key | off | low | high |
     const std::vector<std::string> study = Row("bench/sensitivity/README.md", 1, key);
     ASSERT_GE(study.size(), 6u);
     EXPECT_EQ(Numbers(study[3]).at(0), e.off) << study[3];
     EXPECT_EQ(Numbers(study[4]), std::vector<double>{e.prior.min}) << study[4];
     EXPECT_EQ(Numbers(study[5]), std::vector<double>{e.prior.max}) << study[5];
-    // | parameter | scenario key | searched (default) | ... |, for the fitted effects only
+    // | parameter | scenario key | prior | searched (default: physics) | ... |, for the fitted
+    // effects only
     const std::vector<std::string> fit = Row("bench/identify/README.md", 2, path);
     if (!fit.empty()) {
       EXPECT_EQ(Numbers(fit[3]), PriorNumbers(e, true)) << fit[3];
+      EXPECT_EQ(Numbers(fit[4]), RangeNumbers(e.physical, e.whole(), true)) << fit[4];
     }
   }
 }

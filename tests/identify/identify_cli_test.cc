@@ -46,7 +46,8 @@ fs::path CopyScenarios(const fs::path& root) {
 
 // The smallest budgets that still search: two Latin-hypercube starts per latency, Nelder-Mead
 // and the re-tuning each one step beyond their start, the two ends of every profile.
-const std::string kSmall = " --starts 2 --budget 2 --profile-points 2 --tune-budget 2 ";
+const std::string kSmall =
+    " --starts 2 --budget 2 --profile-points 2 --profile-budget 2 --refine 1 --tune-budget 2 ";
 
 TEST(IdentifyCli, SameSeedSameReportsAndScenariosForOneOrTwoJobs) {
   const fs::path dir = ScratchFolder("identify_det");

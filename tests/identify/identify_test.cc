@@ -36,17 +36,26 @@ std::filesystem::path RealArmExp1FirstTenSeconds(const std::filesystem::path& di
   return dir / "exp1.json";
 }
 
-TEST(FitBounds, DefaultsAreThePlausibleRanges) {
+// The search bounds are what physics allows (the effect table's physical ranges), not the
+// prior ranges of the docs.
+TEST(FitBounds, DefaultsAreThePhysicalRanges) {
   const FitBounds b;
-  EXPECT_EQ(b.continuous[0].lower, 0.3);
-  EXPECT_EQ(b.continuous[0].upper, 0.5);
-  EXPECT_EQ(b.continuous[1].lower, 5.0);
+  EXPECT_EQ(b.continuous[0].lower, 0.25);
+  EXPECT_EQ(b.continuous[0].upper, 0.6);
+  EXPECT_EQ(b.continuous[1].lower, 0.0);
   EXPECT_EQ(b.continuous[1].upper, 30.0);
-  EXPECT_EQ(b.continuous[2].lower, 0.5);
+  EXPECT_EQ(b.continuous[2].lower, 0.0);
   EXPECT_EQ(b.continuous[2].upper, 3.0);
-  EXPECT_EQ(b.latency, (std::vector<int>{1, 2, 3}));
-  EXPECT_EQ(b.continuous[4].lower, 1.0);
-  EXPECT_EQ(b.continuous[4].upper, 1.4);
+  EXPECT_EQ(b.continuous[3].lower, 0.0);
+  EXPECT_EQ(b.continuous[3].upper, 2.0);
+  EXPECT_EQ(b.continuous[4].lower, 0.8);
+  EXPECT_EQ(b.continuous[4].upper, 1.5);
+  EXPECT_EQ(b.latency, (std::vector<int>{0, 1, 2, 3}));
+  for (int k = 0; k < kFitDimensions; ++k) {
+    const EffectEntry& e = EffectInfo(kFitEffects[k]);
+    EXPECT_EQ(b.continuous[k].lower, e.physical.min) << e.key;
+    EXPECT_EQ(b.continuous[k].upper, e.physical.max) << e.key;
+  }
 }
 
 // What an evaluation runs on (SetPoint on the typed scenario) is what the scenario file with the
@@ -89,18 +98,135 @@ TEST(FitBounds, RefusesABoundOutsideTheLegalRangeNamingFileKeyAndRange) {
   EXPECT_EQ(ok.latency, (std::vector<int>{1, 3}));
 }
 
-TEST(ProfileVerdict, ReadsTheShapeOfTheProfile) {
-  const Profile valley{"x", {0, 1, 2}, {1.0, 0.1, 1.0}, ""};
-  EXPECT_EQ(ProfileVerdict(valley, 1, 0.1), "identified");
-  const Profile flat{"x", {0, 1, 2}, {0.11, 0.1, 0.12}, ""};
-  EXPECT_EQ(ProfileVerdict(flat, 1, 0.1), "flat");
-  const Profile edge{"x", {0, 1, 2}, {0.1, 0.5, 1.0}, ""};
-  EXPECT_EQ(ProfileVerdict(edge, 0, 0.1), "at its lower bound");
-  const Profile one{"x", {0, 1, 2}, {0.1, 0.1, 1.0}, ""};
-  EXPECT_EQ(ProfileVerdict(one, 1, 0.1), "bounded on one side only");
-  // With a large J, a rise of 0.3 is jitter, not information.
-  const Profile noisy{"x", {0, 1, 2}, {12.3, 12.0, 12.3}, ""};
-  EXPECT_EQ(ProfileVerdict(noisy, 1, 12.0), "flat");
+TEST(RangeVerdict, ReadsTheIdentifiedRangeAgainstTheSearchedAndPriorRanges) {
+  const FitBound searched{0.0, 3.0};
+  const EffectRange prior{0.5, 2.0};
+  EXPECT_EQ(RangeVerdict(1.0, 1.5, searched, prior, false), "identified");
+  EXPECT_EQ(RangeVerdict(0.0, 0.25, searched, prior, false), "bounded above only");
+  EXPECT_EQ(RangeVerdict(2.5, 3.0, searched, prior, false), "bounded below only");
+  EXPECT_EQ(RangeVerdict(0.4, 2.1, searched, prior, false), "not identified");
+  EXPECT_EQ(RangeVerdict(0.0, 3.0, searched, prior, true), "flat: not identified");
+  EXPECT_EQ(RangeVerdict(1.0, 1.0, FitBound{1.0, 1.0}, prior, false), "held fixed");
+}
+
+// A synthetic objective: the six log-ratios as functions of the point, so that the method's
+// behaviour is checked where the answer is known (and cheaply: no simulation).
+using Residuals = std::function<std::array<double, 6>(const FitPoint&)>;
+PointObjective Synthetic(Residuals residuals) {
+  return [residuals](const FitPoint& p) {
+    FitEvaluation e;
+    e.ok = true;
+    e.log_ratio = residuals(p);
+    e.objective = 0.0;
+    for (double r : e.log_ratio) e.objective += r * r;
+    e.ours.fill(1.0);
+    e.settled.fill(true);
+    return e;
+  };
+}
+double UnitOf(const FitPoint& p, int k) {
+  const EffectRange& r = EffectInfo(kFitEffects[k]).physical;
+  return (p.x[k] - r.min) / (r.max - r.min);
+}
+
+// A known arm on a curved ridge: η and R trade off along a valley R = 1.4 - 2 (t - 0.5)^2
+// (t: η in its searched range, from 0 to 1), with two minima along it (t = 0.25 and 0.75, J 0)
+// and a saddle between (J 0.0225). The straight path between the minima leaves the valley (J
+// 0.27 halfway), so they are two basins; but the ridge stays within Δ, so neither η nor R is
+// identified. Drag and backlash have a clear minimum, deadband does nothing, and latency adds
+// at most 0.04.
+std::array<double, 6> Ridge(const FitPoint& p) {
+  const double t = UnitOf(p, 0);
+  const double valley = 1.4 - 2.0 * (t - 0.5) * (t - 0.5);
+  return {4.0 * (p.x[4] - valley),
+          0.15 * std::sin(2.0 * M_PI * (t - 0.25)),
+          5.0 * (p.x[2] - 0.2),
+          2.0 * (p.x[1] / 30.0 - 0.5),
+          0.1 * (p.latency - 1),
+          0.0};
+}
+
+FitOptions SyntheticOptions(int jobs) {
+  FitOptions o;
+  o.starts = 8;
+  o.budget = 150;
+  o.profile_points = 9;
+  o.profile_budget = 80;
+  o.refine = 4;
+  o.jobs = jobs;
+  return o;
+}
+
+TEST(Identification, FindsBothBasinsOfARidgeAndMarksTheRidgeNotIdentified) {
+  const FitResult fit = FitObjective(Synthetic(Ridge), FitNumbers{1, 1, 1, 1, 1, 1}, FitBounds{},
+                                     SyntheticOptions(2));
+  EXPECT_LE(fit.at_best.objective, kEvidenceDelta);
+  // A basin near each minimum: t = 0.25 (η 0.3375) and t = 0.75 (η 0.5125).
+  bool low = false;
+  bool high = false;
+  for (const Basin& b : fit.basins) {
+    low = low || std::abs(UnitOf(b.point, 0) - 0.25) < 0.1;
+    high = high || std::abs(UnitOf(b.point, 0) - 0.75) < 0.1;
+  }
+  EXPECT_TRUE(low && high) << fit.basins.size() << " basins";
+  EXPECT_GE(fit.basins.size(), 2u);
+  EXPECT_EQ(fit.profiles[0].verdict, "flat: not identified");  // η along the whole ridge
+  EXPECT_EQ(fit.profiles[4].verdict, "not identified");        // R: 0.9-1.4 holds the prior
+  EXPECT_NEAR(fit.profiles[4].identified_min, 0.9 - std::sqrt(kEvidenceDelta) / 4.0, 0.03);
+  EXPECT_NEAR(fit.profiles[4].identified_max, 1.4 + std::sqrt(kEvidenceDelta) / 4.0, 0.03);
+  EXPECT_EQ(fit.profiles[1].verdict, "identified");  // drag: 15 ± 3.35 N m
+  EXPECT_NEAR(fit.profiles[1].identified_min, 15.0 - 15.0 * std::sqrt(kEvidenceDelta), 0.5);
+  EXPECT_NEAR(fit.profiles[1].identified_max, 15.0 + 15.0 * std::sqrt(kEvidenceDelta), 0.5);
+  EXPECT_EQ(fit.profiles[2].verdict, "identified");  // backlash: 0.2 ± 0.045°
+  EXPECT_NEAR(fit.profiles[2].identified_min, 0.2 - std::sqrt(kEvidenceDelta) / 5.0, 0.03);
+  EXPECT_NEAR(fit.profiles[2].identified_max, 0.2 + std::sqrt(kEvidenceDelta) / 5.0, 0.03);
+  EXPECT_EQ(fit.profiles[3].verdict, "flat: not identified");  // deadband
+  EXPECT_EQ(fit.profiles[5].verdict, "flat: not identified");  // latency: J 0.01, 0, 0.01, 0.04
+  // The evidence set: every arm within Δ, the fit first.
+  ASSERT_FALSE(fit.evidence.empty());
+  EXPECT_EQ(fit.evidence[0].label, "fit");
+  for (const EvidenceArm& a : fit.evidence) {
+    EXPECT_LE(a.objective, fit.at_best.objective + kEvidenceDelta) << a.label;
+  }
+  EXPECT_GE(fit.evidence.size(), 4u);
+}
+
+// A slice is not a profile: here η and R only matter through their difference, with a slight
+// pull of η towards its lower bound. The fit sits there; a slice through η (R frozen) rises
+// steeply away from it and would read "at its lower bound", but with R re-optimised the profile
+// stays within Δ everywhere: η is not identified.
+std::array<double, 6> Tradeoff(const FitPoint& p) {
+  const double te = UnitOf(p, 0);
+  const double tr = UnitOf(p, 4);
+  return {5.0 * (te - tr),  0.1 * std::sqrt(te), 3.0 * (p.x[2] - 1.0),
+          2.0 * (p.x[1] / 30.0 - 0.5), 0.0, 0.0};
+}
+
+TEST(Identification, AProfileReOptimisesTheOthersWhereASliceWouldNot) {
+  const FitResult fit = FitObjective(Synthetic(Tradeoff), FitNumbers{1, 1, 1, 1, 1, 1},
+                                     FitBounds{}, SyntheticOptions(2));
+  EXPECT_LT(UnitOf(fit.best, 0), 0.05);
+  EXPECT_EQ(fit.profiles[0].slice_verdict, "bounded above only") << "a slice: at its lower bound";
+  EXPECT_EQ(fit.profiles[0].verdict, "flat: not identified");
+  EXPECT_EQ(fit.profiles[4].verdict, "flat: not identified");
+  EXPECT_EQ(fit.profiles[2].verdict, "identified");
+}
+
+// The same outcome, bit for bit, on one thread and on two.
+TEST(Identification, SameResultForOneOrTwoJobs) {
+  const FitResult one = FitObjective(Synthetic(Ridge), FitNumbers{1, 1, 1, 1, 1, 1}, FitBounds{},
+                                     SyntheticOptions(1));
+  const FitResult two = FitObjective(Synthetic(Ridge), FitNumbers{1, 1, 1, 1, 1, 1}, FitBounds{},
+                                     SyntheticOptions(2));
+  EXPECT_EQ(one.best.x, two.best.x);
+  EXPECT_EQ(one.evaluations, two.evaluations);
+  ASSERT_EQ(one.basins.size(), two.basins.size());
+  for (size_t k = 0; k < one.profiles.size(); ++k) {
+    EXPECT_EQ(one.profiles[k].objective, two.profiles[k].objective);
+    EXPECT_EQ(one.profiles[k].identified_min, two.profiles[k].identified_min);
+    EXPECT_EQ(one.profiles[k].identified_max, two.profiles[k].identified_max);
+  }
+  ASSERT_EQ(one.evidence.size(), two.evidence.size());
 }
 
 // The objective at the point that generated the target is exactly zero: the same simulation
@@ -141,6 +267,8 @@ TEST(Identification, RecoversKnownValuesFromSyntheticNumbers) {
   options.starts = 6;
   options.budget = 30;
   options.profile_points = 5;
+  options.profile_budget = 8;
+  options.refine = 1;
   options.jobs = 2;
   const FitResult fit = FitRealArm(exp1, generated.ours, bounds, options);
   std::filesystem::remove_all(dir);
@@ -153,7 +281,7 @@ TEST(Identification, RecoversKnownValuesFromSyntheticNumbers) {
       profile += " " + std::to_string(p.values[i]) + ":" + std::to_string(p.objective[i]);
     }
     SCOPED_TRACE(std::string(EffectInfo(kFitEffects[k]).key) + " (" + p.verdict + "):" + profile);
-    if (p.verdict == "flat") continue;  // reported as not identifiable: no claim on the value
+    if (p.verdict.find("not identified") != std::string::npos) continue;  // no claim on the value
     ++informative;
     const double range = bounds.continuous[k].upper - bounds.continuous[k].lower;
     EXPECT_NEAR(fit.best.x[k], truth.x[k], 0.15 * range) << EffectInfo(kFitEffects[k]).key;
