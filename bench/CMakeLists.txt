@@ -24,6 +24,7 @@ add_library(bench
   identify/identify.cc
   identify/identify_report.cc
   identify/prediction.cc
+  identify/settling_readings.cc
   io/counter_random.cc
   io/csv.cc
   io/data_files.cc
