@@ -166,16 +166,32 @@ double SlewRmseCap(SettlingReading reading, double settling_time, std::span<cons
 
   EODBENCH_DEMAND(settled_node < tau.size(), "the settling instant is one of the nodes");
   const double s_settled = s[settled_node], band_settled = band[settled_node];
-  const auto cap = [&](std::size_t k) {
-    return k < settled_node ? band_settled + (s_settled - s[k]) : band[k];
-  };
+  // Before T two limits hold, and the cap is the smaller: the error can have shrunk no faster
+  // than the slew on its way into the band at T (falling towards T), and it can have grown no
+  // faster than that from |e(0)| (rising from 0). After T it is the band.
+  const auto falling = [&](std::size_t k) { return band_settled + (s_settled - s[k]); };
+  const auto rising = [&](std::size_t k) { return std::abs(e0_deg) + s[k]; };
   // The window, as ComputeTrackingMetrics': the samples up to t_0 + window_s (with its hair of
   // tolerance, so that a sample at 10.000000000000002 s still counts).
   const double window_end = t[0] + window_s + 1e-9;
   double integral = 0.0, length = 0.0;
   for (std::size_t k = 1; k < tau.size() && tau[k] <= window_end; ++k) {
     const double h = tau[k] - tau[k - 1];
-    integral += IntegralOfSquareOfLinear(cap(k - 1), cap(k), h);
+    if (k > settled_node) {
+      integral += IntegralOfSquareOfLinear(band[k - 1], band[k], h);
+    } else {
+      // min of two lines: split where they cross, if they do inside the interval.
+      const double f0 = falling(k - 1), f1 = falling(k), r0 = rising(k - 1), r1 = rising(k);
+      const double d0 = f0 - r0, d1 = f1 - r1;
+      if ((d0 < 0.0) == (d1 < 0.0) || d0 == d1) {
+        integral += IntegralOfSquareOfLinear(std::min(f0, r0), std::min(f1, r1), h);
+      } else {
+        const double x = d0 / (d0 - d1);  // in (0, 1)
+        const double mid = r0 + x * (r1 - r0);
+        integral += IntegralOfSquareOfLinear(std::min(f0, r0), mid, x * h) +
+                    IntegralOfSquareOfLinear(mid, std::min(f1, r1), (1.0 - x) * h);
+      }
+    }
     length += h;
   }
   if (!(length > 0.0)) {

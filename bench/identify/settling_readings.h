@@ -27,16 +27,17 @@
 //   further out before T than the slew lets it recover. So, with τ = t − t_0,
 //     cap(τ) = b(T) + ∫_τ^T (ω0 + |q̇d(s)|) ds   for τ < T   (fell at full slew into the band)
 //     cap(τ) = b(τ)                             for τ ≥ T   (in the band)
-//   bounds |e(τ)|, and RMSE ≤ sqrt( (1/W) ∫_0^W cap(τ)² dτ ). A run can reach the cap only by
-//   falling at full slew into the band at T and staying on its edge. A reported RMSE above
-//   its cap contradicts the reported settling time under that reading.
+//   bounds |e(τ)|. So does |e_0| + ∫_0^τ (ω0 + |q̇d(s)|) ds, since the error can also have
+//   grown from e_0 no faster than that; before T the cap is the smaller of the two. Then
+//   RMSE ≤ sqrt( (1/W) ∫_0^W cap(τ)² dτ ). A run reaches the cap only by leaving e_0 at full
+//   slew, turning, falling at full slew into the band at T and staying on its edge. A
+//   reported RMSE above its cap contradicts the reported settling time under that reading.
 //   kFirstEntry constrains nothing after the first entry (the error may leave again at once),
 //   so its cap is +∞.
-// What the cap leaves out, so that it stays a bound: that the error starts at e_0 (the error
-// can also grow only at the slew from e_0, which would lower the cap near τ = 0) and anything
-// about the controller. What it assumes: |q̇| ≤ ω0. A load pulling along the motion can push
-// the joint past its no-load speed by (load − drag) over the back-EMF damping, unless the worm
-// gear self-locks (η ≤ 0.5, models/README.md); inside the backlash the link moves freely.
+// What the cap leaves out, so that it stays a bound: anything about the controller. What it
+// assumes: |q̇| ≤ ω0. A load pulling along the motion can push the joint past its no-load
+// speed by (load − drag) over the back-EMF damping, unless the worm gear self-locks (η ≤ 0.5,
+// models/README.md); inside the backlash the link moves freely.
 
 #include <array>
 #include <limits>
@@ -77,8 +78,8 @@ std::optional<double> SettlingUnder(SettlingReading reading, std::span<const dou
 // +∞ for kFirstEntry. On the grid, as ComputeTrackingMetrics' rmse_10s: the window ends at
 // the last sample t_w ≤ t[0] + window_s and W = t_w − t[0]. |q̇d| is the finite difference
 // held over each interval, so ∫|q̇d| ds over [t_{i−1}, t_i] is |qd_i − qd_{i−1}|; T is made a
-// node (qd linearly interpolated there); cap is then linear on each interval, and cap² is
-// integrated exactly on it.
+// node (qd linearly interpolated there); each limit is then linear on each interval, the
+// interval is split where the two cross, and cap² is integrated exactly on each piece.
 // @throws std::invalid_argument if the spans differ in size or have fewer than 2 samples, t is
 //   not strictly increasing, a value is not finite, settling_time is negative or after t's
 //   last sample, or slew_deg_s or window_s is not > 0.

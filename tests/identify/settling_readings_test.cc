@@ -114,6 +114,8 @@ TEST(SettlingReadings, RefusesBadInput) {
 
 // A constant reference, so cap(τ) = b + ω0 (T − τ) before T and b after: the closed form of
 // sqrt((1/W) ∫ cap²), with T off the grid, under both readings that bound anything.
+// With |e(0)| large enough that the error's growth from it never binds, the cap is the fall at
+// full slew into the band: cap(τ) = b + ω0 (T − τ) before T, b after.
 TEST(SettlingSlewCap, ConstantReferenceMatchesTheClosedForm) {
   const std::vector<double> t = Grid(12001, 0.001);
   const double w0 = kNoLoadJointSpeed, settling = 1.2345, window = 10.0;
@@ -123,24 +125,47 @@ TEST(SettlingSlewCap, ConstantReferenceMatchesTheClosedForm) {
     return std::sqrt((before + b * b * (window - settling)) / window);
   };
   const std::vector<double> qd(t.size(), 40.0);
-  EXPECT_NEAR(SlewRmseCap(SettlingReading::kStays, settling, t, qd, -14.0, w0),
-              closed_form(0.025 * 14.0), 1e-9);
-  EXPECT_NEAR(SlewRmseCap(SettlingReading::kReferenceBand, settling, t, qd, -14.0, w0),
+  EXPECT_NEAR(SlewRmseCap(SettlingReading::kStays, settling, t, qd, -30.0, w0),
+              closed_form(0.025 * 30.0), 1e-9);
+  EXPECT_NEAR(SlewRmseCap(SettlingReading::kReferenceBand, settling, t, qd, -30.0, w0),
               closed_form(0.025 * 40.0), 1e-9);
-  EXPECT_EQ(SlewRmseCap(SettlingReading::kFirstEntry, settling, t, qd, -14.0, w0),
+  EXPECT_EQ(SlewRmseCap(SettlingReading::kFirstEntry, settling, t, qd, -30.0, w0),
             std::numeric_limits<double>::infinity());
 }
 
-// The reference's own speed adds to the slew: on a ramp qd = v t, cap(τ) = b + (ω0 + v)(T − τ).
+// With a small |e(0)|, the error's growth from it binds near τ = 0: cap(τ) = min(|e0| + ω0 τ,
+// b + ω0 (T − τ)), the two meeting at τ* = (b + ω0 T − |e0|) / (2 ω0).
+TEST(SettlingSlewCap, TheErrorsGrowthFromItsStartBindsNearZero) {
+  const std::vector<double> t = Grid(12001, 0.001);
+  const double w0 = kNoLoadJointSpeed, settling = 1.2345, window = 10.0, e0 = 14.0;
+  const double b = 0.025 * e0;
+  const double meet = (b + w0 * settling - e0) / (2.0 * w0);
+  ASSERT_GT(meet, 0.0);
+  const double peak = e0 + w0 * meet;
+  const double rising = (peak * peak * peak - e0 * e0 * e0) / (3.0 * w0);
+  const double falling = (peak * peak * peak - b * b * b) / (3.0 * w0);
+  const double expected = std::sqrt((rising + falling + b * b * (window - settling)) / window);
+  const std::vector<double> qd(t.size(), 40.0);
+  EXPECT_NEAR(SlewRmseCap(SettlingReading::kStays, settling, t, qd, e0, w0), expected, 1e-9);
+  // Smaller than the fall alone would allow.
+  const double top = b + w0 * settling;
+  EXPECT_LT(expected, std::sqrt(((top * top * top - b * b * b) / (3.0 * w0) +
+                                 b * b * (window - settling)) /
+                                window));
+}
+
+// The reference's own speed adds to the slew: on a ramp qd = v t, cap(τ) = b + (ω0 + v)(T − τ)
+// (|e(0)| large enough not to bind).
 TEST(SettlingSlewCap, AReferenceThatMovesAddsItsSpeed) {
   const std::vector<double> t = Grid(12001, 0.001);
-  const double v = 4.0, settling = 2.0, b = 0.25;
+  const double v = 4.0, settling = 2.0, e0 = 50.0, b = 0.025 * e0;
   std::vector<double> ramp(t.size());
   for (std::size_t i = 0; i < t.size(); ++i) ramp[i] = 30.0 - v * t[i];
   const double rate = kNoLoadJointSpeed + v, top = b + rate * settling;
+  ASSERT_LT(top, e0);
   const double expected =
       std::sqrt(((top * top * top - b * b * b) / (3.0 * rate) + b * b * (10.0 - settling)) / 10.0);
-  EXPECT_NEAR(SlewRmseCap(SettlingReading::kStays, settling, t, ramp, 10.0, kNoLoadJointSpeed),
+  EXPECT_NEAR(SlewRmseCap(SettlingReading::kStays, settling, t, ramp, e0, kNoLoadJointSpeed),
               expected, 1e-9);
 }
 
