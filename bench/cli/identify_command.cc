@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "bench/cli/commands.h"
+#include "bench/identify/default_arm.h"
 #include "bench/identify/identify.h"
 #include "bench/identify/identify_report.h"
 #include "bench/identify/prediction.h"
@@ -11,6 +12,8 @@
 #include "bench/io/input_error.h"
 #include "bench/io/output_set.h"
 #include "bench/report/paper.h"
+#include "bench/report/tables.h"
+#include "bench/campaign/campaign.h"
 #include "bench/runner/experiment.h"
 
 namespace eodbench {
@@ -20,6 +23,8 @@ void AddIdentifyCommand(CLI::App& app) {
     std::filesystem::path scenarios = "scenarios/real-arm";
     std::filesystem::path paper = "reports/paper.json";
     std::filesystem::path out = "reports";
+    std::vector<std::filesystem::path> precision;  // default: the tables' precision section
+    std::filesystem::path campaign = "campaigns/real-arm.json";
     std::optional<std::filesystem::path> bounds;
     FitOptions fit;
     int tune_budget = 150;
@@ -37,6 +42,13 @@ void AddIdentifyCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--paper", args->paper, "The paper's tables")->capture_default_str();
   cmd->add_option("--out", args->out, "Folder for identification.json and real-arm.md")
+      ->capture_default_str();
+  cmd->add_option("--precision", args->precision,
+                  "With --write-scenarios: the precision suite's scenarios, which get the fitted "
+                  "arm and its gains (default: scenarios/precision/*, as tables runs them)");
+  cmd->add_option("--campaign", args->campaign,
+                  "With --write-scenarios: the evidence campaign, whose draws of the fitted "
+                  "effects become their identified ranges")
       ->capture_default_str();
   cmd->add_option("--bounds", args->bounds,
                   "JSON file of search bounds ({\"worm_efficiency\": [lo, hi], ..., "
@@ -112,17 +124,38 @@ void AddIdentifyCommand(CLI::App& app) {
     const size_t md_out = outputs.AddFile(args->out / "real-arm.md", "--out");
     std::array<size_t, 3> scenario_out{};
     std::array<std::string, 3> scenario_text;
+    std::vector<std::filesystem::path> precision;  // the suite's scenarios, sorted
+    std::vector<std::string> precision_text;
+    std::vector<size_t> precision_out;
+    std::string campaign_text;
+    size_t campaign_out = 0;
     if (args->write_scenarios) {
       for (size_t i = 0; i < files.size(); ++i) {
         scenario_text[i] = ReadTextFile(files[i]);
         scenario_out[i] = outputs.AddFile(files[i], "--write-scenarios");
       }
+      precision = args->precision;
+      if (precision.empty()) {
+        for (const TablesSection& section : DefaultSections("scenarios")) {
+          if (section.kind != SectionKind::kPrecision) continue;
+          precision.insert(precision.end(), section.scenarios.begin(), section.scenarios.end());
+        }
+      }
+      for (const auto& f : precision) {
+        PrepareScenario(f);
+        precision_text.push_back(ReadTextFile(f));
+        precision_out.push_back(outputs.AddFile(f, "--write-scenarios"));
+      }
+      ReadCampaign(args->campaign);
+      campaign_text = ReadTextFile(args->campaign);
+      campaign_out = outputs.AddFile(args->campaign, "--write-scenarios");
     }
 
     auto say = [](const std::string& line) { std::cerr << line << "\n" << std::flush; };
     FitOptions fit_options = args->fit;
     fit_options.progress = say;
-    const FitResult fit = FitRealArm(files[0], target, bounds, fit_options);
+    FitResult fit = FitRealArm(files[0], target, bounds, fit_options);
+    fit.caps = InfeasibleCells(paper, ReadScenario(files[0]));
     std::optional<Prediction> prediction;
     if (!args->fit_only) {
       PredictionOptions p;
@@ -142,10 +175,20 @@ void AddIdentifyCommand(CLI::App& app) {
     outputs.Put(json_out, IdentificationJson(procedure, fit, prediction, paper).dump(2) + "\n");
     outputs.Put(md_out, RealArmMarkdown(procedure, fit, prediction, paper));
     if (args->write_scenarios) {
+      std::string exp1_text;
       for (size_t i = 0; i < files.size(); ++i) {
-        outputs.Put(scenario_out[i], FittedScenarioText(scenario_text[i], files[i].string(),
-                                                        fit.best, prediction->tuned));
+        const std::string text = FittedScenarioText(scenario_text[i], files[i].string(), fit.best,
+                                                    prediction->tuned);
+        if (i == 0) exp1_text = text;
+        outputs.Put(scenario_out[i], text);
       }
+      const nlohmann::json default_arm = nlohmann::json::parse(exp1_text);
+      for (size_t i = 0; i < precision.size(); ++i) {
+        outputs.Put(precision_out[i], DefaultArmScenarioText(precision_text[i],
+                                                             precision[i].string(), default_arm));
+      }
+      outputs.Put(campaign_out, EvidenceCampaignText(campaign_text, args->campaign.string(), fit,
+                                                     args->fit.delta));
     }
     outputs.Commit();
     const double seconds =

@@ -35,7 +35,15 @@ class Evaluator {
   }
 
   FitEvaluation operator()(const FitPoint& point) const {
-    FitEvaluation e;
+    static constexpr std::array<SettlingReading, 1> kBenchmarks = {SettlingReading::kStays};
+    return Readings(point, kBenchmarks).front().at;
+  }
+
+  // The objective under each reading; kStays is the benchmark's settling_time.
+  std::vector<ReadingEvaluation> Readings(const FitPoint& point,
+                                          std::span<const SettlingReading> readings) const {
+    std::vector<ReadingEvaluation> out;
+    for (SettlingReading r : readings) out.push_back({r, FitEvaluation{}});
     Scenario scenario = base_;
     SetPoint(point, scenario.plant, scenario.sensors);
     const PreparedScenario prepared = PrepareScenario(std::move(scenario), &WorkerModels());
@@ -45,23 +53,42 @@ class Evaluator {
     try {
       result = SimulateAndScore(prepared, *built.controller, &metrics, TraceDetail::kMetrics);
     } catch (const MujocoError&) {
-      return e;
+      return out;
     }
-    if (result.status != RunStatus::kOk || metrics.size() != kJoints) return e;
-    e.ok = true;
-    e.objective = 0.0;
-    for (int j = 0; j < kJoints; ++j) {
-      const JointTrackingMetrics& m = metrics[j].tracking;
-      e.settled[j] = m.settling_time.has_value();
-      e.ours[j] = m.settling_time.value_or(prepared.scenario.duration);
-      e.ours[3 + j] = m.rmse_10s;
+    if (result.status != RunStatus::kOk || metrics.size() != kJoints) return out;
+    std::array<std::vector<double>, kJoints> qd;
+    std::array<std::vector<double>, kJoints> q;
+    const bool others = readings.size() != 1 || readings[0] != SettlingReading::kStays;
+    if (others) {
+      constexpr double kDeg = 180.0 / M_PI;
+      for (int j = 0; j < kJoints; ++j) {
+        for (size_t i = 0; i < result.trace.rows(); ++i) {
+          qd[j].push_back(result.trace.qd[i][j] * kDeg);
+          q[j].push_back(result.trace.q[i][j] * kDeg);
+        }
+      }
     }
-    for (size_t k = 0; k < e.ours.size(); ++k) {
-      e.log_ratio[k] = std::log(std::max(e.ours[k], 1e-9) / target_[k]);
-      e.objective += e.log_ratio[k] * e.log_ratio[k];
+    for (ReadingEvaluation& r : out) {
+      FitEvaluation& e = r.at;
+      e.ok = true;
+      e.objective = 0.0;
+      for (int j = 0; j < kJoints; ++j) {
+        const JointTrackingMetrics& m = metrics[j].tracking;
+        const std::optional<double> settling =
+            r.reading == SettlingReading::kStays
+                ? m.settling_time
+                : SettlingUnder(r.reading, result.trace.t, qd[j], q[j]);
+        e.settled[j] = settling.has_value();
+        e.ours[j] = settling.value_or(prepared.scenario.duration);
+        e.ours[3 + j] = m.rmse_10s;
+      }
+      for (size_t k = 0; k < e.ours.size(); ++k) {
+        e.log_ratio[k] = std::log(std::max(e.ours[k], 1e-9) / target_[k]);
+        e.objective += e.log_ratio[k] * e.log_ratio[k];
+      }
+      if (!std::isfinite(e.objective)) e = FitEvaluation{};
     }
-    if (!std::isfinite(e.objective)) e = FitEvaluation{};
-    return e;
+    return out;
   }
 
  private:
@@ -694,7 +721,16 @@ FitResult FitObjective(const PointObjective& objective, const FitNumbers& target
 FitResult FitRealArm(const std::filesystem::path& scenario_file, const FitNumbers& target,
                      const FitBounds& bounds, const FitOptions& options) {
   const Evaluator evaluator(scenario_file, target);
-  return FitObjective([&](const FitPoint& p) { return evaluator(p); }, target, bounds, options);
+  FitResult r =
+      FitObjective([&](const FitPoint& p) { return evaluator(p); }, target, bounds, options);
+  r.readings = evaluator.Readings(r.best, kSettlingReadings);
+  r.evaluations += 1;
+  return r;
+}
+
+std::vector<ReadingEvaluation> EvaluateReadings(const std::filesystem::path& scenario_file,
+                                                const FitNumbers& target, const FitPoint& point) {
+  return Evaluator(scenario_file, target).Readings(point, kSettlingReadings);
 }
 
 }  // namespace eodbench

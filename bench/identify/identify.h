@@ -40,6 +40,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/identify/settling_readings.h"
 #include "bench/plant/effect_table.h"
 #include "controllers/common/types.h"
 
@@ -162,6 +163,13 @@ struct FitOptions {
   std::function<void(const std::string&)> progress;  // one line per stage (optional)
 };
 
+// The fit's six numbers with the settling time read another way (settling_readings.h): J
+// under each reading, the RMSEs unchanged.
+struct ReadingEvaluation {
+  SettlingReading reading = SettlingReading::kStays;
+  FitEvaluation at;  // settling: the duration if never settled under this reading
+};
+
 struct FitResult {
   FitNumbers target{};
   FitPoint start;  // kHandPickedProfile
@@ -173,7 +181,9 @@ struct FitResult {
   std::vector<double> best_per_latency;  // the latency profile, per grid latency
   std::vector<Profile> profiles;         // kFitEffects order, then latency_samples
   std::vector<EvidenceArm> evidence;     // the fit first
-  int polished = 0;                      // starts polished
+  std::vector<ReadingEvaluation> readings;  // at the fit (FitRealArm only)
+  std::vector<SettlingCapCell> caps;        // the paper's exp1 cells against the slew cap
+  int polished = 0;                         // starts polished
   int evaluations = 0;                   // simulations spent, profiles included
 };
 
@@ -208,6 +218,10 @@ FitResult FitRealArm(const std::filesystem::path& scenario_file, const FitNumber
 FitResult FitObjective(const PointObjective& objective, const FitNumbers& target,
                        const FitBounds& bounds, const FitOptions& options,
                        const FitPoint& start = kHandPickedProfile);
+
+// J at one point under each settling reading (one simulation).
+std::vector<ReadingEvaluation> EvaluateReadings(const std::filesystem::path& scenario_file,
+                                                const FitNumbers& target, const FitPoint& point);
 
 // J for one point (one simulation), for tests and the reports.
 FitEvaluation EvaluatePoint(const std::filesystem::path& scenario_file, const FitNumbers& target,

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "bench/identify/settling_readings.h"
 #include "bench/io/format.h"
 
 namespace eodbench {
@@ -85,6 +86,29 @@ nlohmann::json SummaryJson(const std::vector<TableSummary>& summaries) {
   return a;
 }
 
+nlohmann::json ReadingsJson(const FitResult& fit) {
+  nlohmann::json readings = nlohmann::json::array();
+  for (const ReadingEvaluation& r : fit.readings) {
+    nlohmann::json e = EvaluationJson(fit.best, r.at);
+    e.erase("values");
+    e["reading"] = SettlingReadingKey(r.reading);
+    e["meaning"] = SettlingReadingDescription(r.reading);
+    nlohmann::json infeasible = nlohmann::json::array();
+    for (const SettlingCapCell& c : fit.caps) {
+      if (c.reading != r.reading || !c.infeasible) continue;
+      infeasible.push_back({{"controller", c.controller},
+                            {"joint", c.joint},
+                            {"paper_settling_time", c.paper_settling ? nlohmann::json(*c.paper_settling)
+                                                                     : nlohmann::json(nullptr)},
+                            {"paper_rmse_10s", c.paper_rmse},
+                            {"cap", c.cap}});
+    }
+    e["infeasible_paper_cells"] = infeasible;
+    readings.push_back(e);
+  }
+  return {{"slew_deg_s", kNoLoadJointSpeed}, {"readings", readings}};
+}
+
 std::string Num(const std::optional<double>& v, int digits = 3) {
   return v ? FormatFixed(*v, digits) : std::string("—");
 }
@@ -122,6 +146,53 @@ void ClaimsTable(std::ostringstream& md, const std::vector<ClaimVerdict>& claims
     md << "| " << v.text << " | " << Verdict(v.holds) << " | " << v.evidence << " |\n";
   }
   md << "\n";
+}
+
+// J at the fit under each reading of the paper's settling time, and the paper's exp1 cells that
+// the motor's slew makes infeasible under each.
+void ReadingsMarkdown(std::ostringstream& md, const FitResult& fit) {
+  if (fit.readings.empty()) return;
+  md << "## Settling readings\n\nThe paper's settling time (\"converge and stabilize within a "
+        "range of 2.5 % with respect to the origin\") can be read three ways "
+        "(bench/identify/README.md, \"Settling readings and the slew cap\"). The fit uses the "
+        "first, the benchmark's own; here is the same arm's J under each, the RMSEs unchanged:"
+        "\n\n| reading | settling q1 | q2 | q3 | J | paper cells infeasible under it |\n"
+        "|---|---|---|---|---|---|\n";
+  const SettlingReading* best = nullptr;
+  double best_j = 0.0;
+  for (const ReadingEvaluation& r : fit.readings) {
+    md << "| `" << SettlingReadingKey(r.reading) << "`: " << SettlingReadingDescription(r.reading)
+       << " |";
+    for (int j = 0; j < kJoints; ++j) {
+      md << " " << FormatFixed(r.at.ours[j], 3) << (r.at.settled[j] ? "" : " (never)") << " |";
+    }
+    int infeasible = 0;
+    for (const SettlingCapCell& c : fit.caps) infeasible += c.reading == r.reading && c.infeasible;
+    md << " " << FormatFixed(r.at.objective, 4) << " | " << infeasible << " of 9 |\n";
+    if (best == nullptr || r.at.objective < best_j) {
+      best = &r.reading;
+      best_j = r.at.objective;
+    }
+  }
+  md << "\nA settling time T under a reading whose band holds to the end caps the 10 s RMSE: the "
+        "error changes no faster than the motor's no-load speed ("
+     << FormatExact(kNoLoadJointSpeed)
+     << " °/s) plus the reference's, so it cannot have been further out before T than it could "
+        "recover by T, nor further than it could have grown from e(0). The paper's exp1 cells "
+        "whose RMSE (Table 5) is above the cap of their own settling time (Table 4) cannot have "
+        "both numbers under that reading:\n\n| reading | cell | paper settling | paper RMSE | "
+        "cap |\n|---|---|---|---|---|\n";
+  for (const SettlingCapCell& c : fit.caps) {
+    if (!c.infeasible) continue;
+    md << "| `" << SettlingReadingKey(c.reading) << "` | " << c.controller << " q" << c.joint
+       << " | " << Num(c.paper_settling) << " s | " << FormatFixed(c.paper_rmse, 3) << "° | "
+       << FormatFixed(c.cap, 3) << "° |\n";
+  }
+  md << "\nAt the fit, J is lowest under `" << SettlingReadingKey(*best)
+     << "`. Only `first_entry` leaves every paper cell feasible, since it puts no bound on the "
+        "error after the first entry. The benchmark keeps `stays` as its definition: the fit "
+        "is made under it, and a reading chosen for fitting this arm's numbers better would "
+        "be chosen after the fact.\n\n";
 }
 
 int Holding(const std::vector<ClaimVerdict>& claims) {
@@ -242,6 +313,7 @@ nlohmann::json IdentificationJson(const IdentifyProcedure& procedure, const FitR
       {"objective_per_latency", nlohmann::json::object()},
       {"profiles", profiles},
       {"evidence_set", evidence},
+      {"settling_readings", ReadingsJson(fit)},
   };
   for (size_t g = 0; g < procedure.bounds.latency.size(); ++g) {
     j["objective_per_latency"][std::to_string(procedure.bounds.latency[g])] =
@@ -415,6 +487,8 @@ std::string RealArmMarkdown(const IdentifyProcedure& procedure, const FitResult&
     md << " " << a.point.latency << " |\n";
   }
   md << "\n";
+
+  ReadingsMarkdown(md, fit);
 
   if (!prediction) {
     md << "The out-of-sample prediction was not run (--fit-only).\n";

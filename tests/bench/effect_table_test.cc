@@ -232,10 +232,10 @@ TEST(EffectTable, TheScenarioReaderAcceptsTheLegalRangeAndNoMore) {
   }
 }
 
-// campaigns/real-arm.json draws every effect across its prior range: per joint or for the
+// campaigns/real-arm-prior.json draws every effect across its prior range: per joint or for the
 // whole arm, uniform over [min, max], or a choice of every whole number in it.
-TEST(EffectTable, TheRealArmCampaignDrawsEveryEffectOverItsPriorRange) {
-  const nlohmann::json campaign = ReadJsonFile(testing::SourceDir() / "campaigns/real-arm.json");
+TEST(EffectTable, ThePriorCampaignDrawsEveryEffectOverItsPriorRange) {
+  const nlohmann::json campaign = ReadJsonFile(testing::SourceDir() / "campaigns/real-arm-prior.json");
   std::set<Effect> drawn;
   for (const auto& [pointer, distribution] : campaign["vary"].items()) {
     const size_t slash = pointer.find('/', 1);
