@@ -1,6 +1,8 @@
 #!/usr/bin/env python3
-"""The identification's profiles as one figure: J against each fitted parameter, the others
-held at the fit (eodbench identify, reports/identification.json), the fit marked.
+"""The identification's profiles as one figure: J against each fitted parameter, every other one
+re-optimised at each value (the profile), beside the slice with the others held at the fit
+(eodbench identify, reports/identification.json); the fit, the band J_fit + delta and the
+identified range marked.
 
 Usage: identification_figures.py --identification reports/identification.json --out reports/figures
 
@@ -44,6 +46,18 @@ def read_profiles(path):
     return profiles, fit
 
 
+def document_delta(path):
+    with open(path, encoding="utf-8") as f:
+        delta = json.load(f).get("procedure", {}).get("delta")
+    return delta if isinstance(delta, (int, float)) else None
+
+
+def fit_objective(path):
+    with open(path, encoding="utf-8") as f:
+        objective = json.load(f).get("fit", {}).get("objective")
+    return objective if isinstance(objective, (int, float)) else None
+
+
 UNITS = {"worm_efficiency": "", "drag_nm": "N·m", "backlash_deg": "deg", "deadband_v": "V",
          "resistance_scale": "", "latency_samples": "samples"}
 
@@ -72,16 +86,30 @@ def main(argv):
     figure, axes = plt.subplots(rows, columns, figsize=(11.0, 3.2 * rows), constrained_layout=True,
                                 squeeze=False)
     figure.suptitle("Identification profiles: J = Σ log²(ours/paper) against each parameter, "
-                    "the others at the fit")
+                    "the others re-optimised (profile) or frozen at the fit (slice)")
+    delta = document_delta(arguments.identification)
+    best = fit_objective(arguments.identification)
     for axis, p in zip(axes.flat, profiles):
         key = p["key"]
         discrete = key == "latency_samples"
+        slice_ = p.get("slice") if isinstance(p.get("slice"), dict) else None
+        if slice_ and slice_.get("values"):
+            axis.plot(slice_["values"], slice_["objective"], "s" if discrete else "s:",
+                      color="#7f7f7f", markersize=3, linewidth=1, label="slice (others frozen)")
         axis.plot(p["values"], p["objective"], "o" if discrete else "o-", color="#1f77b4",
-                  markersize=4)
+                  markersize=4, label="profile (others re-optimised)")
         axis.axvline(fit[key], color="#d62728", linestyle="--", linewidth=1, label="fit")
+        if delta is not None and best is not None:
+            axis.axhline(best + delta, color="#2ca02c", linestyle="-", linewidth=0.8,
+                         label="J at the fit + Δ")
+        identified = p.get("identified")
+        if isinstance(identified, list) and len(identified) == 2:
+            axis.axvspan(identified[0], identified[1], color="#2ca02c", alpha=0.12,
+                         label="identified range")
+        axis.set_yscale("log")
         unit = UNITS.get(key, "")
         axis.set_xlabel(f"{key}" + (f" ({unit})" if unit else ""))
-        axis.set_ylabel("J")
+        axis.set_ylabel("J (log scale)")
         axis.set_title(f"{key}: {p.get('verdict', '')}", fontsize=9)
         axis.grid(True, alpha=0.3)
     for axis in list(axes.flat)[len(profiles):]:
