@@ -207,7 +207,18 @@ std::vector<SettlingCapCell> InfeasibleCells(const PaperTables& paper, const Sce
   if (table == nullptr) {
     throw std::invalid_argument(paper.source + ": no experiment \"exp1\"");
   }
-  const long long steps = exp1.PhysicsSteps();
+  // The reference over the run, or longer where the paper's settling times or the 10 s window
+  // reach past it (a shortened copy of exp1 still gets the paper's cells judged).
+  double span = std::max(exp1.duration, 10.0);  // s, SlewRmseCap's window
+  for (const char* controller : kPaperControllers) {
+    const auto it = table->settling_time.find(controller);
+    if (it == table->settling_time.end()) continue;
+    for (const std::optional<double>& settling : it->second) {
+      if (settling) span = std::max(span, *settling);
+    }
+  }
+  const long long steps = std::max<long long>(
+      exp1.PhysicsSteps(), static_cast<long long>(std::ceil(span / exp1.timestep - 1e-9)));
   EODBENCH_DEMAND(steps >= 1, "a validated scenario lasts at least one step");
   const std::size_t rows = static_cast<std::size_t>(steps) + 1;
   std::vector<double> t(rows);

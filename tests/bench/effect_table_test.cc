@@ -289,7 +289,8 @@ std::vector<std::string> Row(const std::string& file, size_t column, const std::
     if (cells.size() <= column) continue;
     std::stringstream items(cells[column]);
     for (std::string item; std::getline(items, item, ',');) {
-      if (item.substr(item.find_first_not_of(' ')) == name) return cells;
+      const size_t first = item.find_first_not_of(' ');
+      if (first != std::string::npos && item.substr(first) == name) return cells;
     }
   }
   return {};
