@@ -21,6 +21,7 @@ add_library(bench
   campaign/statistics.cc
   campaign/summary.cc
   campaign/sweep.cc
+  identify/baselines.cc
   identify/identify.cc
   identify/identify_report.cc
   identify/prediction.cc

@@ -15,6 +15,9 @@ set(eodbench_slow_tests
   SweepCli.DropsATornJournalLineAndRecomputesOnlyThatRun
   Identification.RecoversKnownValuesFromSyntheticNumbers
   IdentifyCli.SameSeedSameReportsAndScenariosForOneOrTwoJobs
+  PaperBaseline.RecoversKnownSharedGainsFromSyntheticNumbers
+  PaperBaseline.ReproducesTheNumbersOfKnownPerJointGains
+  PaperBaseline.SameResultForOneOrTwoJobs
   Interrupt.CtrlCLeavesNoHalfWrittenFile
   PluginCli.TablesRunTheTunedParametersOfTune
 )
