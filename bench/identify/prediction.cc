@@ -13,10 +13,19 @@
 namespace eodbench {
 namespace {
 
-constexpr std::array<const char*, 2> kRetuned = {"pid", "rcsmc"};
+constexpr std::array<const char*, 3> kRetuned = {"pid", "rcsmc", "ctpd"};
 
 void Say(const PredictionOptions& options, const std::string& line) {
   if (options.progress) options.progress(line);
+}
+
+// "A", "A and B", "A, B and C".
+std::string InWords(const std::vector<std::string>& names) {
+  std::string words;
+  for (size_t i = 0; i < names.size(); ++i) {
+    words += (i == 0 ? "" : i + 1 == names.size() ? " and " : ", ") + names[i];
+  }
+  return words;
 }
 
 struct Case {
@@ -96,11 +105,17 @@ std::string FittedScenarioText(std::string_view text, const std::string& file, c
   std::string description = d.value("description", std::string());
   const size_t cut = description.find(" on the real arm");
   if (cut != std::string::npos) description.resize(cut);
+  std::vector<std::string> retuned;
+  for (const auto& [name, gains] : tuned) {
+    const LawEntry* entry = FindInCatalog(name);
+    retuned.push_back(entry != nullptr ? entry->Label() : name);
+  }
   d["description"] =
       description +
       " on the real arm: the effects identified against the paper's "
-      "exp1 ABFTSMC row, PID and RCSMC re-tuned on the fitted exp1 (eodbench identify; "
-      "reports/real-arm.md).";
+      "exp1 ABFTSMC row" +
+      (retuned.empty() ? "" : ", " + InWords(retuned) + " re-tuned on the fitted exp1") +
+      " (eodbench identify; reports/real-arm.md).";
   return d.dump(2) + "\n";
 }
 

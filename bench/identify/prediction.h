@@ -2,7 +2,7 @@
 #define EODBENCH_BENCH_IDENTIFY_PREDICTION_H_
 
 // What the identified real-arm profile predicts out of sample (bench/identify/README.md):
-// PID and RCSMC re-tuned on the fitted exp1 by the common procedure (bench/tuning/tuner.h,
+// PID, RCSMC and CTPD re-tuned on the fitted exp1 by the common procedure (bench/tuning/tuner.h,
 // the same box, budget and seed as `eodbench tune`), then every controller on the fitted
 // exp1-exp3, each cell of Tables 4-9 beside the paper's, and the paper's claims judged there.
 
@@ -49,7 +49,8 @@ struct PredictionOptions {
 };
 
 struct Prediction {
-  std::map<std::string, nlohmann::json> tuned;  // "pid", "rcsmc" -> tuned gains (--params form)
+  // "pid", "rcsmc", "ctpd" -> tuned gains (--params form)
+  std::map<std::string, nlohmann::json> tuned;
   std::map<std::string, double> tuned_objective;
   std::vector<CellComparison> cells;             // every cell of Tables 4-9
   std::vector<CellComparison> paper_steps;       // exp2/exp3 with kPaperSizeSteps
