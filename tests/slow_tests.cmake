@@ -18,6 +18,7 @@ set(eodbench_slow_tests
   PaperBaseline.RecoversKnownSharedGainsFromSyntheticNumbers
   PaperBaseline.ReproducesTheNumbersOfKnownPerJointGains
   PaperBaseline.SameResultForOneOrTwoJobs
+  PaperLikePass.RunsTheFittedGainsOnEveryExperiment
   Interrupt.CtrlCLeavesNoHalfWrittenFile
   PluginCli.TablesRunTheTunedParametersOfTune
 )

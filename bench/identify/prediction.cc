@@ -1,8 +1,10 @@
 #include "bench/identify/prediction.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "bench/catalog/control_laws.h"
+#include "bench/io/format.h"
 #include "bench/io/json_reader.h"
 #include "bench/runner/controller_setup.h"
 #include "bench/runner/experiment.h"
@@ -53,8 +55,10 @@ RunScore Score(const Case& c) {
   return score;
 }
 
+// `fitted`: the controllers whose exp1 settling and RMSE cells were fitted on (in sample).
 std::vector<CellComparison> Compare(const ScoreTable& ours, const PaperTables& paper,
-                                    const std::vector<std::string>& experiments) {
+                                    const std::vector<std::string>& experiments,
+                                    const std::vector<std::string>& fitted = {"abftsmc"}) {
   std::vector<CellComparison> cells;
   for (const std::string& experiment : experiments) {
     const PaperExperiment* p = paper.Find(experiment);
@@ -70,8 +74,9 @@ std::vector<CellComparison> Compare(const ScoreTable& ours, const PaperTables& p
           c.joint = j + 1;
           c.paper = (p->*column.table).at(controller)[j];
           if (run.ok) c.ours = MetricValue(column.metric, run.joints[j]);
-          c.in_sample = experiment == "exp1" && std::string(controller) == "abftsmc" &&
-                        column.metric != Metric::kIaePaper;
+          c.in_sample =
+              experiment == "exp1" && column.metric != Metric::kIaePaper &&
+              std::find(fitted.begin(), fitted.end(), std::string(controller)) != fitted.end();
           if (c.ours && c.paper && *c.ours > 0.0 && *c.paper > 0.0) {
             c.log_ratio = std::log(*c.ours / *c.paper);
           }
@@ -119,6 +124,35 @@ std::string FittedScenarioText(std::string_view text, const std::string& file, c
   return d.dump(2) + "\n";
 }
 
+std::vector<std::string> PaperBaselineLaws() {
+  std::vector<std::string> laws;
+  for (const LawEntry& entry : Catalog()) {
+    if (entry.paper == PaperRole::kBaseline) laws.push_back(entry.law.name);
+  }
+  return laws;
+}
+
+std::filesystem::path PaperBaselineParamsPath(const std::filesystem::path& scenarios,
+                                              const std::string& law) {
+  return scenarios / "params" / (law + "-paper.json");
+}
+
+std::string PaperBaselineParamsText(const std::string& law, const nlohmann::json& gains,
+                                    double objective) {
+  const std::string label = CatalogEntryOrThrow(law, "--controller").Label();
+  nlohmann::ordered_json d = nlohmann::ordered_json::object();
+  d["$description"] =
+      label + " gains fitted so that " + label +
+      " on the real-arm exp1 comes as close as it can to the paper's own exp1 row for " + label +
+      " (Tables 4-5: settling time and RMSE per joint): J = " + FormatFixed(objective, 4) +
+      ", the sum of log^2(ours/paper) over the six numbers (eodbench identify; "
+      "bench/identify/README.md, \"The paper's baselines\"). Not a fair tuning: the fairly "
+      "tuned gains are the real-arm scenarios' \"controllers\".";
+  const nlohmann::ordered_json values = nlohmann::ordered_json::parse(gains.dump());
+  for (const auto& [key, value] : values.items()) d[key] = value;
+  return d.dump(2) + "\n";
+}
+
 nlohmann::json WithPaperSizeSteps(nlohmann::json document) {
   nlohmann::json& table = document["reference"]["table"];
   const nlohmann::json pose = document["initial_pose"];
@@ -140,7 +174,8 @@ Prediction PredictRealArm(const std::array<std::filesystem::path, 3>& scenarios,
   std::array<nlohmann::json, 3> documents;
   for (size_t i = 0; i < scenarios.size(); ++i) documents[i] = ReadJsonFile(scenarios[i]);
 
-  // 1. Re-tune PID and RCSMC on the fitted exp1 from a clean slate (no overrides), one job each.
+  // 1. Re-tune PID, RCSMC and CTPD on the fitted exp1 from a clean slate (no overrides), one job
+  // each.
   {
     const Scenario exp1 = ParseScenario(FittedScenario(documents[0], fit, {}),
                                         scenarios[0].string(), scenarios[0].parent_path());
@@ -164,20 +199,44 @@ Prediction PredictRealArm(const std::array<std::filesystem::path, 3>& scenarios,
       r.tuned_objective[kRetuned[i]] = results[i].best_objective;
       r.evaluations += results[i].evaluations + 3;  // defaults, start, final score
     }
+
+    // 1b. The paper-like gains, on the same exp1, one law after the other.
+    if (options.paper_like) {
+      for (const std::string& law : PaperBaselineLaws()) {
+        BaselineOptions b;
+        b.per_joint = options.baseline_per_joint;
+        b.starts = options.baseline_starts;
+        b.polished = options.baseline_polished;
+        b.budget = options.baseline_budget;
+        b.seed = options.baseline_seed;
+        b.jobs = options.jobs;
+        b.progress = options.progress;
+        BaselineFit f = FitPaperBaseline(prepared, law, PaperRowTarget(paper, law, "--paper"), b);
+        r.evaluations += f.evaluations;
+        r.paper_like.emplace(law, std::move(f));
+      }
+    }
   }
 
-  // 2. Every controller on every experiment, and on exp2/exp3 with paper-size steps.
+  // 2. Every controller on every experiment, on exp2/exp3 with paper-size steps, and the
+  // paper-like laws on every experiment with their paper-like gains.
+  enum class Variant { kFitted, kPaperSteps, kPaperLike };
+  std::map<std::string, nlohmann::json> paper_like;
+  for (const auto& [law, f] : r.paper_like) paper_like[law] = f.gains;
   std::vector<Case> cases;
-  std::vector<std::pair<std::string, bool>> keys;  // paper experiment, paper-size steps
-  for (int variant = 0; variant < 2; ++variant) {
+  std::vector<std::pair<std::string, Variant>> keys;  // paper experiment, variant
+  for (const Variant variant : {Variant::kFitted, Variant::kPaperSteps, Variant::kPaperLike}) {
+    if (variant == Variant::kPaperLike && paper_like.empty()) continue;
     for (size_t i = 0; i < scenarios.size(); ++i) {
-      if (variant == 1 && i == 0) continue;
-      nlohmann::json d = FittedScenario(documents[i], fit, r.tuned);
-      if (variant == 1) d = WithPaperSizeSteps(d);
+      if (variant == Variant::kPaperSteps && i == 0) continue;
+      nlohmann::json d =
+          FittedScenario(documents[i], fit, variant == Variant::kPaperLike ? paper_like : r.tuned);
+      if (variant == Variant::kPaperSteps) d = WithPaperSizeSteps(d);
       const std::string experiment = d.value("paper", d.value("name", ""));
       for (const char* controller : kPaperControllers) {
+        if (variant == Variant::kPaperLike && !paper_like.contains(controller)) continue;
         cases.push_back({d, scenarios[i].string(), scenarios[i].parent_path(), controller});
-        keys.emplace_back(experiment, variant == 1);
+        keys.emplace_back(experiment, variant);
       }
     }
   }
@@ -185,16 +244,30 @@ Prediction PredictRealArm(const std::array<std::filesystem::path, 3>& scenarios,
   RunJobs(cases.size(), JobThreads(options.jobs, cases.size()),
           [&](size_t i) { scores[i] = Score(cases[i]); });
   r.evaluations += static_cast<int>(cases.size());
-  ScoreTable table;
-  ScoreTable table_steps;
+  std::map<Variant, ScoreTable> tables;
   for (size_t i = 0; i < cases.size(); ++i) {
-    (keys[i].second ? table_steps : table)[keys[i].first][cases[i].controller] = scores[i];
+    tables[keys[i].second][keys[i].first][cases[i].controller] = scores[i];
   }
-  table_steps["exp1"] = table["exp1"];  // the claims on exp1 are judged as they are
+  const ScoreTable& table = tables[Variant::kFitted];
+  ScoreTable& table_steps = tables[Variant::kPaperSteps];
+  table_steps["exp1"] = table.at("exp1");  // the claims on exp1 are judged as they are
   r.cells = Compare(table, paper, {"exp1", "exp2", "exp3"});
   r.paper_steps = Compare(table_steps, paper, {"exp2", "exp3"});
   r.claims = EvaluateClaims(PaperClaims(), table);
   r.claims_paper_steps = EvaluateClaims(PaperClaims(), table_steps);
+  if (!paper_like.empty()) {
+    // The other controllers (ABFTSMC) as they ran in the first pass.
+    ScoreTable& table_like = tables[Variant::kPaperLike];
+    for (const auto& [experiment, runs] : table) {
+      for (const auto& [controller, score] : runs) {
+        if (!paper_like.contains(controller)) table_like[experiment][controller] = score;
+      }
+    }
+    std::vector<std::string> fitted = {"abftsmc"};
+    for (const auto& [law, gains] : paper_like) fitted.push_back(law);
+    r.cells_paper_like = Compare(table_like, paper, {"exp1", "exp2", "exp3"}, fitted);
+    r.claims_paper_like = EvaluateClaims(PaperClaims(), table_like);
+  }
   Say(options, "identify: " + std::to_string(cases.size()) + " out-of-sample runs done");
   return r;
 }

@@ -5,6 +5,9 @@
 // PID, RCSMC and CTPD re-tuned on the fitted exp1 by the common procedure (bench/tuning/tuner.h,
 // the same box, budget and seed as `eodbench tune`), then every controller on the fitted
 // exp1-exp3, each cell of Tables 4-9 beside the paper's, and the paper's claims judged there.
+// Then a second pass with the paper-like gains (baselines.h): PID and RCSMC fitted on the
+// fitted exp1 to the paper's own rows for them, every controller on exp1-exp3 again with those,
+// and the claims judged once more.
 
 #include <array>
 #include <cstdint>
@@ -17,6 +20,7 @@
 #include <string_view>
 #include <vector>
 
+#include "bench/identify/baselines.h"
 #include "bench/identify/identify.h"
 #include "bench/report/claims.h"
 #include "bench/report/paper.h"
@@ -44,6 +48,14 @@ struct CellComparison {
 struct PredictionOptions {
   int tune_budget = 150;        // as `eodbench tune`
   std::uint64_t tune_seed = 1;  // as `eodbench tune`
+  // The second pass: BaselineOptions for each law of PaperBaselineLaws(). Without it,
+  // Prediction's paper_like, cells_paper_like and claims_paper_like stay empty.
+  bool paper_like = true;
+  bool baseline_per_joint = true;
+  int baseline_starts = BaselineOptions{}.starts;
+  int baseline_polished = BaselineOptions{}.polished;
+  int baseline_budget = BaselineOptions{}.budget;
+  std::uint64_t baseline_seed = 1;
   int jobs = 0;
   std::function<void(const std::string&)> progress;
 };
@@ -56,8 +68,17 @@ struct Prediction {
   std::vector<CellComparison> paper_steps;       // exp2/exp3 with kPaperSizeSteps
   std::vector<ClaimVerdict> claims;              // on the fitted profile
   std::vector<ClaimVerdict> claims_paper_steps;  // the same, exp2/exp3 with paper-size steps
+  // The second pass: "pid", "rcsmc" -> the paper-like gains (BaselineFit::gains), their J and
+  // six numbers; every cell of Tables 4-9 with PID and RCSMC on those gains (their exp1
+  // settling and RMSE cells are then in sample) and ABFTSMC as above; the claims there.
+  std::map<std::string, BaselineFit> paper_like;
+  std::vector<CellComparison> cells_paper_like;
+  std::vector<ClaimVerdict> claims_paper_like;
   int evaluations = 0;
 };
+
+// The laws the second pass fits: the catalog's entries with PaperRole::kBaseline, in order.
+std::vector<std::string> PaperBaselineLaws();
 
 // The scenario document `document` as identification leaves it: the fit's values written in
 // and the re-tuned gains as its "controllers" overrides (only those).
@@ -68,6 +89,17 @@ nlohmann::json FittedScenario(const nlohmann::json& document, const FitPoint& fi
 // description saying where the values come from: what `identify --write-scenarios` writes.
 std::string FittedScenarioText(std::string_view text, const std::string& file, const FitPoint& fit,
                                const std::map<std::string, nlohmann::json>& tuned);
+
+// The file the paper-like gains of `law` are written to, under the scenarios folder
+// `scenarios` (e.g. scenarios/): params/<law>-paper.json.
+std::filesystem::path PaperBaselineParamsPath(const std::filesystem::path& scenarios,
+                                              const std::string& law);
+
+// The text of that file: a flat {"<parameter>": value or [q1, q2, q3]} object, as
+// `run --params FILE` and `tables --params <law>=FILE` read it, with a "$description" (keys
+// starting with '$' are ignored by that reader) naming what the gains are and their J.
+std::string PaperBaselineParamsText(const std::string& law, const nlohmann::json& gains,
+                                    double objective);
 
 // exp2/exp3's document with its first two steps resized to kPaperSizeSteps.
 nlohmann::json WithPaperSizeSteps(nlohmann::json document);

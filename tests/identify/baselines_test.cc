@@ -1,17 +1,22 @@
 // The paper's baselines: the box, the target, recovery of known gains from synthetic "paper"
-// numbers, and repeatability for any thread count.
+// numbers, repeatability for any thread count, and the parameter file read back.
 #include "bench/identify/baselines.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <iostream>
 #include <nlohmann/json.hpp>
 
 #include "bench/catalog/control_laws.h"
+#include "bench/identify/prediction.h"
 #include "bench/io/input_error.h"
 #include "bench/io/json_reader.h"
+#include "bench/runner/run_plan.h"
 #include "bench/scenario/scenario.h"
 #include "tests/build_paths.h"
+#include "tests/cli/cli_helpers.h"
 
 namespace eodbench {
 namespace {
@@ -164,12 +169,139 @@ TEST(PaperBaseline, SameResultForOneOrTwoJobs) {
   }
 }
 
+// The parameter file is what `run --params` and `tables --params pid=FILE` read (MakeRunPlan,
+// the one way every command builds a controller), to the same gains.
+TEST(PaperBaseline, ParamsFileReadsBackToTheSameGains) {
+  const fs::path dir = testing::ScratchFolder("baseline_params");
+  const nlohmann::json gains = {
+      {"kp", {523.6, 0.5, 704.3}}, {"ki", 155.6}, {"kd", {15.46, 0.03518, 6.088}}};
+  const std::string text = PaperBaselineParamsText("pid", gains, 9.5376);
+  EXPECT_EQ(nlohmann::json::parse(text)["$description"].get<std::string>().find("PID gains"), 0u);
+  EXPECT_EQ(PaperBaselineParamsPath(dir / "scenarios", "pid"),
+            dir / "scenarios/params/pid-paper.json");
+  const fs::path file = PaperBaselineParamsPath(dir, "pid");
+  fs::create_directories(file.parent_path());
+  std::ofstream(file) << text;
+  const PreparedScenario exp1 = PrepareScenario(Source("scenarios/exp1.json"));
+  const RunPlan plan = MakeRunPlan(exp1, {.law = "pid", .params_file = file});
+  for (const auto& [name, value] : gains.items()) {
+    const Parameter* p = FindParameter(plan.parameters, name);
+    ASSERT_NE(p, nullptr) << name;
+    const std::vector<double> expected = value.is_array()
+                                             ? value.get<std::vector<double>>()
+                                             : std::vector<double>{value.get<double>()};
+    EXPECT_EQ(p->value, expected) << name;
+  }
+  // The rest stays at the law's defaults.
+  const ParameterList defaults = Pid().law.defaults();
+  EXPECT_EQ(FindParameter(plan.parameters, "tracking_time")->value,
+            FindParameter(defaults, "tracking_time")->value);
+  fs::remove_all(dir);
+}
+
 TEST(PaperBaseline, GainRatiosArePerJointWhenEitherSideIs) {
   const auto r =
       GainRatios({{"kp", {2.0, 4.0, 8.0}}, {"ki", 3.0}, {"kd", 1.0}}, {{"kp", 2.0}, {"ki", 1.5}});
   EXPECT_EQ(r.at("kp"), (std::vector<double>{1.0, 2.0, 4.0}));
   EXPECT_EQ(r.at("ki"), (std::vector<double>{2.0}));
   EXPECT_FALSE(r.contains("kd"));
+}
+
+// A copy of the real-arm exp1-exp3 cut short (exp1 to 3 s, exp2 and exp3 to 4 s with their
+// steps at the same fraction of the run), in `dir`, with the model's absolute path.
+std::array<fs::path, 3> ShortRealArm(const fs::path& dir) {
+  std::array<fs::path, 3> files;
+  int i = 0;
+  for (const char* e : {"exp1.json", "exp2.json", "exp3.json"}) {
+    nlohmann::json d = ReadJsonFile(Source("scenarios/real-arm") / e);
+    const double duration = d["reference"]["type"] == "steps" ? 4.0 : 3.0;
+    if (d["reference"]["type"] == "steps") {
+      for (auto& step : d["reference"]["table"]) {
+        step["t"] = step["t"].get<double>() * duration / d["duration"].get<double>();
+      }
+    }
+    d["duration"] = duration;
+    d["model"] = Source("models/eod3.xml").string();
+    files[i] = dir / e;
+    std::ofstream(files[i++]) << d.dump(2);
+  }
+  return files;
+}
+
+// The second pass runs exactly the paper-like gains that were fitted: PID's and RCSMC's exp1
+// cells are the fit's own numbers (and in sample), ABFTSMC's are the first pass's; CTPD is
+// re-tuned with PID and RCSMC; without `paper_like` there is no second pass.
+TEST(PaperLikePass, RunsTheFittedGainsOnEveryExperiment) {
+  const fs::path dir = testing::ScratchFolder("paper_like_pass");
+  const std::array<fs::path, 3> files = ShortRealArm(dir);
+  const PaperTables paper = ReadPaperTables(Source("reports/paper.json"));
+  const FitPoint fit{{0.354, 16.21, 0.5, 0.581, 1.304}, 1};
+  PredictionOptions options;
+  options.tune_budget = 2;
+  options.baseline_starts = 3;
+  options.baseline_polished = 1;
+  options.baseline_budget = 2;
+  options.jobs = 2;
+  const Prediction p = PredictRealArm(files, fit, paper, options);
+  EXPECT_EQ(p.tuned.size(), 3u);
+  EXPECT_TRUE(p.tuned.contains("ctpd"));
+  ASSERT_EQ(p.paper_like.size(), 2u);
+  EXPECT_EQ(p.cells_paper_like.size(), p.cells.size());
+  EXPECT_EQ(p.claims_paper_like.size(), p.claims.size());
+  for (const auto& [law, f] : p.paper_like) {
+    EXPECT_EQ(f.target, PaperRowTarget(paper, law, "paper"));
+    for (const TunedParameter& t : f.box) EXPECT_EQ(f.gains[t.name].size(), 3u) << law;
+  }
+  for (size_t i = 0; i < p.cells_paper_like.size(); ++i) {
+    const CellComparison& c = p.cells_paper_like[i];
+    SCOPED_TRACE(c.experiment + " " + c.controller + " q" + std::to_string(c.joint));
+    const bool fitted = c.experiment == "exp1" && c.metric != Metric::kIaePaper;
+    if (c.controller == "abftsmc") {
+      EXPECT_EQ(c.ours, p.cells[i].ours);
+      EXPECT_EQ(c.in_sample, fitted);
+      continue;
+    }
+    EXPECT_EQ(c.in_sample, fitted);
+    if (!fitted) continue;
+    const BaselineFit& f = p.paper_like.at(c.controller);
+    const size_t k = (c.metric == Metric::kSettlingTime ? 0 : 3) + c.joint - 1;
+    if (c.metric == Metric::kSettlingTime && !f.at_best.settled[c.joint - 1]) {
+      EXPECT_FALSE(c.ours.has_value());
+    } else {
+      EXPECT_EQ(c.ours, f.at_best.ours[k]);
+    }
+  }
+  options.paper_like = false;
+  const Prediction without = PredictRealArm(files, fit, paper, options);
+  EXPECT_TRUE(without.paper_like.empty());
+  EXPECT_TRUE(without.cells_paper_like.empty());
+  EXPECT_EQ(without.cells.size(), p.cells.size());
+  fs::remove_all(dir);
+}
+
+// Found on the real-arm exp1 as committed: not a test (a 2-minute run), the numbers the README
+// reports. Run with --gtest_also_run_disabled_tests --gtest_filter=*RealArmPaperBaselines*.
+TEST(PaperBaseline, DISABLED_RealArmPaperBaselines) {
+  const PreparedScenario exp1 = PrepareScenario(Source("scenarios/real-arm/exp1.json"));
+  const nlohmann::json fair = ReadJsonFile(Source("scenarios/real-arm/exp1.json"))["controllers"];
+  const PaperTables paper = ReadPaperTables(Source("reports/paper.json"));
+  for (const std::string& law : PaperBaselineLaws()) {
+    BaselineOptions options;
+    options.progress = [](const std::string& line) { std::cout << line << "\n"; };
+    const BaselineFit f = FitPaperBaseline(exp1, law, PaperRowTarget(paper, law, "paper"), options);
+    std::cout << law << ": J = " << f.at_best.objective << ", " << f.evaluations
+              << " simulations\n  gains " << f.gains.dump() << "\n";
+    for (const auto& [name, ratio] : GainRatios(f.gains, fair[law])) {
+      std::cout << "  " << name << " / fair:";
+      for (double x : ratio) std::cout << " " << x;
+      std::cout << "\n";
+    }
+    for (size_t k = 0; k < f.target.size(); ++k) {
+      std::cout << "  " << (k < 3 ? "settling q" : "rmse_10s q") << k % 3 + 1 << ": "
+                << f.at_best.ours[k] << " vs " << f.target[k] << " (log " << f.at_best.log_ratio[k]
+                << ")\n";
+    }
+  }
 }
 
 }  // namespace
