@@ -15,6 +15,10 @@ set(eodbench_slow_tests
   SweepCli.DropsATornJournalLineAndRecomputesOnlyThatRun
   Identification.RecoversKnownValuesFromSyntheticNumbers
   IdentifyCli.SameSeedSameReportsAndScenariosForOneOrTwoJobs
+  PaperBaseline.RecoversKnownSharedGainsFromSyntheticNumbers
+  PaperBaseline.ReproducesTheNumbersOfKnownPerJointGains
+  PaperBaseline.SameResultForOneOrTwoJobs
+  PaperLikePass.RunsTheFittedGainsOnEveryExperiment
   Interrupt.CtrlCLeavesNoHalfWrittenFile
   PluginCli.TablesRunTheTunedParametersOfTune
 )
