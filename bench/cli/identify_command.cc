@@ -29,6 +29,7 @@ void AddIdentifyCommand(CLI::App& app) {
     FitOptions fit;
     int tune_budget = 150;
     std::uint64_t tune_seed = 1;
+    PredictionOptions prediction;  // its baseline_* fields
     bool fit_only = false;
     bool write_scenarios = false;
   };
@@ -88,6 +89,18 @@ void AddIdentifyCommand(CLI::App& app) {
       ->check(CLI::Range(1, 100000));
   cmd->add_option("--tune-seed", args->tune_seed, "Seed of the re-tuning (as tune --seed)")
       ->capture_default_str();
+  cmd->add_option("--baseline-starts", args->prediction.baseline_starts,
+                  "Latin-hypercube points of each paper-like baseline fit")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 100000));
+  cmd->add_option("--baseline-searches", args->prediction.baseline_polished,
+                  "Nelder-Mead searches of each paper-like baseline fit")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 1000));
+  cmd->add_option("--baseline-budget", args->prediction.baseline_budget,
+                  "Simulations per search of each paper-like baseline fit")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 100000));
   cmd->add_option("--jobs", args->fit.jobs,
                   "Worker threads (0: one per core); results do not depend on it")
       ->capture_default_str()
@@ -129,6 +142,8 @@ void AddIdentifyCommand(CLI::App& app) {
     std::vector<size_t> precision_out;
     std::string campaign_text;
     size_t campaign_out = 0;
+    std::vector<std::filesystem::path> baseline_files;  // scenarios/params/<law>-paper.json
+    std::vector<size_t> baseline_out;
     if (args->write_scenarios) {
       for (size_t i = 0; i < files.size(); ++i) {
         scenario_text[i] = ReadTextFile(files[i]);
@@ -146,6 +161,11 @@ void AddIdentifyCommand(CLI::App& app) {
         precision_text.push_back(ReadTextFile(f));
         precision_out.push_back(outputs.AddFile(f, "--write-scenarios"));
       }
+      for (const std::string& law : PaperBaselineLaws()) {
+        const std::filesystem::path f = PaperBaselineParamsPath(args->scenarios.parent_path(), law);
+        baseline_files.push_back(f);
+        baseline_out.push_back(outputs.AddFile(f, "--write-scenarios"));
+      }
       ReadCampaign(args->campaign);
       campaign_text = ReadTextFile(args->campaign);
       campaign_out = outputs.AddFile(args->campaign, "--write-scenarios");
@@ -158,7 +178,7 @@ void AddIdentifyCommand(CLI::App& app) {
     fit.caps = InfeasibleCells(paper, ReadScenario(files[0]));
     std::optional<Prediction> prediction;
     if (!args->fit_only) {
-      PredictionOptions p;
+      PredictionOptions p = args->prediction;
       p.tune_budget = args->tune_budget;
       p.tune_seed = args->tune_seed;
       p.jobs = args->fit.jobs;
@@ -186,6 +206,11 @@ void AddIdentifyCommand(CLI::App& app) {
       for (size_t i = 0; i < precision.size(); ++i) {
         outputs.Put(precision_out[i], DefaultArmScenarioText(precision_text[i],
                                                              precision[i].string(), default_arm));
+      }
+      const std::vector<std::string> laws = PaperBaselineLaws();
+      for (size_t i = 0; i < laws.size(); ++i) {
+        const BaselineFit& b = prediction->paper_like.at(laws[i]);
+        outputs.Put(baseline_out[i], PaperBaselineParamsText(laws[i], b.gains, b.at_best.objective));
       }
       outputs.Put(campaign_out, EvidenceCampaignText(campaign_text, args->campaign.string(), fit,
                                                      args->fit.delta));

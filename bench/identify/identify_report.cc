@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "bench/identify/settling_readings.h"
+#include "bench/identify/baselines.h"
 #include "bench/io/format.h"
 
 namespace eodbench {
@@ -200,6 +201,82 @@ int Holding(const std::vector<ClaimVerdict>& claims) {
       claims.begin(), claims.end(), [](const ClaimVerdict& v) { return v.holds.value_or(false); }));
 }
 
+void SummaryTable(std::ostringstream& md, const std::vector<TableSummary>& summaries) {
+  md << "| table | experiment | cells | median | worst | worst cell | settled on one side only |\n"
+        "|---|---|---|---|---|---|---|\n";
+  for (const TableSummary& s : summaries) {
+    md << "| " << s.table << " | " << s.experiment << " | " << s.cells << " | "
+       << FormatFixed(s.median_abs, 3) << " | " << FormatFixed(s.worst_abs, 3) << " | "
+       << s.worst_cell << " | " << s.settling_mismatch << " |\n";
+  }
+  md << "\n";
+}
+
+std::string Gain(const nlohmann::json& v) {
+  if (v.is_array()) {
+    std::string s;
+    for (size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + FormatSignificant(v[i].get<double>(), 4);
+    return s;
+  }
+  return v.is_number() ? FormatSignificant(v.get<double>(), 4) : v.dump();
+}
+
+// The paper-like gains: how far from the fair ones, how well they reproduce the paper's rows
+// out of sample, and the claims judged against them beside the fair baselines.
+void BaselinesMarkdown(std::ostringstream& md, const Prediction& p, const PaperTables& paper) {
+  if (p.paper_like.empty()) return;
+  md << "## The paper's baselines, explained\n\nThe paper publishes no gains for PID and "
+        "RCSMC. Here their gains are fitted so that each law, on the fitted exp1, reproduces the "
+        "paper's own exp1 row for it (Tables 4-5), with the same objective J as the arm's fit "
+        "(bench/identify/README.md, \"The paper's baselines\"): the *paper-like* gains, shipped "
+        "as `scenarios/params/<law>-paper.json` (`--params`). The fairly tuned gains are the "
+        "common procedure's on the same arm.\n\n| law | J | settling q1/q2/q3 (paper) | "
+        "rmse_10s q1/q2/q3 (paper) |\n|---|---|---|---|\n";
+  for (const auto& [law, b] : p.paper_like) {
+    md << "| " << law << " | " << FormatFixed(b.at_best.objective, 3) << " |";
+    for (int half = 0; half < 2; ++half) {
+      md << " ";
+      for (int j = 0; j < kJoints; ++j) {
+        const int i = 3 * half + j;
+        md << (j ? " / " : "") << FormatFixed(b.at_best.ours[i], 3)
+           << (half == 0 && !b.at_best.settled[j] ? " (never)" : "") << " ("
+           << FormatFixed(b.target[i], 3) << ")";
+      }
+      md << " |";
+    }
+    md << "\n";
+  }
+  md << "\nHow far the paper-like gains are from the fairly tuned ones (per joint q1, q2, q3; "
+        "ratio = paper-like / fair):\n\n| law | gain | paper-like | fairly tuned | ratio |\n"
+        "|---|---|---|---|---|\n";
+  for (const auto& [law, b] : p.paper_like) {
+    const auto fair = p.tuned.find(law);
+    if (fair == p.tuned.end()) continue;
+    for (const auto& [gain, ratios] : GainRatios(b.gains, fair->second)) {
+      std::string r;
+      for (size_t i = 0; i < ratios.size(); ++i) r += (i ? ", " : "") + FormatSignificant(ratios[i], 2);
+      md << "| " << law << " | " << gain << " | " << Gain(b.gains[gain]) << " | "
+         << Gain(fair->second[gain]) << " | " << r << " |\n";
+    }
+  }
+  md << "\nOut of sample with the paper-like PID and RCSMC (ABFTSMC as before; PID's and RCSMC's "
+        "exp1 settling and RMSE cells are now fitted, so they leave Tables 4-5), per paper "
+        "table:\n\n";
+  SummaryTable(md, SummarizeTables(p.cells_paper_like, paper));
+  md << "The paper's claims judged twice: against the fairly tuned baselines and against the "
+        "paper-like ones. "
+     << Holding(p.claims) << " of " << p.claims.size() << " hold against the fair ones, "
+     << Holding(p.claims_paper_like) << " of " << p.claims_paper_like.size()
+     << " against the paper-like ones.\n\n| claim | fair baselines | paper-like baselines | "
+        "evidence (paper-like) |\n|---|---|---|---|\n";
+  for (size_t i = 0; i < p.claims.size() && i < p.claims_paper_like.size(); ++i) {
+    md << "| " << p.claims[i].text << " | " << Verdict(p.claims[i].holds) << " | "
+       << Verdict(p.claims_paper_like[i].holds) << " | " << p.claims_paper_like[i].evidence
+       << " |\n";
+  }
+  md << "\n";
+}
+
 }  // namespace
 
 std::vector<TableSummary> SummarizeTables(const std::vector<CellComparison>& cells,
@@ -333,6 +410,27 @@ nlohmann::json IdentificationJson(const IdentifyProcedure& procedure, const FitR
     j["out_of_sample"] = {{"cells", cells},
                           {"summary", SummaryJson(SummarizeTables(prediction->cells, paper))},
                           {"claims", ClaimsJson(prediction->claims)}};
+    nlohmann::json baselines = nlohmann::json::object();
+    for (const auto& [law, b] : prediction->paper_like) {
+      nlohmann::json e = EvaluationJson(FitPoint{}, b.at_best);
+      e.erase("values");
+      e["gains"] = b.gains;
+      e["per_joint"] = b.per_joint;
+      e["evaluations"] = b.evaluations;
+      const auto fair = prediction->tuned.find(law);
+      if (fair != prediction->tuned.end()) e["ratio_to_fair"] = GainRatios(b.gains, fair->second);
+      baselines[law] = e;
+    }
+    if (!prediction->paper_like.empty()) {
+      nlohmann::json like = nlohmann::json::array();
+      for (const CellComparison& c : prediction->cells_paper_like) like.push_back(CellJson(c));
+      j["paper_like"] = {
+          {"baselines", baselines},
+          {"out_of_sample",
+           {{"cells", like},
+            {"summary", SummaryJson(SummarizeTables(prediction->cells_paper_like, paper))},
+            {"claims", ClaimsJson(prediction->claims_paper_like)}}}};
+    }
     j["paper_size_steps"] = {
         {"steps_deg", kPaperSizeSteps},
         {"cells", steps},
@@ -494,8 +592,8 @@ std::string RealArmMarkdown(const IdentifyProcedure& procedure, const FitResult&
     md << "The out-of-sample prediction was not run (--fit-only).\n";
     return md.str();
   }
-  md << "## Out of sample\n\nPID and RCSMC were re-tuned on the fitted exp1 by the common "
-        "procedure "
+  md << "## Out of sample\n\nPID, RCSMC and ctpd were re-tuned on the fitted exp1 by the "
+        "common procedure "
         "(`eodbench tune`: the same boxes, "
      << procedure.tune_budget << " simulations, seed " << procedure.tune_seed
      << "); ABFTSMC keeps Table 3's gains.\n\n| controller | gains | J of the tuning "
@@ -524,6 +622,8 @@ std::string RealArmMarkdown(const IdentifyProcedure& procedure, const FitResult&
   md << "## The paper's claims on this profile\n\n"
      << Holding(prediction->claims) << " of " << prediction->claims.size() << " hold.\n\n";
   ClaimsTable(md, prediction->claims);
+
+  BaselinesMarkdown(md, *prediction, paper);
 
   md << "## Sensitivity: exp2 and exp3 with steps of the paper's apparent size\n\n"
      << "The paper does not give exp2's steps; its own 10 s RMSEs and settling times suggest steps "

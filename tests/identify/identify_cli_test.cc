@@ -41,13 +41,28 @@ fs::path CopyScenarios(const fs::path& root) {
     scenario["duration"] = duration;
     std::ofstream(root / "scenarios" / "real-arm" / e) << scenario.dump(2) << "\n";
   }
+  // One precision scenario and the evidence campaign, which --write-scenarios rewrites too.
+  fs::create_directories(root / "scenarios" / "precision");
+  fs::copy_file(fs::path(build_paths::SourceDir()) / "scenarios" / "precision" / "knocks.json",
+                root / "scenarios" / "precision" / "knocks.json");
+  fs::create_directories(root / "campaigns");
+  fs::copy_file(fs::path(build_paths::SourceDir()) / "campaigns" / "real-arm.json",
+                root / "campaigns" / "real-arm.json");
   return root / "scenarios" / "real-arm";
+}
+
+// The --write-scenarios targets of a copy made by CopyScenarios: never the source tree's.
+std::string Targets(const fs::path& root) {
+  return " --precision " + (root / "scenarios" / "precision" / "knocks.json").string() +
+         " --campaign " + (root / "campaigns" / "real-arm.json").string() + " ";
 }
 
 // The smallest budgets that still search: two Latin-hypercube starts per latency, Nelder-Mead
 // and the re-tuning each one step beyond their start, the two ends of every profile.
 const std::string kSmall =
-    " --starts 2 --budget 2 --profile-points 2 --profile-budget 2 --refine 1 --tune-budget 2 ";
+    " --starts 2 --budget 2 --profile-points 2 --profile-budget 2 --refine 1 --tune-budget 2 "
+    "--finalists 1 --final-budget 2 --baseline-starts 2 --baseline-searches 1 --baseline-budget "
+    "2 ";
 
 TEST(IdentifyCli, SameSeedSameReportsAndScenariosForOneOrTwoJobs) {
   const fs::path dir = ScratchFolder("identify_det");
@@ -55,6 +70,7 @@ TEST(IdentifyCli, SameSeedSameReportsAndScenariosForOneOrTwoJobs) {
   std::string outputs[2];
   nlohmann::json report;
   nlohmann::json scenario;
+  nlohmann::json precision;
   // Both runs in the same folder (the reports echo the scenario's path), each from a fresh copy.
   const fs::path root = dir / "run";
   for (int jobs = 1; jobs <= 2; ++jobs) {
@@ -64,12 +80,20 @@ TEST(IdentifyCli, SameSeedSameReportsAndScenariosForOneOrTwoJobs) {
         Eodbench("identify --scenarios " + scenarios.string() + " --paper " +
                  std::string(build_paths::SourceDir()) + "/reports/paper.json --out " +
                  (root / "out").string() + " --bounds " + (dir / "bounds.json").string() + kSmall +
-                 "--write-scenarios --jobs " + std::to_string(jobs));
+                 Targets(root) + "--write-scenarios --jobs " + std::to_string(jobs));
     ASSERT_EQ(o.code, 0) << o.output;
     outputs[jobs - 1] =
         Read(root / "out" / "identification.json") + Read(root / "out" / "real-arm.md");
     for (const char* e : {"exp1.json", "exp2.json", "exp3.json"})
       outputs[jobs - 1] += Read(scenarios / e);
+    for (const fs::path& f : {root / "scenarios" / "precision" / "knocks.json",
+                              root / "campaigns" / "real-arm.json",
+                              root / "scenarios" / "params" / "pid-paper.json",
+                              root / "scenarios" / "params" / "rcsmc-paper.json"}) {
+      ASSERT_TRUE(fs::is_regular_file(f)) << f;
+      outputs[jobs - 1] += Read(f);
+    }
+    precision = nlohmann::json::parse(Read(root / "scenarios" / "precision" / "knocks.json"));
     report = nlohmann::json::parse(Read(root / "out" / "identification.json"));
     scenario = nlohmann::json::parse(Read(scenarios / "exp2.json"));
   }
@@ -86,6 +110,9 @@ TEST(IdentifyCli, SameSeedSameReportsAndScenariosForOneOrTwoJobs) {
   EXPECT_EQ(s["sensors"]["latency_samples"], j["fit"]["values"]["latency_samples"]);
   EXPECT_EQ(s["controllers"]["pid"], j["retuned"]["gains"]["pid"]);
   EXPECT_FALSE(s["controllers"].contains("abftsmc"));
+  // The precision suite got the same arm and gains.
+  EXPECT_EQ(precision["plant"], s["plant"]);
+  EXPECT_EQ(precision["controllers"], s["controllers"]);
   fs::remove_all(dir);
 }
 
