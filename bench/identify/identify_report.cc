@@ -162,8 +162,10 @@ void ReadingsMarkdown(std::ostringstream& md, const FitResult& fit) {
   const SettlingReading* best = nullptr;
   double best_j = 0.0;
   for (const ReadingEvaluation& r : fit.readings) {
-    md << "| `" << SettlingReadingKey(r.reading) << "`: " << SettlingReadingDescription(r.reading)
-       << " |";
+    std::string meaning(SettlingReadingDescription(r.reading));
+    for (size_t i = meaning.find('|'); i != std::string::npos; i = meaning.find('|', i + 2))
+      meaning.replace(i, 1, "\\|");
+    md << "| `" << SettlingReadingKey(r.reading) << "`: " << meaning << " |";
     for (int j = 0; j < kJoints; ++j) {
       md << " " << FormatFixed(r.at.ours[j], 3) << (r.at.settled[j] ? "" : " (never)") << " |";
     }

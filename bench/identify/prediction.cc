@@ -184,7 +184,7 @@ Prediction PredictRealArm(const std::array<std::filesystem::path, 3>& scenarios,
     TuningOptions tuning;
     tuning.budget = options.tune_budget;
     tuning.seed = options.tune_seed;
-    Say(options, "identify: re-tuning pid and rcsmc on the fitted exp1 (" +
+    Say(options, "identify: re-tuning pid, rcsmc and ctpd on the fitted exp1 (" +
                      std::to_string(tuning.budget) + " simulations each)");
     RunJobs(kRetuned.size(), JobThreads(options.jobs, kRetuned.size()), [&](size_t i) {
       results[i] = Tune(prepared, MakeRunPlan(prepared, {.law = kRetuned[i]}), tuning);
