@@ -628,8 +628,9 @@ FitResult FitObjective(const PointObjective& objective, const FitNumbers& target
     r.profiles.push_back(std::move(p));
   }
 
-  // 7. The latency's profile: at each latency of the grid, the best polished start there and
-  //    the fit moved there, the better of them polished once more.
+  // 7. The latency's profile: at each latency of the grid, the best of the polished starts
+  //    there, the fit and every basin moved there, polished once more with a finalist's budget
+  //    (a latency is a whole search of the other five, not one coordinate among them).
   {
     const EffectEntry& effect = EffectInfo(kFitLatency);
     std::vector<Searched> at(grid.size());
@@ -639,14 +640,19 @@ FitResult FitObjective(const PointObjective& objective, const FitNumbers& target
         if (polished[i].point.latency == grid[g] && polished[i].value < best.value)
           best = polished[i];
       }
-      FitPoint moved = r.best;
-      moved.latency = grid[g];
-      const double v = grid[g] == r.best.latency ? r.at_best.objective : evaluate.J(moved);
-      if (v <= best.value) best = {moved, v};
-      at[g] = grid[g] == r.best.latency
-                  ? best
-                  : Polish(evaluate, bounds, best.point, best.value, free, options.profile_budget,
-                           0.1, SeedOf(options.seed, 40, g));
+      if (grid[g] == r.best.latency) {
+        at[g] = {r.best, r.at_best.objective};
+        return;
+      }
+      std::vector<FitPoint> moved = basin_points();
+      moved.insert(moved.begin(), r.best);
+      for (FitPoint& m : moved) {
+        m.latency = grid[g];
+        const double v = evaluate.J(m);
+        if (v < best.value) best = {m, v};
+      }
+      at[g] = Polish(evaluate, bounds, best.point, best.value, free, options.final_budget, 0.1,
+                     SeedOf(options.seed, 40, g));
     });
     Profile p;
     p.key = effect.key;
