@@ -2,6 +2,7 @@
 #include <chrono>
 #include <iostream>
 
+#include "bench/campaign/campaign.h"
 #include "bench/cli/commands.h"
 #include "bench/identify/default_arm.h"
 #include "bench/identify/identify.h"
@@ -13,7 +14,6 @@
 #include "bench/io/output_set.h"
 #include "bench/report/paper.h"
 #include "bench/report/tables.h"
-#include "bench/campaign/campaign.h"
 #include "bench/runner/experiment.h"
 
 namespace eodbench {
@@ -62,12 +62,10 @@ void AddIdentifyCommand(CLI::App& app) {
   cmd->add_option("--budget", args->fit.budget, "Nelder-Mead simulations per start")
       ->capture_default_str()
       ->check(CLI::Range(0, 100000));
-  cmd->add_option("--finalists", args->fit.finalists,
-                  "The best polished starts, polished further")
+  cmd->add_option("--finalists", args->fit.finalists, "The best polished starts, polished further")
       ->capture_default_str()
       ->check(CLI::Range(0, 100000));
-  cmd->add_option("--final-budget", args->fit.final_budget,
-                  "Nelder-Mead simulations per finalist")
+  cmd->add_option("--final-budget", args->fit.final_budget, "Nelder-Mead simulations per finalist")
       ->capture_default_str()
       ->check(CLI::Range(0, 100000));
   cmd->add_option("--seed", args->fit.seed, "Search seed")->capture_default_str();
@@ -79,8 +77,7 @@ void AddIdentifyCommand(CLI::App& app) {
                   "Nelder-Mead simulations re-optimising the others at each profile point")
       ->capture_default_str()
       ->check(CLI::Range(0, 100000));
-  cmd->add_option("--refine", args->fit.refine,
-                  "Bisections of each end of an identified range")
+  cmd->add_option("--refine", args->fit.refine, "Bisections of each end of an identified range")
       ->capture_default_str()
       ->check(CLI::Range(0, 30));
   cmd->add_option("--tune-budget", args->tune_budget,
@@ -197,23 +194,23 @@ void AddIdentifyCommand(CLI::App& app) {
     if (args->write_scenarios) {
       std::string exp1_text;
       for (size_t i = 0; i < files.size(); ++i) {
-        const std::string text = FittedScenarioText(scenario_text[i], files[i].string(), fit.best,
-                                                    prediction->tuned);
+        const std::string text =
+            FittedScenarioText(scenario_text[i], files[i].string(), fit.best, prediction->tuned);
         if (i == 0) exp1_text = text;
         outputs.Put(scenario_out[i], text);
       }
       const nlohmann::json default_arm = nlohmann::json::parse(exp1_text);
       for (size_t i = 0; i < precision.size(); ++i) {
-        outputs.Put(precision_out[i], DefaultArmScenarioText(precision_text[i],
-                                                             precision[i].string(), default_arm));
+        outputs.Put(precision_out[i],
+                    DefaultArmScenarioText(precision_text[i], precision[i].string(), default_arm));
       }
       const std::vector<std::string> laws = PaperBaselineLaws();
       for (size_t i = 0; i < laws.size(); ++i) {
         const BaselineFit& b = prediction->paper_like.at(laws[i]);
-        outputs.Put(baseline_out[i], PaperBaselineParamsText(laws[i], b.gains, b.at_best.objective));
+        outputs.Put(baseline_out[i],
+                    PaperBaselineParamsText(laws[i], b.gains, b.at_best.objective));
       }
-      outputs.Put(campaign_out, EvidenceCampaignText(campaign_text, args->campaign.string(), fit,
-                                                     args->fit.delta));
+      outputs.Put(campaign_out, EvidenceCampaignText(campaign_text, args->campaign.string(), fit));
     }
     outputs.Commit();
     const double seconds =

@@ -149,7 +149,7 @@ void AddSensitivityCommand(CLI::App& app) {
   auto args = std::make_shared<SensitivityArgs>();
   CLI::App* cmd = app.add_subcommand(
       "sensitivity",
-      "Each real-arm effect alone at both ends of its plausible range, every controller, "
+      "Each real-arm effect alone at both ends of its prior range, every controller, "
       "against the ideal plant; writes sensitivity.json and sensitivity.md");
   cmd->add_option("--out", args->out, "Output folder")->capture_default_str();
   cmd->add_option("--jobs", args->jobs,
@@ -162,7 +162,7 @@ void AddSensitivityCommand(CLI::App& app) {
                   "Effects to study (default: all; bench/sensitivity/README.md)")
       ->delimiter(',');
   cmd->add_option("--level", args->levels,
-                  "KEY=LOW:HIGH: study effect KEY at these two levels instead of its plausible "
+                  "KEY=LOW:HIGH: study effect KEY at these two levels instead of its prior "
                   "range; repeatable");
   cmd->add_option("--paper-scenarios", args->paper_scenarios,
                   "Scenarios judged on rmse_10s and settling (default, with no scenario given: "

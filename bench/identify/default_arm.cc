@@ -28,7 +28,7 @@ std::string DefaultArmScenarioText(std::string_view text, const std::string& fil
 }
 
 std::string EvidenceCampaignText(std::string_view text, const std::string& file,
-                                 const FitResult& fit, double delta) {
+                                 const FitResult& fit) {
   ParseJsonText(text, file);
   nlohmann::ordered_json d = nlohmann::ordered_json::parse(text);
   int replaced = 0;
@@ -44,8 +44,7 @@ std::string EvidenceCampaignText(std::string_view text, const std::string& file,
       if (latency) {
         nlohmann::ordered_json choice = nlohmann::ordered_json::array();
         for (size_t g = 0; g < p.values.size(); ++g) {
-          if (p.objective[g] <= fit.at_best.objective + delta)
-            choice.push_back(static_cast<int>(p.values[g]));
+          if (p.objective[g] <= fit.threshold) choice.push_back(static_cast<int>(p.values[g]));
         }
         draw["choice"] = choice;
       } else {

@@ -22,10 +22,11 @@ std::string DefaultArmScenarioText(std::string_view text, const std::string& fil
 // The text of a campaign file `text` with every draw of a fitted effect (a `vary` pointer into
 // plant.<key> or sensors.latency_samples of kFitEffects or kFitLatency) replaced by its
 // identified range: uniform over [identified_min, identified_max] (to the scenario files'
-// decimals, outwards), and for the latency a choice of the grid latencies within Δ of the fit.
+// decimals, outwards), and for the latency a choice of the grid latencies whose profile is
+// within the fit's threshold (FitResult::threshold).
 // Every other draw is kept. std::invalid_argument if the campaign draws none of them.
 std::string EvidenceCampaignText(std::string_view text, const std::string& file,
-                                 const FitResult& fit, double delta);
+                                 const FitResult& fit);
 
 }  // namespace eodbench
 

@@ -351,8 +351,7 @@ struct ProfileRow {
 }  // namespace
 
 FitResult FitObjective(const PointObjective& objective, const FitNumbers& target,
-                       const FitBounds& bounds, const FitOptions& options,
-                       const FitPoint& start) {
+                       const FitBounds& bounds, const FitOptions& options, const FitPoint& start) {
   const CountedObjective evaluate(objective);
   FitResult r;
   r.target = target;
@@ -387,8 +386,8 @@ FitResult FitObjective(const PointObjective& objective, const FitNumbers& target
                          SeedOf(options.seed, 1, i));
     const int n = ++done;
     if (n % std::max<size_t>(1, lhs.size() / 4) == 0 || n == static_cast<int>(lhs.size())) {
-      Say(options, "identify: multistart " + std::to_string(n) + "/" +
-                       std::to_string(lhs.size()) + " starts polished");
+      Say(options, "identify: multistart " + std::to_string(n) + "/" + std::to_string(lhs.size()) +
+                       " starts polished");
     }
   });
   r.polished = static_cast<int>(lhs.size());
@@ -398,7 +397,8 @@ FitResult FitObjective(const PointObjective& objective, const FitNumbers& target
     std::iota(order.begin(), order.end(), 0);
     std::stable_sort(order.begin(), order.end(),
                      [&](size_t a, size_t b) { return polished[a].value < polished[b].value; });
-    order.resize(std::min<size_t>(order.size(), static_cast<size_t>(std::max(0, options.finalists))));
+    order.resize(
+        std::min<size_t>(order.size(), static_cast<size_t>(std::max(0, options.finalists))));
     RunJobs(order.size(), JobThreads(threads, order.size()), [&](size_t f) {
       const size_t i = order[f];
       polished[i] = Polish(evaluate, bounds, polished[i].point, polished[i].value, free,
@@ -419,6 +419,7 @@ FitResult FitObjective(const PointObjective& objective, const FitNumbers& target
   Say(options, "identify: fit J = " + FormatFixed(r.at_best.objective, 4) + " (" +
                    FormatFixed(best_value, 4) + " before rounding)");
   const double threshold = std::min(r.at_best.objective, best_value) + delta;
+  r.threshold = threshold;
 
   // 3. Basins among the polished starts within Δ of the best, best first.
   std::vector<size_t> candidates;
@@ -513,12 +514,12 @@ FitResult FitObjective(const PointObjective& objective, const FitNumbers& target
                              [](double a, double c) { return std::abs(a - c) < 1e-12; }),
                  values.end());
     for (double v : values) rows[k].push_back({v, kFailedObjective, r.best});
-    centre[k] = static_cast<size_t>(
-        std::min_element(values.begin(), values.end(),
-                         [&](double a, double c) {
-                           return std::abs(a - r.best.x[k]) < std::abs(c - r.best.x[k]);
-                         }) -
-        values.begin());
+    centre[k] = static_cast<size_t>(std::min_element(values.begin(), values.end(),
+                                                     [&](double a, double c) {
+                                                       return std::abs(a - r.best.x[k]) <
+                                                              std::abs(c - r.best.x[k]);
+                                                     }) -
+                                    values.begin());
     rows[k][centre[k]] = {r.best.x[k], r.at_best.objective, r.best};
   }
   std::vector<std::pair<int, int>> chains;  // (parameter, side: -1 left, +1 right)
@@ -567,8 +568,8 @@ FitResult FitObjective(const PointObjective& objective, const FitNumbers& target
       added[c].push_back(m);
       (s.value <= threshold ? in : out) = m;
     }
-    ends[c] =
-        in.value + (threshold - in.objective) / (out.objective - in.objective) * (out.value - in.value);
+    ends[c] = in.value +
+              (threshold - in.objective) / (out.objective - in.objective) * (out.value - in.value);
   });
 
   // 6. Slices, for comparison: each parameter on the same grid, the others held at the fit.

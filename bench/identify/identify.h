@@ -26,7 +26,7 @@
 //      there: the fit;
 //   4. profiles: each parameter on a grid over its range, every other parameter re-optimised
 //      at each point (warm-started from the neighbouring point and from every basin), the
-//      ends of {θ : J ≤ J_fit + Δ} refined by bisection: the identified range;
+//      ends of {θ : J ≤ J_best + Δ} refined by bisection: the identified range;
 //   5. the evidence set: the basins and the arms at the ends of each identified range.
 // Every evaluation is a pure function of its point; jobs store results by index, so the
 // outcome is the same for any thread count.
@@ -121,7 +121,7 @@ struct Profile {
   std::vector<FitPoint> argmin;   // where each profile value was found
   std::vector<double> slice_values;
   std::vector<double> slice;
-  // {θ : profile(θ) <= J_fit + Δ}: its hull, the ends interpolated between the last value
+  // {θ : profile(θ) <= threshold}: its hull, the ends interpolated between the last value
   // inside and the first outside (or the searched range's end when the profile stays inside).
   double identified_min = 0.0;
   double identified_max = 0.0;
@@ -150,15 +150,15 @@ struct EvidenceArm {
 };
 
 struct FitOptions {
-  int starts = 6;          // Latin-hypercube points per latency, every one polished
-  int budget = 30;         // Nelder-Mead evaluations per start
-  int finalists = 4;       // the best polished points, polished further
-  int final_budget = 80;   // Nelder-Mead evaluations per finalist
+  int starts = 6;         // Latin-hypercube points per latency, every one polished
+  int budget = 30;        // Nelder-Mead evaluations per start
+  int finalists = 4;      // the best polished points, polished further
+  int final_budget = 80;  // Nelder-Mead evaluations per finalist
   std::uint64_t seed = 1;
-  int jobs = 0;              // worker threads (0: one per core); results do not depend on it
-  int profile_points = 7;    // grid points per continuous parameter (the fit's value added)
-  int profile_budget = 16;   // Nelder-Mead evaluations per profile point
-  int refine = 2;            // bisections of each end of an identified range
+  int jobs = 0;             // worker threads (0: one per core); results do not depend on it
+  int profile_points = 7;   // grid points per continuous parameter (the fit's value added)
+  int profile_budget = 16;  // Nelder-Mead evaluations per profile point
+  int refine = 2;           // bisections of each end of an identified range
   double delta = kEvidenceDelta;
   std::function<void(const std::string&)> progress;  // one line per stage (optional)
 };
@@ -176,15 +176,18 @@ struct FitResult {
   FitEvaluation at_start;
   FitPoint best;  // rounded to kFitDecimals
   FitEvaluation at_best;
-  double best_unrounded = 0.0;           // J before rounding
-  std::vector<Basin> basins;             // best first
-  std::vector<double> best_per_latency;  // the latency profile, per grid latency
-  std::vector<Profile> profiles;         // kFitEffects order, then latency_samples
-  std::vector<EvidenceArm> evidence;     // the fit first
+  double best_unrounded = 0.0;  // J before rounding
+  // J_best + Δ, J_best the lower of the fit's J and its J before rounding: the band that
+  // basins, identified ranges and the evidence set are read against.
+  double threshold = 0.0;
+  std::vector<Basin> basins;                // best first
+  std::vector<double> best_per_latency;     // the latency profile, per grid latency
+  std::vector<Profile> profiles;            // kFitEffects order, then latency_samples
+  std::vector<EvidenceArm> evidence;        // the fit first
   std::vector<ReadingEvaluation> readings;  // at the fit (FitRealArm only)
   std::vector<SettlingCapCell> caps;        // the paper's exp1 cells against the slew cap
   int polished = 0;                         // starts polished
-  int evaluations = 0;                   // simulations spent, profiles included
+  int evaluations = 0;                      // simulations spent, profiles included
 };
 
 // The fit's target from the paper's exp1 ABFTSMC row. InputError naming `file` if a number

@@ -5,8 +5,8 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "bench/identify/settling_readings.h"
 #include "bench/identify/baselines.h"
+#include "bench/identify/settling_readings.h"
 #include "bench/io/format.h"
 
 namespace eodbench {
@@ -97,12 +97,13 @@ nlohmann::json ReadingsJson(const FitResult& fit) {
     nlohmann::json infeasible = nlohmann::json::array();
     for (const SettlingCapCell& c : fit.caps) {
       if (c.reading != r.reading || !c.infeasible) continue;
-      infeasible.push_back({{"controller", c.controller},
-                            {"joint", c.joint},
-                            {"paper_settling_time", c.paper_settling ? nlohmann::json(*c.paper_settling)
-                                                                     : nlohmann::json(nullptr)},
-                            {"paper_rmse_10s", c.paper_rmse},
-                            {"cap", c.cap}});
+      infeasible.push_back(
+          {{"controller", c.controller},
+           {"joint", c.joint},
+           {"paper_settling_time",
+            c.paper_settling ? nlohmann::json(*c.paper_settling) : nlohmann::json(nullptr)},
+           {"paper_rmse_10s", c.paper_rmse},
+           {"cap", c.cap}});
     }
     e["infeasible_paper_cells"] = infeasible;
     readings.push_back(e);
@@ -217,7 +218,8 @@ void SummaryTable(std::ostringstream& md, const std::vector<TableSummary>& summa
 std::string Gain(const nlohmann::json& v) {
   if (v.is_array()) {
     std::string s;
-    for (size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + FormatSignificant(v[i].get<double>(), 4);
+    for (size_t i = 0; i < v.size(); ++i)
+      s += (i ? ", " : "") + FormatSignificant(v[i].get<double>(), 4);
     return s;
   }
   return v.is_number() ? FormatSignificant(v.get<double>(), 4) : v.dump();
@@ -256,7 +258,8 @@ void BaselinesMarkdown(std::ostringstream& md, const Prediction& p, const PaperT
     if (fair == p.tuned.end()) continue;
     for (const auto& [gain, ratios] : GainRatios(b.gains, fair->second)) {
       std::string r;
-      for (size_t i = 0; i < ratios.size(); ++i) r += (i ? ", " : "") + FormatSignificant(ratios[i], 2);
+      for (size_t i = 0; i < ratios.size(); ++i)
+        r += (i ? ", " : "") + FormatSignificant(ratios[i], 2);
       md << "| " << law << " | " << gain << " | " << Gain(b.gains[gain]) << " | "
          << Gain(fair->second[gain]) << " | " << r << " |\n";
     }
@@ -331,16 +334,15 @@ nlohmann::json IdentificationJson(const IdentifyProcedure& procedure, const FitR
   for (size_t k = 0; k < fit.profiles.size(); ++k) {
     const Profile& p = fit.profiles[k];
     const EffectEntry& e = EffectInfo(k < kFitDimensions ? kFitEffects[k] : kFitLatency);
-    profiles.push_back({{"key", p.key},
-                        {"prior", {e.prior.min, e.prior.max}},
-                        {"values", p.values},
-                        {"objective", p.objective},
-                        {"identified", {p.identified_min, p.identified_max}},
-                        {"verdict", p.verdict},
-                        {"slice",
-                         {{"values", p.slice_values},
-                          {"objective", p.slice},
-                          {"verdict", p.slice_verdict}}}});
+    profiles.push_back(
+        {{"key", p.key},
+         {"prior", {e.prior.min, e.prior.max}},
+         {"values", p.values},
+         {"objective", p.objective},
+         {"identified", {p.identified_min, p.identified_max}},
+         {"verdict", p.verdict},
+         {"slice",
+          {{"values", p.slice_values}, {"objective", p.slice}, {"verdict", p.slice_verdict}}}});
   }
   nlohmann::json basins = nlohmann::json::array();
   for (const Basin& b : fit.basins) {
@@ -351,7 +353,8 @@ nlohmann::json IdentificationJson(const IdentifyProcedure& procedure, const FitR
   }
   nlohmann::json evidence = nlohmann::json::array();
   for (const EvidenceArm& a : fit.evidence) {
-    evidence.push_back({{"label", a.label}, {"values", ValuesJson(a.point)}, {"objective", a.objective}});
+    evidence.push_back(
+        {{"label", a.label}, {"values", ValuesJson(a.point)}, {"objective", a.objective}});
   }
   nlohmann::json j = {
       {"procedure",
@@ -388,6 +391,7 @@ nlohmann::json IdentificationJson(const IdentifyProcedure& procedure, const FitR
       {"before", EvaluationJson(fit.start, fit.at_start)},
       {"fit", EvaluationJson(fit.best, fit.at_best)},
       {"fit_unrounded_objective", fit.best_unrounded},
+      {"threshold", fit.threshold},
       {"basins", basins},
       {"objective_per_latency", nlohmann::json::object()},
       {"profiles", profiles},
@@ -462,10 +466,12 @@ std::string RealArmMarkdown(const IdentifyProcedure& procedure, const FitResult&
      << " values plus the fit's, each end of its identified range bisected " << o.refine
      << " times. Seed " << o.seed << ", " << fit.evaluations << " simulations in all.\n\n"
      << "**Δ = " << FormatExact(o.delta)
-     << "**: an arm whose J is within Δ of the fit's explains the paper's numbers as well "
-        "(bench/identify/README.md, \"How close is close enough\"). The *identified range* of "
-        "a parameter is where its profile stays within Δ of the fit; a parameter whose "
-        "identified range holds its whole prior range is *not identified*.\n\n";
+     << "**: an arm whose J is within Δ of the best explains the paper's numbers as well "
+        "(bench/identify/README.md, \"How close is close enough\"). The best J found is "
+     << FormatFixed(std::min(fit.best_unrounded, fit.at_best.objective), 4)
+     << ", so the band is J ≤ " << FormatFixed(fit.threshold, 4)
+     << ". The *identified range* of a parameter is where its profile stays in the band; a "
+        "parameter whose identified range holds its whole prior range is *not identified*.\n\n";
 
   md << "## The fit\n\n| parameter | prior range | searched (physics) | before | fitted | "
         "identified range | profile | slice (others frozen) |\n"
@@ -483,7 +489,7 @@ std::string RealArmMarkdown(const IdentifyProcedure& procedure, const FitResult&
       md << "{";
       bool first = true;
       for (size_t g = 0; g < p.values.size(); ++g) {
-        if (p.objective[g] > fit.at_best.objective + o.delta) continue;
+        if (p.objective[g] > fit.threshold) continue;
         md << (first ? "" : ", ") << FormatExact(p.values[g]);
         first = false;
       }
@@ -498,9 +504,9 @@ std::string RealArmMarkdown(const IdentifyProcedure& procedure, const FitResult&
     }
     md << " | " << p.verdict << " | " << p.slice_verdict << " |\n";
   }
-  md << "\nJ: " << FormatFixed(fit.at_start.objective, 4)
-     << " at the previous hand-picked values, " << FormatFixed(fit.at_best.objective, 4)
-     << " at the fit as the scenario files hold it (" << FormatFixed(fit.best_unrounded, 4)
+  md << "\nJ: " << FormatFixed(fit.at_start.objective, 4) << " at the previous hand-picked values, "
+     << FormatFixed(fit.at_best.objective, 4) << " at the fit as the scenario files hold it ("
+     << FormatFixed(fit.best_unrounded, 4)
      << " before rounding to their decimals). Every other plant key keeps its value (supply, "
         "K_t, masses, rotor inertia, damping).\n\n";
 
@@ -550,10 +556,9 @@ std::string RealArmMarkdown(const IdentifyProcedure& procedure, const FitResult&
   for (size_t k = 0; k < fit.profiles.size(); ++k) {
     const Profile& p = fit.profiles[k];
     const double at = k < kFitDimensions ? fit.best.x[k] : fit.best.latency;
-    const double top = std::min(
-        2.0, std::max(1e-9, *std::max_element(p.objective.begin(), p.objective.end())));
-    md << "### `" << p.key << "`: " << p.verdict << " (slice: " << p.slice_verdict
-       << ")\n\n```\n";
+    const double top =
+        std::min(2.0, std::max(1e-9, *std::max_element(p.objective.begin(), p.objective.end())));
+    md << "### `" << p.key << "`: " << p.verdict << " (slice: " << p.slice_verdict << ")\n\n```\n";
     for (size_t i = 0; i < p.values.size(); ++i) {
       std::string v = FormatValue(static_cast<int>(k), p.values[i]);
       v.resize(std::max<size_t>(v.size(), 8), ' ');
@@ -568,7 +573,7 @@ std::string RealArmMarkdown(const IdentifyProcedure& procedure, const FitResult&
       bar.resize(24, ' ');
       md << v << " J " << jv << " " << bar << " slice " << sv
          << (p.values[i] == at ? " <- fit" : "")
-         << (p.objective[i] <= fit.at_best.objective + o.delta ? " (within Δ)" : "") << "\n";
+         << (p.objective[i] <= fit.threshold ? " (within Δ)" : "") << "\n";
     }
     md << "```\n\n";
   }

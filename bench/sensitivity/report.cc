@@ -372,7 +372,8 @@ std::string StudyMarkdown(const Study& study) {
       "columns mean are in `bench/sensitivity/README.md`). Every scenario runs with every "
       "plant effect stripped (the baseline: the ideal plant, the scenario's own payload, "
       "knocks and grab), then with one effect alone at the low and at the high end of its "
-      "plausible range. Each number is the mean over the three joints; lower is better. A "
+      "prior range (what one would guess before any data). Each number is the mean over the three "
+      "joints; lower is better. A "
       "controller is ranked ahead of another only when it is more than " +
       FormatFixed(100.0 * kRankTolerance, 0) +
       " % better; spread = worst / best of the controllers.\n\n";

@@ -235,7 +235,8 @@ TEST(EffectTable, TheScenarioReaderAcceptsTheLegalRangeAndNoMore) {
 // campaigns/real-arm-prior.json draws every effect across its prior range: per joint or for the
 // whole arm, uniform over [min, max], or a choice of every whole number in it.
 TEST(EffectTable, ThePriorCampaignDrawsEveryEffectOverItsPriorRange) {
-  const nlohmann::json campaign = ReadJsonFile(testing::SourceDir() / "campaigns/real-arm-prior.json");
+  const nlohmann::json campaign =
+      ReadJsonFile(testing::SourceDir() / "campaigns/real-arm-prior.json");
   std::set<Effect> drawn;
   for (const auto& [pointer, distribution] : campaign["vary"].items()) {
     const size_t slash = pointer.find('/', 1);

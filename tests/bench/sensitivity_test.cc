@@ -62,7 +62,10 @@ void ExpectSameEffects(const Scenario& a, const Scenario& b) {
 // The typed strip is the scenario file without its "plant" object and its latency.
 TEST(SensitivityEffects, StripRemovesThePlantAndTheLatencyAndKeepsTheTask) {
   const fs::path path = ScenarioPath("precision/knocks");
-  const Scenario source = ReadScenario(path);
+  // With a latency, whatever the default arm's is, so that the strip has one to remove.
+  nlohmann::json with_latency = ReadJsonFile(path);
+  with_latency["sensors"]["latency_samples"] = 2;
+  const Scenario source = ParseScenario(with_latency, path.string(), path.parent_path());
   ASSERT_TRUE(source.plant.HasBacklash());
   ASSERT_GT(source.sensors.latency_samples, 0);
   const Scenario stripped = StripEffects(source);
@@ -197,7 +200,7 @@ TEST(SensitivityFindings, AreTypedValuesRenderedAsTheSameSentenceInBothReports) 
   EXPECT_EQ(unmoved->effects, std::vector<size_t>{1});
   EXPECT_EQ(FindingText(study, findings[1]),
             "No headline metric of any controller moves by 0.1 % or more with `latency_samples` "
-            "(1 sample to 3 samples).");
+            "(0 samples to 3 samples).");
 
   const auto* spread = std::get_if<SpreadFinding>(&findings[3]);
   ASSERT_NE(spread, nullptr);

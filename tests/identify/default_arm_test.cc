@@ -56,8 +56,7 @@ TEST(DefaultArm, TheRealArmExperimentsShareOneArm) {
 TEST(DefaultArm, TheEvidenceCampaignDrawsTheIdentifiedRanges) {
   const nlohmann::json id = ReadJsonFile(Source("reports/identification.json"));
   const nlohmann::json campaign = ReadJsonFile(Source("campaigns/real-arm.json"));
-  const double fit = id["fit"]["objective"].get<double>();
-  const double delta = id["procedure"]["delta"].get<double>();
+  const double threshold = id["threshold"].get<double>();
   int drawn = 0;
   for (const nlohmann::json& p : id["profiles"]) {
     const std::string key = p["key"].get<std::string>();
@@ -73,7 +72,7 @@ TEST(DefaultArm, TheEvidenceCampaignDrawsTheIdentifiedRanges) {
       if (latency) {
         nlohmann::json within = nlohmann::json::array();
         for (size_t g = 0; g < p["values"].size(); ++g) {
-          if (p["objective"][g].get<double>() <= fit + delta)
+          if (p["objective"][g].get<double>() <= threshold)
             within.push_back(p["values"][g].get<int>());
         }
         EXPECT_EQ(item.value()["choice"], within) << pointer;
@@ -114,6 +113,7 @@ TEST(DefaultArm, WritesTheArmAndTheRangesKeepingEverythingElse) {
 
   FitResult fit;
   fit.at_best.objective = 0.2;
+  fit.threshold = 0.25;
   for (int k = 0; k <= kFitDimensions; ++k) {
     Profile p;
     p.identified_min = 0.1234;
@@ -128,13 +128,12 @@ TEST(DefaultArm, WritesTheArmAndTheRangesKeepingEverythingElse) {
       R"({"vary": {"/plant/backlash_deg/1": {"uniform": [0.5, 3]},
                    "/plant/supply_v": {"uniform": [10.5, 12.6]},
                    "/sensors/latency_samples": {"choice": [1, 2, 3]}}})";
-  const nlohmann::json c =
-      nlohmann::json::parse(EvidenceCampaignText(campaign, "c.json", fit, 0.05));
+  const nlohmann::json c = nlohmann::json::parse(EvidenceCampaignText(campaign, "c.json", fit));
   EXPECT_EQ(c["vary"]["/plant/backlash_deg/1"]["uniform"], nlohmann::json({0.123, 0.568}));
   EXPECT_EQ(c["vary"]["/plant/supply_v"]["uniform"], nlohmann::json({10.5, 12.6}));
   EXPECT_EQ(c["vary"]["/sensors/latency_samples"]["choice"], nlohmann::json({0, 1, 3}));
   EXPECT_THROW(EvidenceCampaignText(R"({"vary": {"/plant/supply_v": {"uniform": [11, 12]}}})",
-                                    "c.json", fit, 0.05),
+                                    "c.json", fit),
                std::invalid_argument);
 }
 

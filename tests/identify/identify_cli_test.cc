@@ -86,10 +86,10 @@ TEST(IdentifyCli, SameSeedSameReportsAndScenariosForOneOrTwoJobs) {
         Read(root / "out" / "identification.json") + Read(root / "out" / "real-arm.md");
     for (const char* e : {"exp1.json", "exp2.json", "exp3.json"})
       outputs[jobs - 1] += Read(scenarios / e);
-    for (const fs::path& f : {root / "scenarios" / "precision" / "knocks.json",
-                              root / "campaigns" / "real-arm.json",
-                              root / "scenarios" / "params" / "pid-paper.json",
-                              root / "scenarios" / "params" / "rcsmc-paper.json"}) {
+    for (const fs::path& f :
+         {root / "scenarios" / "precision" / "knocks.json", root / "campaigns" / "real-arm.json",
+          root / "scenarios" / "params" / "pid-paper.json",
+          root / "scenarios" / "params" / "rcsmc-paper.json"}) {
       ASSERT_TRUE(fs::is_regular_file(f)) << f;
       outputs[jobs - 1] += Read(f);
     }

@@ -138,12 +138,9 @@ double UnitOf(const FitPoint& p, int k) {
 std::array<double, 6> Ridge(const FitPoint& p) {
   const double t = UnitOf(p, 0);
   const double valley = 1.4 - 2.0 * (t - 0.5) * (t - 0.5);
-  return {4.0 * (p.x[4] - valley),
-          0.15 * std::sin(2.0 * M_PI * (t - 0.25)),
-          5.0 * (p.x[2] - 0.2),
-          2.0 * (p.x[1] / 30.0 - 0.5),
-          0.1 * (p.latency - 1),
-          0.0};
+  return {4.0 * (p.x[4] - valley), 0.15 * std::sin(2.0 * M_PI * (t - 0.25)),
+          5.0 * (p.x[2] - 0.2),    2.0 * (p.x[1] / 30.0 - 0.5),
+          0.1 * (p.latency - 1),   0.0};
 }
 
 FitOptions SyntheticOptions(int jobs) {
@@ -198,13 +195,17 @@ TEST(Identification, FindsBothBasinsOfARidgeAndMarksTheRidgeNotIdentified) {
 std::array<double, 6> Tradeoff(const FitPoint& p) {
   const double te = UnitOf(p, 0);
   const double tr = UnitOf(p, 4);
-  return {5.0 * (te - tr),  0.1 * std::sqrt(te), 3.0 * (p.x[2] - 1.0),
-          2.0 * (p.x[1] / 30.0 - 0.5), 0.0, 0.0};
+  return {5.0 * (te - tr),
+          0.1 * std::sqrt(te),
+          3.0 * (p.x[2] - 1.0),
+          2.0 * (p.x[1] / 30.0 - 0.5),
+          0.0,
+          0.0};
 }
 
 TEST(Identification, AProfileReOptimisesTheOthersWhereASliceWouldNot) {
-  const FitResult fit = FitObjective(Synthetic(Tradeoff), FitNumbers{1, 1, 1, 1, 1, 1},
-                                     FitBounds{}, SyntheticOptions(2));
+  const FitResult fit = FitObjective(Synthetic(Tradeoff), FitNumbers{1, 1, 1, 1, 1, 1}, FitBounds{},
+                                     SyntheticOptions(2));
   EXPECT_LT(UnitOf(fit.best, 0), 0.05);
   EXPECT_EQ(fit.profiles[0].slice_verdict, "bounded above only") << "a slice: at its lower bound";
   EXPECT_EQ(fit.profiles[0].verdict, "flat: not identified");

@@ -149,9 +149,9 @@ TEST(SettlingSlewCap, TheErrorsGrowthFromItsStartBindsNearZero) {
   EXPECT_NEAR(SlewRmseCap(SettlingReading::kStays, settling, t, qd, e0, w0), expected, 1e-9);
   // Smaller than the fall alone would allow.
   const double top = b + w0 * settling;
-  EXPECT_LT(expected, std::sqrt(((top * top * top - b * b * b) / (3.0 * w0) +
-                                 b * b * (window - settling)) /
-                                window));
+  EXPECT_LT(expected,
+            std::sqrt(((top * top * top - b * b * b) / (3.0 * w0) + b * b * (window - settling)) /
+                      window));
 }
 
 // The reference's own speed adds to the slew: on a ramp qd = v t, cap(τ) = b + (ω0 + v)(T − τ)
