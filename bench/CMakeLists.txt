@@ -4,6 +4,7 @@ add_library(catalog
   catalog/control_laws.cc
   catalog/plugins.cc
   catalog/tuning_box.cc
+  io/names.cc
   io/format.cc
 )
 target_include_directories(catalog PUBLIC ${PROJECT_SOURCE_DIR})

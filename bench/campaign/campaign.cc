@@ -12,6 +12,7 @@
 #include "bench/io/format.h"
 #include "bench/io/input_error.h"
 #include "bench/io/json_reader.h"
+#include "bench/io/names.h"
 #include "bench/runner/controller_setup.h"
 #include "bench/runner/experiment.h"
 #include "bench/runner/memory_budget.h"
@@ -150,8 +151,10 @@ std::vector<CampaignController> ReadControllers(const nlohmann::json& value,
       throw InputError(file, field,
                        "unknown controller '" + c.law + "'; expected one of " + CatalogNames());
     }
-    if (c.label.empty() || c.label.find_first_of(",\"\n\r") != std::string::npos) {
-      throw InputError(file, field, "expected a label without commas, quotes or line breaks");
+    if (!IsSafeName(c.label)) {
+      throw InputError(file, field,
+                       "label " + QuotedName(c.label) + ": expected " +
+                           std::string(SafeNameRule()) + " (it becomes part of file names)");
     }
     if (!labels.insert(c.label).second) {
       throw InputError(file, field,
@@ -220,10 +223,12 @@ Campaign ReadCampaign(const fs::path& path) {
                            "': results are "
                            "keyed by the file's stem, so stems must differ");
     }
-    s.source = Translate<InputError>({file, field, ""}, [&] { return ReadJsonFile(s.path); });
-    if (s.name.find_first_of(",\"\n\r") != std::string::npos) {
-      throw InputError(file, field, "expected a file name without commas, quotes or line breaks");
+    if (!IsSafeName(s.name)) {
+      throw InputError(file, field,
+                       "the file's stem " + QuotedName(s.name) + " keys its results: expected " +
+                           std::string(SafeNameRule()));
     }
+    s.source = Translate<InputError>({file, field, ""}, [&] { return ReadJsonFile(s.path); });
     campaign.scenarios.push_back(std::move(s));
   }
   campaign.controllers = ReadControllers(r.Required("controllers"), file);

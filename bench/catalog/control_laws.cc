@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "bench/io/names.h"
 #include "controllers/abftsmc/abftsmc.h"
 #include "controllers/computed_torque/computed_torque.h"
 #include "controllers/pid/pid.h"
@@ -91,7 +92,10 @@ void AppendToCatalog(std::vector<LawEntry> entries) {
   std::vector<std::string> names;
   for (const LawEntry& e : entries) {
     const std::string& name = e.law.name;
-    if (name.empty()) throw std::invalid_argument("a law without a name");
+    if (!IsSafeName(name)) {
+      throw std::invalid_argument("law name " + QuotedName(name) + ": expected " +
+                                  std::string(SafeNameRule()));
+    }
     if (FindInCatalog(name) != nullptr ||
         std::find(names.begin(), names.end(), name) != names.end()) {
       throw std::invalid_argument("a second law called '" + name + "'");

@@ -8,6 +8,7 @@
 
 #include "bench/catalog/control_laws.h"
 #include "bench/io/input_error.h"
+#include "bench/io/names.h"
 #include "bench/plugin/plugin_api.h"
 
 namespace eodbench {
@@ -74,6 +75,13 @@ std::vector<std::string> LoadPlugin(const std::filesystem::path& library) {
   if (collector.laws.empty()) throw InputError(file, "--plugin", "it registered no control law");
   std::vector<std::string> names;
   for (const LawEntry& e : collector.laws) {
+    // The name becomes part of file names and fills tables: the one rule (bench/io/names.h),
+    // checked before any of the law's code runs.
+    if (!IsSafeName(e.law.name)) {
+      throw InputError(
+          file, "--plugin",
+          "law name " + QuotedName(e.law.name) + ": expected " + std::string(SafeNameRule()));
+    }
     try {
       if (e.law.defaults) e.law.defaults();
     } catch (const std::exception& x) {

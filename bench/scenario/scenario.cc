@@ -9,6 +9,7 @@
 #include "bench/io/format.h"
 #include "bench/io/input_error.h"
 #include "bench/io/json_reader.h"
+#include "bench/io/names.h"
 #include "bench/plant/effect_table.h"
 
 namespace eodbench {
@@ -223,16 +224,16 @@ Scenario ParseScenario(const nlohmann::json& json, const std::string& file,
   s.description = r.StringOr("description", "");
   if (const nlohmann::json* name = r.Optional("name")) {
     const std::string text = name->is_string() ? name->get<std::string>() : "";
-    const bool ok = !text.empty() && text.size() <= 64 &&
-                    text.find_first_not_of(
-                        "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
-                        "0123456789_.-") == std::string::npos &&
-                    text[0] != '.' && text[0] != '-';
-    if (!ok) {
-      r.Fail("name", "expected 1 to 64 letters, digits, '_', '.' or '-' (not first), got " +
-                         Describe(*name));
+    if (!IsSafeName(text)) {
+      r.Fail("name", "expected " + std::string(SafeNameRule()) + ", got " +
+                         (name->is_string() ? QuotedName(text) : Describe(*name)));
     }
     s.name = text;
+  } else if (!IsSafeName(s.name)) {
+    // Without a "name", the file's stem names the scenario's results and trace files.
+    r.Fail("name", "absent, so the file's stem " + QuotedName(s.name) +
+                       " would name the scenario: expected " + std::string(SafeNameRule()) +
+                       "; give the scenario a \"name\" or rename the file");
   }
   s.paper = r.StringOr("paper", s.name);
   if (const nlohmann::json* model = r.Optional("model")) {

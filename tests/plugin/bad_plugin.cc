@@ -15,6 +15,16 @@ namespace {
   registry.Add({eodbench::MakeControlLaw<eodbench::PidController>("a second pid"), {}});
 #elif defined(BAD_PLUGIN_empty)
   (void)registry;
+#elif defined(BAD_PLUGIN_path_name)
+  // A law name that would walk out of an output folder once it is part of a file name.
+  eodbench::ControlLaw law = eodbench::MakeControlLaw<eodbench::PidController>("renamed pid");
+  law.name = "a/../../../../x";
+  registry.Add({law, {}});
+#elif defined(BAD_PLUGIN_line_break_name)
+  // A law name that would break the tables' lines and a CSV's rows.
+  eodbench::ControlLaw law = eodbench::MakeControlLaw<eodbench::PidController>("renamed pid");
+  law.name = "pid\ncopy";
+  registry.Add({law, {}});
 #elif defined(BAD_PLUGIN_bad_start)
   // What a box written without its start used to become: a search from 0, outside the box.
   eodbench::ControlLaw law = eodbench::MakeControlLaw<eodbench::PidController>("renamed pid");

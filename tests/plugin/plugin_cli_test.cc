@@ -163,7 +163,12 @@ INSTANTIATE_TEST_SUITE_P(
         BadPlugin{"NoLaws", BAD_PLUGIN_empty, "registered no control law"},
         BadPlugin{"StartOutsideItsBox", BAD_PLUGIN_bad_start,
                   "law 'pid_copy', tuning box: 'kp': expected a start in [10, 3000], got 0"},
-        BadPlugin{"NoSuchFile", "/nonexistent/libnothing.so", "no such file"}),
+        BadPlugin{"NoSuchFile", "/nonexistent/libnothing.so", "no such file"},
+        BadPlugin{"NameWithAPath", BAD_PLUGIN_path_name,
+                  "law name 'a/../../../../x': expected 1 to 64 letters, digits, '_', '.' or '-' "
+                  "(not first)"},
+        BadPlugin{"NameWithALineBreak", BAD_PLUGIN_line_break_name,
+                  "law name 'pid\\x0Acopy': expected 1 to 64"}),
     [](const auto& info) { return info.param.name; });
 
 }  // namespace
