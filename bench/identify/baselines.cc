@@ -146,20 +146,9 @@ std::vector<std::vector<double>> LatinHypercube(int n, std::uint64_t seed, const
                                                 const Layout& layout) {
   std::vector<std::vector<double>> points(n, std::vector<double>(layout.size()));
   for (size_t k = 0; k < layout.size(); ++k) {
-    const std::string field = "baseline/" + law + "/" + layout.name(k);
-    std::vector<double> keys(n);
-    std::vector<double> offsets(n);
-    for (int i = 0; i < n; ++i) {
-      const UniformPair u = CounterUniforms(seed, static_cast<std::uint64_t>(i), field);
-      keys[i] = u.u1;
-      offsets[i] = u.u2;
-    }
-    std::vector<int> order(n);
-    std::iota(order.begin(), order.end(), 0);
-    std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return keys[a] < keys[b]; });
-    for (int stratum = 0; stratum < n; ++stratum) {
-      points[order[stratum]][k] = (stratum + offsets[order[stratum]]) / n;
-    }
+    const std::vector<double> column =
+        LatinHypercubeCoordinate(n, seed, "baseline/" + law + "/" + layout.name(k));
+    for (int i = 0; i < n; ++i) points[i][k] = column[i];
   }
   return points;
 }

@@ -107,21 +107,10 @@ std::vector<std::array<double, kFitDimensions>> LatinHypercube(int n, std::uint6
                                                                int latency) {
   std::vector<std::array<double, kFitDimensions>> points(n);
   for (int k = 0; k < kFitDimensions; ++k) {
-    const std::string field =
-        "identify/d" + std::to_string(latency) + "/" + std::string(EffectInfo(kFitEffects[k]).key);
-    std::vector<double> keys(n);
-    std::vector<double> offsets(n);
-    for (int i = 0; i < n; ++i) {
-      const UniformPair u = CounterUniforms(seed, static_cast<std::uint64_t>(i), field);
-      keys[i] = u.u1;
-      offsets[i] = u.u2;
-    }
-    std::vector<int> order(n);
-    std::iota(order.begin(), order.end(), 0);
-    std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return keys[a] < keys[b]; });
-    for (int stratum = 0; stratum < n; ++stratum) {
-      points[order[stratum]][k] = (stratum + offsets[order[stratum]]) / n;
-    }
+    const std::vector<double> column = LatinHypercubeCoordinate(
+        n, seed,
+        "identify/d" + std::to_string(latency) + "/" + std::string(EffectInfo(kFitEffects[k]).key));
+    for (int i = 0; i < n; ++i) points[i][k] = column[i];
   }
   return points;
 }

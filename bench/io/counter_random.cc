@@ -2,6 +2,9 @@
 
 #include <Random123/philox.h>
 
+#include <algorithm>
+#include <numeric>
+
 namespace eodbench {
 namespace {
 
@@ -27,6 +30,24 @@ UniformPair CounterUniforms(std::uint64_t seed, std::uint64_t index, std::string
   const r123::Philox4x64::ctr_type counter = {{index, 0, 0, 0}};
   const r123::Philox4x64::ctr_type out = generator(counter, key);
   return {UnitInterval(out[0]), UnitInterval(out[1])};
+}
+
+std::vector<double> LatinHypercubeCoordinate(int n, std::uint64_t seed, std::string_view stream) {
+  std::vector<double> keys(n);
+  std::vector<double> offsets(n);
+  for (int i = 0; i < n; ++i) {
+    const UniformPair u = CounterUniforms(seed, static_cast<std::uint64_t>(i), stream);
+    keys[i] = u.u1;
+    offsets[i] = u.u2;
+  }
+  std::vector<int> order(n);
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return keys[a] < keys[b]; });
+  std::vector<double> coordinate(n);
+  for (int stratum = 0; stratum < n; ++stratum) {
+    coordinate[order[stratum]] = (stratum + offsets[order[stratum]]) / n;
+  }
+  return coordinate;
 }
 
 }  // namespace eodbench

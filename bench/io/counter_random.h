@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <string_view>
+#include <vector>
 
 namespace eodbench {
 
@@ -18,6 +19,12 @@ struct UniformPair {
   double u2 = 0.0;
 };
 UniformPair CounterUniforms(std::uint64_t seed, std::uint64_t index, std::string_view stream);
+
+// One coordinate of an n-point Latin hypercube in [0, 1): point i lies in stratum perm(i) of n
+// at a uniform position inside it, where perm sorts the first uniforms of (seed, i, stream) and
+// the position is the second. A pure function of (n, seed, stream); a hypercube takes one
+// stream per coordinate.
+std::vector<double> LatinHypercubeCoordinate(int n, std::uint64_t seed, std::string_view stream);
 
 }  // namespace eodbench
 
