@@ -611,15 +611,8 @@ std::string RealArmMarkdown(const IdentifyProcedure& procedure, const FitResult&
   }
   md << "\nPer paper table, |log(ours/paper)| over its out-of-sample cells (the paper's RMSE is "
         "our "
-        "rmse_10s, its IAE our iae_paper = √∫₀¹⁰e²dt):\n\n"
-        "| table | experiment | cells | median | worst | worst cell | settled on one side only |\n"
-        "|---|---|---|---|---|---|---|\n";
-  for (const TableSummary& s : SummarizeTables(prediction->cells, paper)) {
-    md << "| " << s.table << " | " << s.experiment << " | " << s.cells << " | "
-       << FormatFixed(s.median_abs, 3) << " | " << FormatFixed(s.worst_abs, 3) << " | "
-       << s.worst_cell << " | " << s.settling_mismatch << " |\n";
-  }
-  md << "\n";
+        "rmse_10s, its IAE our iae_paper = √∫₀¹⁰e²dt):\n\n";
+  SummaryTable(md, SummarizeTables(prediction->cells, paper));
   for (const char* e : {"exp1", "exp2", "exp3"}) {
     const PaperExperiment* p = paper.Find(e);
     if (p == nullptr) continue;
@@ -642,15 +635,9 @@ std::string RealArmMarkdown(const IdentifyProcedure& procedure, const FitResult&
         "window) "
         "are resized to that, in our directions; the later steps, and the scenarios themselves, "
         "are "
-        "unchanged.\n\n| table | experiment | cells | median | worst | worst cell | settled on one "
-        "side only |\n"
-        "|---|---|---|---|---|---|---|\n";
-  for (const TableSummary& s : SummarizeTables(prediction->paper_steps, paper)) {
-    md << "| " << s.table << " | " << s.experiment << " | " << s.cells << " | "
-       << FormatFixed(s.median_abs, 3) << " | " << FormatFixed(s.worst_abs, 3) << " | "
-       << s.worst_cell << " | " << s.settling_mismatch << " |\n";
-  }
-  md << "\nClaims with these steps: " << Holding(prediction->claims_paper_steps) << " of "
+        "unchanged.\n\n";
+  SummaryTable(md, SummarizeTables(prediction->paper_steps, paper));
+  md << "Claims with these steps: " << Holding(prediction->claims_paper_steps) << " of "
      << prediction->claims_paper_steps.size() << " hold.\n\n";
   ClaimsTable(md, prediction->claims_paper_steps);
   return md.str();
