@@ -330,6 +330,27 @@ FitPoint Rounded(FitPoint p, const FitBounds& bounds) {
   return p;
 }
 
+// The values whose J is inside the band: their range, widened to hold `at` (the fit's value,
+// inside by construction), and whether every value is inside.
+struct InBand {
+  double min = 0.0;
+  double max = 0.0;
+  bool all = true;
+};
+InBand ValuesInBand(const std::vector<double>& values, const std::vector<double>& objective,
+                    double at, double threshold) {
+  InBand band{at, at, true};
+  for (size_t i = 0; i < values.size(); ++i) {
+    if (objective[i] <= threshold) {
+      band.min = std::min(band.min, values[i]);
+      band.max = std::max(band.max, values[i]);
+    } else {
+      band.all = false;
+    }
+  }
+  return band;
+}
+
 // One parameter's profile being built: value -> (J re-optimised, where).
 struct ProfileRow {
   double value;
@@ -584,13 +605,12 @@ FitResult FitObjective(const PointObjective& objective, const FitNumbers& target
     }
     std::stable_sort(all.begin(), all.end(),
                      [](const ProfileRow& a, const ProfileRow& b) { return a.value < b.value; });
-    bool flat = true;
     for (const ProfileRow& row : all) {
       p.values.push_back(row.value);
       p.objective.push_back(row.objective);
       p.argmin.push_back(row.argmin);
-      flat = flat && row.objective <= threshold;
     }
+    const bool flat = ValuesInBand(p.values, p.objective, r.best.x[k], threshold).all;
     p.identified_min = p.identified_max = r.best.x[k];
     for (size_t c = 0; c < chains.size(); ++c) {
       if (chains[c].first != k) continue;
@@ -599,22 +619,13 @@ FitResult FitObjective(const PointObjective& objective, const FitNumbers& target
     const FitBound& searched = bounds.continuous[k];
     p.verdict = RangeVerdict(p.identified_min, p.identified_max, searched, effect.prior, flat);
     // The slice read the same way, on its grid (no refinement: grid resolution).
-    double slice_min = r.best.x[k];
-    double slice_max = r.best.x[k];
-    bool slice_flat = true;
     for (size_t i = 0; i < slice_points.size(); ++i) {
       if (slice_points[i].first != k) continue;
-      const double v = rows[k][slice_points[i].second].value;
-      p.slice_values.push_back(v);
+      p.slice_values.push_back(rows[k][slice_points[i].second].value);
       p.slice.push_back(slice_values[i]);
-      if (slice_values[i] <= threshold) {
-        slice_min = std::min(slice_min, v);
-        slice_max = std::max(slice_max, v);
-      } else {
-        slice_flat = false;
-      }
     }
-    p.slice_verdict = RangeVerdict(slice_min, slice_max, searched, effect.prior, slice_flat);
+    const InBand slice = ValuesInBand(p.slice_values, p.slice, r.best.x[k], threshold);
+    p.slice_verdict = RangeVerdict(slice.min, slice.max, searched, effect.prior, slice.all);
     r.profiles.push_back(std::move(p));
   }
 
@@ -646,40 +657,24 @@ FitResult FitObjective(const PointObjective& objective, const FitNumbers& target
     });
     Profile p;
     p.key = effect.key;
-    bool flat = true;
-    p.identified_min = r.best.latency;
-    p.identified_max = r.best.latency;
     for (size_t g = 0; g < grid.size(); ++g) {
       const double value = grid[g] == r.best.latency ? r.at_best.objective : at[g].value;
       p.values.push_back(grid[g]);
       p.objective.push_back(value);
       p.argmin.push_back(grid[g] == r.best.latency ? r.best : at[g].point);
       r.best_per_latency.push_back(value);
-      if (value <= threshold) {
-        p.identified_min = std::min<double>(p.identified_min, grid[g]);
-        p.identified_max = std::max<double>(p.identified_max, grid[g]);
-      } else {
-        flat = false;
-      }
       FitPoint q = r.best;
       q.latency = grid[g];
       p.slice_values.push_back(grid[g]);
       p.slice.push_back(grid[g] == r.best.latency ? r.at_best.objective : evaluate.J(q));
     }
-    bool slice_flat = true;
-    double slice_min = r.best.latency;
-    double slice_max = r.best.latency;
-    for (size_t g = 0; g < grid.size(); ++g) {
-      if (p.slice[g] <= threshold) {
-        slice_min = std::min<double>(slice_min, grid[g]);
-        slice_max = std::max<double>(slice_max, grid[g]);
-      } else {
-        slice_flat = false;
-      }
-    }
+    const InBand profile = ValuesInBand(p.values, p.objective, r.best.latency, threshold);
+    const InBand slice = ValuesInBand(p.slice_values, p.slice, r.best.latency, threshold);
+    p.identified_min = profile.min;
+    p.identified_max = profile.max;
     const FitBound searched{static_cast<double>(grid.front()), static_cast<double>(grid.back())};
-    p.verdict = RangeVerdict(p.identified_min, p.identified_max, searched, effect.prior, flat);
-    p.slice_verdict = RangeVerdict(slice_min, slice_max, searched, effect.prior, slice_flat);
+    p.verdict = RangeVerdict(profile.min, profile.max, searched, effect.prior, profile.all);
+    p.slice_verdict = RangeVerdict(slice.min, slice.max, searched, effect.prior, slice.all);
     r.profiles.push_back(std::move(p));
   }
   Say(options, "identify: profiles done");
