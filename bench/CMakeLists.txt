@@ -24,6 +24,7 @@ add_library(bench
   campaign/sweep.cc
   identify/baselines.cc
   identify/default_arm.cc
+  identify/fit_bounds.cc
   identify/identify.cc
   identify/identify_report.cc
   identify/prediction.cc
