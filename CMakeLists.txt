@@ -53,6 +53,14 @@ find_package(tinyxml2 REQUIRED)  # Debian: libtinyxml2-dev; edits the MJCF for b
 include(GNUInstallDirs)
 set(EODBENCH_INSTALL_DATADIR "${CMAKE_INSTALL_FULL_DATADIR}/eodbench")
 configure_file(bench/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/bench/version.h @ONLY)
+# The git describe of the tree, regenerated at every build (cmake/BuildId.cmake): the build a
+# result names in its provenance (bench/report/provenance.h).
+set(EODBENCH_BUILD_ID_CC ${CMAKE_CURRENT_BINARY_DIR}/generated/bench/build_id.cc)
+set(build_id_command ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}
+                     -DOUT=${EODBENCH_BUILD_ID_CC} -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/BuildId.cmake)
+execute_process(COMMAND ${build_id_command})
+add_custom_target(build_id_text ALL COMMAND ${build_id_command} BYPRODUCTS ${EODBENCH_BUILD_ID_CC}
+                  COMMENT "" VERBATIM)
 
 add_subdirectory(controllers)
 add_subdirectory(bench)

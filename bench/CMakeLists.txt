@@ -6,9 +6,10 @@ add_library(catalog
   catalog/tuning_box.cc
   io/names.cc
   io/format.cc
+  io/sha256.cc
 )
 target_include_directories(catalog PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(catalog PUBLIC controllers ${CMAKE_DL_LIBS})
+target_link_libraries(catalog PUBLIC controllers ${CMAKE_DL_LIBS} PRIVATE OpenSSL::Crypto)  # a plugin's SHA-256
 set_target_properties(catalog PROPERTIES POSITION_INDEPENDENT_CODE ON)  # as controllers, whose PCH it reuses
 target_precompile_headers(catalog REUSE_FROM controllers)
 
@@ -60,6 +61,7 @@ add_library(bench
   runner/memory_budget.cc
   runner/model_cache.cc
   runner/prepared_scenario.cc
+  runner/provenance.cc
   runner/run_plan.cc
   runner/run_report.cc
   runner/simulation.cc
@@ -73,7 +75,9 @@ add_library(bench
   tuning/nelder_mead.cc
   tuning/box_overrides.cc
   tuning/tuner.cc
+  ${EODBENCH_BUILD_ID_CC}
 )
+add_dependencies(bench build_id_text)
 target_include_directories(bench PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/generated)
 target_link_libraries(bench PUBLIC catalog controllers mujoco::mujoco nlohmann_json::nlohmann_json
                                    Threads::Threads ${CMAKE_DL_LIBS}

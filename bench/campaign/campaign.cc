@@ -1,21 +1,22 @@
 #include "bench/campaign/campaign.h"
 
-#include <openssl/evp.h>
-
 #include <cmath>
 #include <memory>
 #include <set>
 #include <stdexcept>
 
 #include "bench/campaign/sampler.h"
+#include "bench/catalog/plugins.h"
 #include "bench/io/files.h"
 #include "bench/io/format.h"
 #include "bench/io/input_error.h"
 #include "bench/io/json_reader.h"
 #include "bench/io/names.h"
+#include "bench/io/sha256.h"
 #include "bench/runner/controller_setup.h"
 #include "bench/runner/experiment.h"
 #include "bench/runner/memory_budget.h"
+#include "bench/runner/provenance.h"
 #include "bench/scenario/set_at_pointer.h"
 #include "bench/version.h"
 
@@ -23,21 +24,6 @@ namespace eodbench {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string Sha256Hex(const std::string& text) {
-  unsigned char digest[EVP_MAX_MD_SIZE];
-  unsigned int size = 0;
-  if (EVP_Digest(text.data(), text.size(), digest, &size, EVP_sha256(), nullptr) != 1) {
-    throw std::runtime_error("SHA-256 failed (OpenSSL)");
-  }
-  static const char* kHex = "0123456789abcdef";
-  std::string hex;
-  for (unsigned int i = 0; i < size; ++i) {
-    hex += kHex[digest[i] >> 4];
-    hex += kHex[digest[i] & 15];
-  }
-  return hex;
-}
 
 // [a, b] of two finite numbers with a <= b (and a > 0 for a log scale).
 std::pair<double, double> ReadPair(const nlohmann::json& value, const std::string& file,
@@ -195,6 +181,46 @@ long long Campaign::Runs() const {
          static_cast<long long>(controllers.size());
 }
 
+namespace {
+
+// What a campaign's runs read, each under a name a message can show: the campaign (its JSON
+// re-serialised with sorted keys, so a reformatting is not a change), each base scenario
+// likewise, every file each scenario's model reads (ModelFiles: the MJCF, what it includes,
+// its meshes), the plugin library of each law it runs, and eodbench's version. Also the
+// digests of those files for the provenance of its results.
+std::vector<std::pair<std::string, std::string>> CampaignIdentity(const Campaign& campaign,
+                                                                  const nlohmann::json& json,
+                                                                  std::vector<FileDigest>* inputs) {
+  std::vector<std::pair<std::string, std::string>> identity;
+  identity.emplace_back("eodbench version", kVersion);
+  identity.emplace_back("campaign file " + ShownPath(campaign.file), Sha256Hex(json.dump()));
+  inputs->push_back(InputDigest("campaign", campaign.file));
+  for (const CampaignScenario& s : campaign.scenarios) {
+    identity.emplace_back("scenario " + ShownPath(s.path), Sha256Hex(s.source.dump()));
+    const Scenario parsed = ParseScenario(s.source, s.path.string(), s.path.parent_path());
+    for (FileDigest& d : ScenarioDigests(s.path, parsed.model)) inputs->push_back(std::move(d));
+  }
+  *inputs = Unique(std::move(*inputs));
+  for (const FileDigest& d : *inputs) {
+    if (d.role == "model" || d.role == "model file") {
+      identity.emplace_back(d.role + " " + d.path, d.sha256);
+    }
+  }
+  std::set<std::string> laws;
+  for (const CampaignController& c : campaign.controllers) laws.insert(c.law);
+  for (const LoadedPlugin& plugin : LoadedPlugins()) {
+    for (const std::string& law : plugin.laws) {
+      if (laws.count(law) > 0) {
+        identity.emplace_back("plugin " + plugin.library.string() + " (law '" + law + "')",
+                              plugin.sha256);
+      }
+    }
+  }
+  return identity;
+}
+
+}  // namespace
+
 Campaign ReadCampaign(const fs::path& path) {
   const nlohmann::json json = ReadJsonFile(path);
   Campaign campaign;
@@ -284,12 +310,9 @@ Campaign ReadCampaign(const fs::path& path) {
     }
   }
 
-  std::string canonical = std::string("eodbench campaign\n") + kVersion + "\n" + json.dump() + "\n";
-  for (const CampaignScenario& s : campaign.scenarios) {
-    canonical += s.name + "\n" + s.source.dump() + "\n";
-    const Scenario parsed = ParseScenario(s.source, s.path.string(), s.path.parent_path());
-    canonical += ReadTextFile(parsed.model) + "\n";
-  }
+  campaign.identity = CampaignIdentity(campaign, json, &campaign.inputs);
+  std::string canonical = "eodbench campaign identity\n";
+  for (const auto& [what, digest] : campaign.identity) canonical += what + "\t" + digest + "\n";
   campaign.hash = Sha256Hex(canonical);
   return campaign;
 }

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "bench/metrics/metric_table.h"
+#include "bench/runner/provenance.h"
 #include "bench/runner/run_plan.h"
 
 namespace eodbench {
@@ -60,10 +61,14 @@ struct Campaign {
   std::vector<std::pair<std::string, nlohmann::json>> set;  // fixed overrides, in key order
   std::vector<VariedField> vary;                            // in pointer order
   Metric score = Metric::kIae;  // the metric (summed over the joints) of the pairwise comparison
-  // SHA-256 (hex) of the campaign's canonical form: the file's JSON re-serialised with sorted
-  // keys, each base scenario's likewise, and the eodbench version. A results folder is
-  // refused by a campaign with another hash.
-  std::string hash;
+  // What the campaign's runs read, as (what, SHA-256 hex) in a fixed order: eodbench's
+  // version, the campaign file and each base scenario (their JSON re-serialised with sorted
+  // keys), every file each scenario's model reads (the MJCF, its <include>s, meshes,
+  // textures), and the plugin library of each law it runs. A results folder keeps it
+  // (campaign.json) and is refused, naming what changed, by a campaign whose identity differs.
+  std::vector<std::pair<std::string, std::string>> identity;
+  std::string hash;                // SHA-256 of `identity`, one "what<TAB>digest" line each
+  std::vector<FileDigest> inputs;  // the campaign, scenario and model files, for provenance
 
   // runs in the campaign: samples x scenarios x controllers.
   long long Runs() const;

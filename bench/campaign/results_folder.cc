@@ -4,6 +4,7 @@
 #include <sys/file.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <nlohmann/json.hpp>
@@ -14,6 +15,7 @@
 #include "bench/io/input_error.h"
 #include "bench/io/json_reader.h"
 #include "bench/io/temporaries.h"
+#include "bench/runner/provenance.h"
 #include "bench/version.h"
 
 namespace eodbench {
@@ -21,6 +23,41 @@ namespace {
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
+
+// Short digests for messages.
+std::string Short(const std::string& digest) { return digest.substr(0, 12) + "…"; }
+
+// Why a folder's campaign.json (`meta`) is not this campaign's: the first entry of the identity
+// that differs, or another campaign altogether.
+std::string WhatChanged(const nlohmann::json& meta, const Campaign& campaign) {
+  const nlohmann::json* theirs =
+      meta.is_object() && meta.contains("identity") && meta["identity"].is_object()
+          ? &meta["identity"]
+          : nullptr;
+  const std::string file = fs::path(campaign.file).filename().string();
+  if (theirs == nullptr || !theirs->contains("campaign file " + ShownPath(campaign.file))) {
+    const std::string hash = meta.is_object() && meta.contains("hash") && meta["hash"].is_string()
+                                 ? meta["hash"].get<std::string>()
+                                 : "";
+    return "another campaign (hash " + Short(hash) + ", " + file + "'s is " + Short(campaign.hash) +
+           ")";
+  }
+  for (const auto& [what, digest] : campaign.identity) {
+    const auto it = theirs->find(what);
+    if (it == theirs->end()) return file + " with other inputs: " + what + " was not read then";
+    const std::string before = it->is_string() ? it->get<std::string>() : "";
+    if (before != digest) {
+      return "another build of " + file + ": " + what + " changed (" + Short(before) + " then, " +
+             Short(digest) + " now)";
+    }
+  }
+  for (const auto& [what, digest] : theirs->items()) {
+    const bool ours = std::any_of(campaign.identity.begin(), campaign.identity.end(),
+                                  [&](const auto& entry) { return entry.first == what; });
+    if (!ours) return file + " with other inputs: " + what + " was read then and is not now";
+  }
+  return "another campaign (its hash differs)";
+}
 
 }  // namespace
 
@@ -51,10 +88,12 @@ void ClaimFolder(const fs::path& out, const Campaign& campaign) {
                                  ? j["hash"].get<std::string>()
                                  : "";
     if (hash != campaign.hash) {
+      const std::string what = WhatChanged(j, campaign);
       throw InputError(out.string(), kCampaignMetaFile,
-                       "this folder holds another campaign's results (hash " + hash.substr(0, 12) +
-                           "…, this campaign's is " + campaign.hash.substr(0, 12) +
-                           "…); use another --out");
+                       "this folder holds the results of " + what +
+                           (what.starts_with("another campaign")
+                                ? "; use another --out"
+                                : "; use another --out, or restore what changed"));
     }
     return;
   }
@@ -78,11 +117,15 @@ void ClaimFolder(const fs::path& out, const Campaign& campaign) {
 }
 
 void WriteMeta(const fs::path& out, const Campaign& campaign) {
+  nlohmann::json identity = nlohmann::json::object();
+  for (const auto& [what, digest] : campaign.identity) identity[what] = digest;
   const nlohmann::json meta = {
       {"campaign", fs::absolute(campaign.file).lexically_normal().string()},
       {"hash", campaign.hash},
       {"runs", campaign.Runs()},
-      {"eodbench", kVersion}};
+      {"eodbench", kVersion},
+      {"identity", identity},
+      {"provenance", ProvenanceJson(campaign.inputs)}};
   WriteFileAtomically(out / kCampaignMetaFile, meta.dump(2) + "\n");
 }
 

@@ -30,10 +30,14 @@ class FolderLock {
 
 // Whose folder `out` is: it passes for a new or empty folder, or one whose campaign.json has
 // this campaign's hash. InputError (exit 2) for another campaign's folder, a file, or a folder
-// of other files, before anything is touched.
+// of other files, before anything is touched. For the same campaign file with another
+// identity (an edited scenario or model file, a rebuilt plugin, another eodbench version), the
+// message names the first entry that changed.
 void ClaimFolder(const std::filesystem::path& out, const Campaign& campaign);
 
-// DIR/campaign.json: the campaign file's absolute path, its hash, its runs, eodbench's version.
+// DIR/campaign.json: the campaign file's absolute path, its hash, its runs, eodbench's version,
+// its identity ({"what": "sha256"}) and the provenance of its results (the build, the plugins,
+// the input files' digests: bench/runner/provenance.h).
 void WriteMeta(const std::filesystem::path& out, const Campaign& campaign);
 
 }  // namespace eodbench

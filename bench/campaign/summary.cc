@@ -5,6 +5,8 @@
 #include <sstream>
 
 #include "bench/io/format.h"
+#include "bench/runner/provenance.h"
+#include "bench/version.h"
 
 namespace eodbench {
 namespace {
@@ -147,6 +149,7 @@ json SummaryJson(const Campaign& campaign, const CampaignSummary& summary) {
                      {"a_beats_b_finished", ShareJson(p.a_beats_b_finished)}});
   }
   out["pairs"] = pairs;
+  out["provenance"] = ProvenanceJson(campaign.inputs);
   return out;
 }
 
@@ -165,6 +168,8 @@ std::string SummaryMarkdown(const Campaign& campaign, const CampaignSummary& sum
         "joint never settled or limit-cycled above 0.5° peak to peak. CVaR95: the mean of "
         "the worst 5 % of the runs. campaigns/README.md defines every figure.\n\n";
   if (!campaign.description.empty()) md << campaign.description << "\n\n";
+  md << "Made by eodbench " << kVersion << " (git " << kGitDescribe << "); the digests of what it "
+     << "read (campaign, scenarios, model files, plugins) are in summary.json (`provenance`).\n\n";
   for (std::size_t s = 0; s < campaign.scenarios.size(); ++s) {
     md << "## " << campaign.scenarios[s].name << "\n\n"
        << "| controller | failure share [95 % interval] | score n | mean | p5 | median | p95 | "

@@ -9,6 +9,7 @@
 #include "bench/catalog/control_laws.h"
 #include "bench/io/input_error.h"
 #include "bench/io/names.h"
+#include "bench/io/sha256.h"
 #include "bench/plugin/plugin_api.h"
 
 namespace eodbench {
@@ -33,8 +34,12 @@ std::vector<std::string> LoadPlugin(const std::filesystem::path& library) {
   if (!std::filesystem::is_regular_file(library, ec)) {
     throw InputError(file, "--plugin", "expected a shared library (.so), found no such file");
   }
+  // What a result names as this plugin (bench/runner/provenance.h), and what a campaign
+  // folder is bound to: the bytes about to be loaded.
+  const std::filesystem::path absolute = std::filesystem::absolute(library).lexically_normal();
+  const std::string sha256 = Sha256OfFile(absolute);
   // RTLD_LOCAL: a plugin's own copy of the controllers library stays its own.
-  void* handle = ::dlopen(std::filesystem::absolute(library).c_str(), RTLD_NOW | RTLD_LOCAL);
+  void* handle = ::dlopen(absolute.c_str(), RTLD_NOW | RTLD_LOCAL);
   if (handle == nullptr) {
     throw InputError(file, "--plugin", std::string("cannot load it: ") + ::dlerror());
   }
@@ -91,7 +96,7 @@ std::vector<std::string> LoadPlugin(const std::filesystem::path& library) {
   }
   Translate<std::invalid_argument>({file, "--plugin", ""},
                                    [&] { AppendToCatalog(std::move(collector.laws)); });
-  Loaded().push_back({library, name, names});
+  Loaded().push_back({absolute, name, names, sha256, record->abi_version});
   return names;
 }
 

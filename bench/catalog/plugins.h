@@ -27,9 +27,11 @@ std::vector<std::filesystem::path> PluginPathLibraries();
 
 // The plugins loaded so far and the laws each added, for --help and the reports.
 struct LoadedPlugin {
-  std::filesystem::path library;
+  std::filesystem::path library;  // absolute, as loaded
   std::string name;
   std::vector<std::string> laws;
+  std::string sha256;  // of the library's bytes, read just before it was loaded
+  int abi = 0;         // the plugin ABI it was built for (EODBENCH_PLUGIN_ABI_VERSION)
 };
 const std::vector<LoadedPlugin>& LoadedPlugins();
 

@@ -9,6 +9,7 @@
 #include "bench/io/output_set.h"
 #include "bench/runner/experiment.h"
 #include "bench/runner/memory_budget.h"
+#include "bench/runner/provenance.h"
 #include "bench/runner/run_report.h"
 
 namespace eodbench {
@@ -52,7 +53,13 @@ void Run(const RunOptions& options) {
       MujocoStopped(scenario.file, scenario.model),
       [&] { return SimulateAndScore(prepared, *built.controller, &metrics); });
   if (trace) outputs.Put(*trace, TraceCsv(result.trace));
-  if (report) outputs.Put(*report, RunReport(scenario, built, result, metrics).dump(2) + "\n");
+  if (report) {
+    std::vector<FileDigest> inputs = ScenarioDigests(options.scenario, scenario.model);
+    if (options.params) inputs.push_back(InputDigest("params", *options.params));
+    if (options.voltages) inputs.push_back(InputDigest("voltages", *options.voltages));
+    outputs.Put(*report,
+                RunReport(scenario, built, result, metrics, ProvenanceJson(inputs)).dump(2) + "\n");
+  }
   outputs.Commit();
 
   // When the trace went to stdout, stdout holds only the trace.

@@ -93,13 +93,13 @@ void ScanFileAttributes(std::string_view text, std::vector<std::string>* files,
   }
 }
 
-// Every file the model names, where MuJoCo would look for it (beside the model, or under
-// meshdir/texturedir), that exists must be a regular file within the input size cap; the
-// ones that do not exist are left to MuJoCo's own message. Included MJCF is scanned too.
-void CheckModelFiles(const std::filesystem::path& model) {
+}  // namespace
+
+std::vector<std::filesystem::path> ModelFiles(const std::filesystem::path& model) {
   namespace fs = std::filesystem;
   const fs::path folder = model.parent_path();
   std::vector<std::string> files, folders, includes;
+  std::vector<fs::path> found = {model};
   std::vector<fs::path> pending = {model};
   std::vector<fs::path> scanned;
   size_t checked = 0;
@@ -124,6 +124,8 @@ void CheckModelFiles(const std::filesystem::path& model) {
         if (::stat(candidate.c_str(), &st) != 0) continue;
         Translate<InputError>({model.string(), "file \"" + file + "\"", ""},
                               [&] { CheckInputFile(candidate, kMaxInputBytes, "file"); });
+        const fs::path normal = candidate.lexically_normal();
+        if (std::find(found.begin(), found.end(), normal) == found.end()) found.push_back(normal);
       }
     }
     // MuJoCo 2.2 resolves <include> against the model's folder.
@@ -132,9 +134,8 @@ void CheckModelFiles(const std::filesystem::path& model) {
       if (IdentifyFile(path)) pending.push_back(path);
     }
   }
+  return found;
 }
-
-}  // namespace
 
 void InstallMujocoHandlers() {
   static std::once_flag once;
@@ -147,7 +148,7 @@ void InstallMujocoHandlers() {
 ModelPtr LoadModel(const std::filesystem::path& path) {
   InstallMujocoHandlers();
   CheckInputFile(path, kMaxInputBytes, "model file");
-  CheckModelFiles(path);
+  (void)ModelFiles(path);  // checks each file before MuJoCo opens it
   char error[1000] = "";
   mjModel* raw = mj_loadXML(path.c_str(), nullptr, error, sizeof(error));
   if (raw == nullptr) {

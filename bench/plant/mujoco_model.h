@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <memory>
 #include <stdexcept>
+#include <vector>
 
 #include "controllers/common/plant_parameters.h"
 
@@ -21,6 +22,14 @@ using DataPtr = std::unique_ptr<mjData, decltype(&mj_deleteData)>;
 // kMaxInputBytes (bench/io/files.h): a FIFO would block MuJoCo's open. Also checks that it is
 // an EOD-3-shaped model (see ReadPlantParameters).
 ModelPtr LoadModel(const std::filesystem::path& path);
+
+// Every file a model reads, each once, in the order found: the MJCF itself, then every file it
+// (or an MJCF it includes) names that exists where MuJoCo 2.2 would look for it: beside the
+// model, or under <compiler meshdir/texturedir> (<include>, meshes, height fields, textures,
+// skins). Each must be a regular file of at most kMaxInputBytes (InputError otherwise); one
+// that does not exist is left out, for MuJoCo's own message. A campaign's identity and a
+// result's provenance hash these (bench/runner/provenance.h).
+std::vector<std::filesystem::path> ModelFiles(const std::filesystem::path& model);
 
 // A deep copy, so one run can set its payload without touching anyone else's model.
 ModelPtr CopyModel(const mjModel& model);

@@ -131,6 +131,15 @@ Tables BuildTables(const TablesOptions& options, const PaperTables& paper,
                             static_cast<double>(tables.controllers.size());
   }
 
+  for (const PreparedScenario& p : scenarios) {
+    for (FileDigest& d : ScenarioDigests(p.scenario.file, p.scenario.model)) {
+      tables.inputs.push_back(std::move(d));
+    }
+  }
+  for (const auto& [law, file] : options.params)
+    tables.inputs.push_back(InputDigest("params", file));
+  tables.inputs = Unique(std::move(tables.inputs));
+
   tables.paper = paper;
   size_t next = 0;
   for (const TablesSection& section : options.sections) {
@@ -265,6 +274,7 @@ json TablesJson(const Tables& tables) {
   out["paper_window_note"] = {{"sum_log2_rmse_whole_run", tables.paper_window_note.whole_run},
                               {"sum_log2_rmse_first_10s", tables.paper_window_note.first_10s},
                               {"rows", rows}};
+  out["provenance"] = ProvenanceJson(tables.inputs);
   return out;
 }
 

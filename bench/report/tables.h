@@ -11,6 +11,7 @@
 #include "bench/metrics/metrics.h"
 #include "bench/report/claims.h"
 #include "bench/report/paper.h"
+#include "bench/runner/provenance.h"
 #include "bench/runner/simulation.h"
 #include "controllers/common/parameters.h"
 
@@ -112,9 +113,10 @@ struct Tables {
   PaperTables paper;
   PaperIaeNote paper_iae_note;
   PaperWindowNote paper_window_note;
-  int jobs = 1;                // timing.json only
-  double physics_steps = 0.0;  // timing.json only
-  double wall_seconds = 0.0;   // timing.json only
+  std::vector<FileDigest> inputs;  // every scenario, model and --params file read, once each
+  int jobs = 1;                    // timing.json only
+  double physics_steps = 0.0;      // timing.json only
+  double wall_seconds = 0.0;       // timing.json only
 
   const TableRun& Run(size_t scenario, size_t controller) const {
     return runs[scenario * controllers.size() + controller];
@@ -147,7 +149,8 @@ PaperWindowNote MakePaperWindowNote(const Tables& tables);
 // bench/metrics/metrics.h, segments and pulses included), "parameters"} or {"status":
 // "diverged", "failure": {"time", "reason"}, "joints": null}}}, "sections": [{"title", "kind",
 // "scenarios", "claims", "claims_on_paper_numbers"}], "paper", "paper_iae_note",
-// "paper_window_note"}. Reproducible bit for bit.
+// "paper_window_note", "provenance" (bench/runner/provenance.h)}. Reproducible bit for bit by
+// the same build: "provenance" names the build (its git describe).
 nlohmann::json TablesJson(const Tables& tables);
 
 // timing.json: wall clock of the runs and of the whole command (not reproducible).

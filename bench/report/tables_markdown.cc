@@ -5,8 +5,11 @@
 #include <utility>
 
 #include "bench/catalog/control_laws.h"
+#include "bench/catalog/plugins.h"
 #include "bench/io/format.h"
 #include "bench/metrics/metric_table.h"
+#include "bench/runner/provenance.h"
+#include "bench/version.h"
 
 namespace eodbench {
 namespace {
@@ -192,6 +195,19 @@ void PaperIaeNoteText(std::ostringstream& md, const Tables& tables) {
      << "whole run are in the second table of each experiment.\n\n";
 }
 
+// Which build made these numbers, and from which inputs (their digests are in tables.json).
+std::string BuildLine(const Tables& tables) {
+  std::string plugins;
+  for (const LoadedPlugin& p : LoadedPlugins()) {
+    plugins += (plugins.empty() ? "" : ", ") + p.library.filename().string() + " (sha256 " +
+               p.sha256.substr(0, 12) + ")";
+  }
+  return std::string("Made by eodbench ") + kVersion + " (git " + kGitDescribe + ") from " +
+         std::to_string(tables.inputs.size()) +
+         " input files, whose SHA-256 digests are in tables.json (`provenance`)" +
+         (plugins.empty() ? "" : "; plugins: " + plugins) + ".";
+}
+
 }  // namespace
 
 std::string TablesMarkdown(const Tables& tables) {
@@ -204,7 +220,8 @@ std::string TablesMarkdown(const Tables& tables) {
         "our errors computed the way the paper appears to have computed its columns, over the "
         "first 10 s: RMSE₁₀ = √((1/10) ∫₀¹⁰ e² dt) in deg and IAE (paper) = √(∫₀¹⁰ e² dt); see "
         "the note after the first section. The metrics are defined in bench/metrics/README.md "
-        "and the scenarios in scenarios/README.md.\n\n";
+        "and the scenarios in scenarios/README.md.\n\n"
+     << BuildLine(tables) << "\n\n";
   bool noted = false;
   for (const SectionResult& section : tables.sections) {
     md << "## " << section.title << "\n\n";

@@ -1,5 +1,6 @@
 #include "bench/runner/experiment.h"
 
+#include "bench/runner/provenance.h"
 #include "bench/runner/run_report.h"
 
 namespace eodbench {
@@ -20,7 +21,9 @@ ExperimentRun RunExperiment(const PreparedScenario& prepared, const ControllerRe
   ExperimentRun run;
   run.controller = MakeRunPlan(prepared, request);
   run.result = SimulateAndScore(prepared, *run.controller.controller, &run.metrics);
-  run.report = RunReport(prepared.scenario, run.controller, run.result, run.metrics);
+  run.report =
+      RunReport(prepared.scenario, run.controller, run.result, run.metrics,
+                ProvenanceJson(ScenarioDigests(prepared.scenario.file, prepared.scenario.model)));
   return run;
 }
 

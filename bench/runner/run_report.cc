@@ -42,7 +42,8 @@ std::vector<JointMetrics> ComputeRunMetrics(const RunResult& result, const Vec3&
 }
 
 nlohmann::json RunReport(const Scenario& scenario, const RunPlan& controller,
-                         const RunResult& result, const std::vector<JointMetrics>& metrics) {
+                         const RunResult& result, const std::vector<JointMetrics>& metrics,
+                         const nlohmann::json& provenance) {
   nlohmann::json j;
   j["scenario"] = scenario.name;
   j["controller"] = controller.name;
@@ -56,6 +57,7 @@ nlohmann::json RunReport(const Scenario& scenario, const RunPlan& controller,
   j["parameters"] = ParametersToJson(controller.parameters);
   j["scenario_definition"] = scenario.source;
   j["versions"] = {{"eodbench", kVersion}, {"mujoco", mj_versionString()}};
+  j["provenance"] = provenance;
   j["timing"] = {{"wall_time_s", result.wall_seconds},
                  {"update_ns_mean", result.update_ns_mean},
                  {"update_ns_max", result.update_ns_max}};

@@ -21,10 +21,12 @@ std::vector<JointMetrics> ComputeRunMetrics(const RunResult& result, const Vec3&
                                             std::span<const TorquePulse> pulses = {});
 
 // The run's JSON record (DIR/<scenario>-<controller>.json): status, metrics, the scenario and
-// the parameters used, versions, and timing. "deterministic" holds what is bit-for-bit
-// repeatable; "timing" what is not (wall clock).
+// the parameters used, versions, what made it (`provenance`, bench/runner/provenance.h: the
+// build, the plugins, and the digests of the scenario file, its model and every other input)
+// and timing. "timing" holds what is not bit-for-bit repeatable (wall clock).
 nlohmann::json RunReport(const Scenario& scenario, const RunPlan& controller,
-                         const RunResult& result, const std::vector<JointMetrics>& metrics);
+                         const RunResult& result, const std::vector<JointMetrics>& metrics,
+                         const nlohmann::json& provenance);
 
 }  // namespace eodbench
 

@@ -31,14 +31,15 @@ TEST(Divergence, NonFiniteCommandStopsTheRunWithTimeAndReason) {
   const RunPlan built{.name = "failing"};
   const auto metrics = ComputeRunMetrics(result, prepared.voltage_limit);
   EXPECT_TRUE(metrics.empty());
-  const nlohmann::json report = RunReport(prepared.scenario, built, result, metrics);
+  const nlohmann::json report =
+      RunReport(prepared.scenario, built, result, metrics, nlohmann::json::object());
   EXPECT_EQ(report["status"], "diverged");
   EXPECT_DOUBLE_EQ(report["failure"]["time"].get<double>(), 1.5);
   EXPECT_TRUE(report["metrics"].is_null());
   const std::string text = report.dump();
   EXPECT_EQ(text.find("NaN"), std::string::npos);
-  EXPECT_EQ(text.find("nan"), std::string::npos);
-  EXPECT_EQ(text.find("inf"), std::string::npos);
+  EXPECT_EQ(text.find(":nan"), std::string::npos);  // "provenance" holds the letters too
+  EXPECT_EQ(text.find(":inf"), std::string::npos);
   const std::string csv = TraceCsv(result.trace);
   EXPECT_EQ(csv.find("nan"), std::string::npos);
   EXPECT_EQ(csv.find("inf"), std::string::npos);

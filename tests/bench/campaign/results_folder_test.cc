@@ -15,6 +15,7 @@
 #include "bench/campaign/campaign.h"
 #include "bench/io/input_error.h"
 #include "bench/io/json_reader.h"
+#include "bench/runner/provenance.h"
 #include "bench/version.h"
 #include "tests/bench/scratch_folder.h"
 
@@ -44,8 +45,9 @@ class ResultsFolderTest : public testing::ScratchFolder {
   // The refusal of Out() whose campaign.json has a hash starting `held`, by a campaign whose
   // hash starts `claiming`.
   std::string AnotherCampaigns(const std::string& held, const std::string& claiming) const {
-    return Out().string() + ": campaign.json: this folder holds another campaign's results (hash " +
-           held + "…, this campaign's is " + claiming + "…); use another --out";
+    return Out().string() +
+           ": campaign.json: this folder holds the results of another campaign (hash " + held +
+           "…, small.json's is " + claiming + "…); use another --out";
   }
   const Campaign ours_ = WithHash(std::string(64, 'a'));
   const Campaign theirs_ = WithHash(std::string(64, 'b'));
@@ -84,10 +86,13 @@ TEST_F(ResultsFolderTest, WriteMetaRecordsTheCampaignAndClaimsTheFolderForItAlon
   WriteMeta(Out(), ours_);
   const nlohmann::json meta = ReadJsonFile(Out() / kCampaignMetaFile);
   const std::string campaign = fs::absolute(ours_.file).lexically_normal().string();
-  EXPECT_EQ(
-      meta,
-      nlohmann::json(
-          {{"campaign", campaign}, {"hash", ours_.hash}, {"runs", 3}, {"eodbench", kVersion}}));
+  EXPECT_EQ(meta["campaign"], campaign);
+  EXPECT_EQ(meta["hash"], ours_.hash);
+  EXPECT_EQ(meta["runs"], 3);
+  EXPECT_EQ(meta["eodbench"], kVersion);
+  EXPECT_EQ(meta["identity"], nlohmann::json::object());  // this test's campaign reads nothing
+  EXPECT_EQ(meta["provenance"]["build"]["version"], kVersion);
+  EXPECT_EQ(meta["provenance"]["build"]["git"], kGitDescribe);
   Write("out/runs.csv", "run\n");  // the campaign's own files do not matter then
   EXPECT_NO_THROW(ClaimFolder(Out(), ours_));
   EXPECT_EQ(ClaimError(Out(), theirs_), AnotherCampaigns("aaaaaaaaaaaa", "bbbbbbbbbbbb"));
