@@ -19,6 +19,9 @@ add_library(bench
   campaign/results_folder.cc
   campaign/run_row.cc
   campaign/sampler.cc
+  campaign/paired.cc
+  campaign/paired_comparison.cc
+  campaign/paired_runs.cc
   campaign/statistics.cc
   campaign/summary.cc
   campaign/sweep.cc
@@ -100,6 +103,7 @@ add_executable(eodbench
   cli/conform_command.cc
   cli/sensitivity_command.cc
   cli/identify_command.cc
+  cli/compare_command.cc
   cli/list_command.cc
 )
 target_link_libraries(eodbench PRIVATE bench conformance CLI11::CLI11)
