@@ -35,17 +35,35 @@ json ShareJson(const Share& s) {
 
 std::string F(double v, int digits = 3) { return FormatFixed(v, digits); }
 
+constexpr const char* kPairedLegend =
+    "Paired differences A − B of each metric summed over the joints, over the samples where "
+    "both runs finished with a value (negative: A lower, i.e. better): the mean with its "
+    "percentile-bootstrap 95 % interval, the Wilcoxon signed-rank and sign tests' two-sided "
+    "p-values (≈: the signed-rank test's normal approximation) with their Holm-corrected "
+    "values over every pair × metric of this scenario in brackets, Cohen's d_z (mean / sd of "
+    "the differences), the matched-pairs rank-biserial correlation, and the pairs a paired "
+    "t-test would need for 80 % power at this d_z.";
+
 }  // namespace
+
+BootstrapSettings SummaryBootstrap(const Campaign& campaign) {
+  return {static_cast<std::uint64_t>(campaign.seed), kBootstrapResamples};
+}
 
 CampaignSummary Summarize(const Campaign& campaign, const std::function<RunRow(long long)>& row) {
   CampaignSummary summary;
   const std::size_t metric_count = RunRowMetrics().size();
+  const std::vector<ComparedMetric> compared = SummaryComparedMetrics(campaign.score);
   for (std::size_t s = 0; s < campaign.scenarios.size(); ++s) {
     // Per sample and controller: valid, and the comparable score (for the pairs).
     std::vector<std::vector<double>> comparable(campaign.controllers.size());
     std::vector<std::vector<char>> valid(campaign.controllers.size());
     // The score of a finished run, NaN for the others.
     std::vector<std::vector<double>> finished(campaign.controllers.size());
+    // Per controller, compared metric and sample: its value summed over the joints, NaN unless
+    // the run finished with one.
+    std::vector<std::vector<std::vector<double>>> paired(
+        campaign.controllers.size(), std::vector<std::vector<double>>(compared.size()));
     for (std::size_t c = 0; c < campaign.controllers.size(); ++c) {
       CampaignCell cell;
       cell.scenario = s;
@@ -58,6 +76,11 @@ CampaignSummary Summarize(const Campaign& campaign, const std::function<RunRow(l
         valid[c].push_back(r.status != RowStatus::kInvalid);
         comparable[c].push_back(Comparable(r, campaign.score));
         finished[c].push_back(std::numeric_limits<double>::quiet_NaN());
+        for (std::size_t m = 0; m < compared.size(); ++m) {
+          const std::optional<double> v =
+              r.status == RowStatus::kOk ? SumOverJoints(r, compared[m].metric) : std::nullopt;
+          paired[c][m].push_back(v.value_or(std::numeric_limits<double>::quiet_NaN()));
+        }
         if (r.status == RowStatus::kInvalid) {
           ++cell.invalid;
           continue;
@@ -84,6 +107,9 @@ CampaignSummary Summarize(const Campaign& campaign, const std::function<RunRow(l
       }
       summary.cells.push_back(std::move(cell));
     }
+    std::vector<PairedComparison> comparisons =
+        CompareControllers(paired, compared, SummaryBootstrap(campaign));
+    std::size_t next = 0;
     for (std::size_t a = 0; a < campaign.controllers.size(); ++a) {
       for (std::size_t b = a + 1; b < campaign.controllers.size(); ++b) {
         double wins = 0.0, n = 0.0, finished_wins = 0.0, finished_n = 0.0;
@@ -97,8 +123,9 @@ CampaignSummary Summarize(const Campaign& campaign, const std::function<RunRow(l
           finished_n += 1.0;
           finished_wins += fx < fy ? 1.0 : (fx == fy ? 0.5 : 0.0);
         }
-        summary.pairs.push_back(
-            {s, a, b, WilsonShare(wins, n), WilsonShare(finished_wins, finished_n)});
+        summary.pairs.push_back({s, a, b, WilsonShare(wins, n),
+                                 WilsonShare(finished_wins, finished_n),
+                                 std::move(comparisons[next++].blocks)});
       }
     }
   }
@@ -140,13 +167,23 @@ json SummaryJson(const Campaign& campaign, const CampaignSummary& summary) {
   out["cells"] = cells;
   json pairs = json::array();
   for (const CampaignPair& p : summary.pairs) {
+    const std::string& a = campaign.controllers[p.a].label;
+    const std::string& b = campaign.controllers[p.b].label;
+    json paired = json::array();
+    for (const PairedBlock& block : p.paired) paired.push_back(PairedBlockJson(block, a, b));
     pairs.push_back({{"scenario", campaign.scenarios[p.scenario].name},
-                     {"a", campaign.controllers[p.a].label},
-                     {"b", campaign.controllers[p.b].label},
+                     {"a", a},
+                     {"b", b},
                      {"a_beats_b", ShareJson(p.a_beats_b)},
-                     {"a_beats_b_finished", ShareJson(p.a_beats_b_finished)}});
+                     {"a_beats_b_finished", ShareJson(p.a_beats_b_finished)},
+                     {"paired", paired}});
   }
   out["pairs"] = pairs;
+  const BootstrapSettings bootstrap = SummaryBootstrap(campaign);
+  out["paired_settings"] = {{"bootstrap_seed", bootstrap.seed},
+                            {"bootstrap_resamples", bootstrap.resamples},
+                            {"confidence", 0.95},
+                            {"family", "every pair x metric of the scenario"}};
   return out;
 }
 
@@ -212,7 +249,14 @@ std::string SummaryMarkdown(const Campaign& campaign, const CampaignSummary& sum
            << " |\n";
       }
     }
-    md << "\n";
+    md << "\n" << kPairedLegend << "\n\n";
+    std::vector<PairedComparison> comparisons;
+    for (const CampaignPair& p : summary.pairs) {
+      if (p.scenario == s) comparisons.push_back({p.a, p.b, p.paired});
+    }
+    std::vector<std::string> labels;
+    for (const CampaignController& c : campaign.controllers) labels.push_back(c.label);
+    md << PairedMarkdown(comparisons, labels) << "\n";
   }
   return md.str();
 }

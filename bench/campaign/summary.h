@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "bench/campaign/campaign.h"
+#include "bench/campaign/paired_comparison.h"
 #include "bench/campaign/run_row.h"
 #include "bench/campaign/statistics.h"
 
@@ -39,12 +40,19 @@ struct CampaignPair {
   // score), failed or not: what the pair says when both fail (a plant on which every
   // controller limit-cycles makes a_beats_b one half whatever the scores).
   Share a_beats_b_finished;
+  // Per metric of SummaryComparedMetrics(campaign.score): the paired statistics of a − b over
+  // the samples where both finished (ok) with a value, Holm-corrected over every pair × metric
+  // of the scenario (paired_comparison.h).
+  std::vector<PairedBlock> paired;
 };
 
 struct CampaignSummary {
   std::vector<CampaignCell> cells;  // scenario-major, then controller
   std::vector<CampaignPair> pairs;
 };
+
+// The bootstrap of a campaign's paired intervals: seeded with the campaign's seed.
+BootstrapSettings SummaryBootstrap(const Campaign& campaign);
 
 // Reads the rows through `row(run)` one group at a time, so memory grows with the samples of
 // one scenario x controller, not with the whole campaign.

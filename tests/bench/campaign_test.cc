@@ -253,6 +253,15 @@ TEST(CampaignSummary, PairsCountFailuresAndTheScoreAloneAsDefined) {
   EXPECT_EQ(p.a_beats_b.k, 1.5);
   EXPECT_EQ(p.a_beats_b_finished.n, 3.0);
   EXPECT_EQ(p.a_beats_b_finished.k, 2.0);
+  // The paired blocks: the score (iae) first, over the same three finished samples: d = 3 − 6,
+  // 1 − 9, 5 − 2; then rmse, steady_rmse and limit_cycle, which these rows do not have.
+  ASSERT_EQ(p.paired.size(), 4u);
+  EXPECT_TRUE(p.paired[0].metric.score);
+  EXPECT_EQ(p.paired[0].metric.metric, Metric::kIae);
+  EXPECT_EQ(p.paired[0].stats.n, 3u);
+  EXPECT_DOUBLE_EQ(p.paired[0].stats.mean, -8.0 / 3.0);
+  EXPECT_EQ(p.paired[1].metric.metric, Metric::kRmse);
+  EXPECT_EQ(p.paired[1].stats.n, 0u);
   // Scenario 1: every run fine with equal scores: half a win each, both ways of counting.
   EXPECT_EQ(summary.pairs[1].a_beats_b.k, 2.5);
   EXPECT_EQ(summary.pairs[1].a_beats_b_finished.k, 2.5);
