@@ -195,6 +195,13 @@ add_test(NAME bench.layers
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/bench/layers_test.py
                  ${PROJECT_SOURCE_DIR})
 
+# The paired statistics of `eodbench compare` and the campaign summary against scipy and numpy
+# (tests/bench/campaign/paired_scipy_test.py), on a fixed runs.csv. Debian's python3-scipy.
+add_test(NAME bench.campaign.paired_scipy
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/bench/campaign/paired_scipy_test.py
+                 $<TARGET_FILE:eodbench>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/bench/campaign/data/paired_runs.csv)
+
 # The tests labelled slow (tests/slow_tests.cmake, read by ctest after the discovered tests):
 # `ctest -LE slow` is the quick loop. The list must name only tests that exist.
 set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_SOURCE_DIR}/slow_tests.cmake)

@@ -39,6 +39,7 @@ void AddSweepCommand(CLI::App& app);  // sweep, merge
 void AddConformCommand(CLI::App& app);
 void AddSensitivityCommand(CLI::App& app);
 void AddIdentifyCommand(CLI::App& app);
+void AddCompareCommand(CLI::App& app);  // compare (bench/cli/compare_command.cc)
 
 // Top-level flags that print a table and exit (throwing CLI::Success, which main.cc turns into
 // exit 0) instead of running a verb.

@@ -58,6 +58,7 @@ int main(int argc, char** argv) {
   eodbench::AddConformCommand(app);
   eodbench::AddSensitivityCommand(app);
   eodbench::AddIdentifyCommand(app);
+  eodbench::AddCompareCommand(app);
   eodbench::AddListEffectsFlag(app);
   try {
     app.parse(argc, argv);
