@@ -9,6 +9,7 @@ set(eodbench_slow_tests
   FiguresScript.WithoutTablesOnlyTheBarChartsAreMissing
   FiguresScript.TheGainsFigureShowsTheProjectionBoundsFromTheTables
   SweepCli.MergedShardsEqualTheOneMachineRun
+  CompareCli.ReproducesASweepsSummary
   SweepCli.WritesEveryOutputAndTheSameBytesForAnyJobs
   SweepCli.ResumesAfterSigkillAtAnyMomentAndEndsByteIdentical
   SweepCli.ShardsRunAtOnceIntoOneFolder

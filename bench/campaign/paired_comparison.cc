@@ -23,6 +23,8 @@ std::string MetricLabel(const ComparedMetric& m) {
 // Three significant digits; "—" when undefined.
 std::string S(double v) { return std::isnan(v) ? "—" : FormatSignificant(v, 3); }
 
+constexpr double kAlpha = 0.05;  // the level a sentence calls significant
+
 std::string Possessive(const std::string& label) { return label + "'s"; }
 
 }  // namespace
@@ -102,7 +104,9 @@ json PairedBlockJson(const PairedBlock& block, const std::string& a, const std::
             {"p_holm", Number(block.sign_p_holm)}}},
           {"cohen_dz", Number(s.cohen_dz)},
           {"rank_biserial", Number(s.rank_biserial)},
-          {"pairs_for_80_power", Number(s.pairs_for_power)},
+          {"pairs_for_80_power", std::isnan(s.pairs_for_power)
+                                     ? json(nullptr)
+                                     : json(static_cast<long long>(s.pairs_for_power))},
           {"sentence", PairedSentence(block, a, b)}};
 }
 
@@ -124,9 +128,9 @@ std::string PairedSentence(const PairedBlock& block, const std::string& a, const
   const std::string unit(MetricInfoOf(block.metric.metric).unit);
   const std::string unit_text = unit == "1" ? "" : " " + unit;
   const std::string on = " on " + std::to_string(s.n) + (s.n == 1 ? " sample" : " samples");
-  const std::string p = std::isnan(block.wilcoxon_p_holm)
-                            ? ", no test (every difference is 0)"
-                            : ", p = " + FormatP(block.wilcoxon_p_holm) + " after correction";
+  const double holm = block.wilcoxon_p_holm;
+  const std::string p = std::isnan(holm) ? ", no test (every difference is 0)"
+                                         : ", p = " + FormatP(holm) + " after correction";
   const Interval& ci = s.interval;
   if (ci.high < 0.0 || ci.low > 0.0) {
     const bool a_lower = ci.high < 0.0;
@@ -136,7 +140,10 @@ std::string PairedSentence(const PairedBlock& block, const std::string& a, const
     const double far = a_lower ? -ci.low : ci.high;
     return Possessive(lower) + " " + metric + " is lower than " + Possessive(higher) + " by " +
            S(std::fabs(s.mean)) + unit_text + " (95 % interval " + S(near) + "–" + S(far) + ")" +
-           on + p + ".";
+           on + p +
+           (holm < kAlpha ? "."
+                          : ": not significant at " + FormatSignificant(kAlpha, 2) +
+                                ", too few samples to be sure.");
   }
   return a + " and " + b + " do not differ clearly in " + metric + ": " + a + " − " + b + " = " +
          S(s.mean) + unit_text + " (95 % interval " + S(ci.low) + " to " + S(ci.high) + ")" + on +

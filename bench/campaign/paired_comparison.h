@@ -56,7 +56,9 @@ nlohmann::json PairedBlockJson(const PairedBlock& block, const std::string& a,
                                const std::string& b);
 
 // "PID's IAE is lower than ABFTSMC's by 1.66 deg·s (95 % interval 0.5–2.82) on 40 samples,
-// p = 0.011 after correction", or a neutral sentence when the interval includes 0.
+// p = 0.011 after correction" when the bootstrap interval excludes 0, with ": not significant
+// at 0.05, too few samples to be sure" added when the Holm-corrected Wilcoxon p is not below
+// 0.05 (or undefined), and a neutral sentence when the interval includes 0.
 std::string PairedSentence(const PairedBlock& block, const std::string& a, const std::string& b);
 
 // The Markdown table of one scenario's comparisons (a header line, then one row per pair ×

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "tests/build_paths.h"
 #include "tests/cli/cli_helpers.h"
 
 namespace eodbench {
@@ -100,6 +101,46 @@ TEST_F(CompareCli, PairsAFolderAndSplitFilesAlike) {
   const nlohmann::json c = nlohmann::json::parse(ReadText(Json()));
   EXPECT_EQ(c["metrics"], nlohmann::json({"rmse", "iae"}));
   EXPECT_EQ(c["scenarios"][0]["pairs"][0]["paired"].size(), 2u);
+}
+
+// compare on a sweep's folder, with the campaign's seed, says what its summary.json says: the
+// default metrics are the summary's when the score is iae, and so is the Holm family. Only the
+// score's flag (and so its sentence's label) differs, since runs.csv does not say which it was.
+TEST_F(CompareCli, ReproducesASweepsSummary) {
+  const std::string campaign =
+      std::string(build_paths::SourceDir()) + "/tests/cli/data/sweep_campaign.json";
+  const fs::path out = dir_ / "sweep";
+  const testing::Outcome sweep =
+      Eodbench("sweep --campaign " + campaign + " --out " + out.string() + " --jobs 2",
+               "EODBENCH_PYTHON=/bin/false");
+  ASSERT_EQ(sweep.code, 0) << sweep.output;
+  const testing::Outcome r =
+      Eodbench("compare " + out.string() + " --seed 11 --json " + Json().string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  const nlohmann::json summary = nlohmann::json::parse(ReadText(out / "summary.json"));
+  const nlohmann::json compared = nlohmann::json::parse(ReadText(Json()));
+  ASSERT_EQ(compared["scenarios"].size(), 2u);
+  std::size_t blocks = 0;
+  for (const nlohmann::json& pair : summary["pairs"]) {
+    const nlohmann::json* scenario = nullptr;
+    for (const nlohmann::json& s : compared["scenarios"]) {
+      if (s["scenario"] == pair["scenario"]) scenario = &s;
+    }
+    ASSERT_NE(scenario, nullptr);
+    const nlohmann::json& other = (*scenario)["pairs"][0];
+    EXPECT_EQ(other["a"], pair["a"]);
+    ASSERT_EQ(other["paired"].size(), pair["paired"].size());
+    for (std::size_t k = 0; k < pair["paired"].size(); ++k) {
+      nlohmann::json x = pair["paired"][k], y = other["paired"][k];
+      for (const char* key : {"score", "sentence"}) {
+        x.erase(key);
+        y.erase(key);
+      }
+      EXPECT_EQ(x, y) << pair["scenario"] << " " << k;
+      ++blocks;
+    }
+  }
+  EXPECT_EQ(blocks, 8u);  // 2 scenarios x 1 pair x 4 metrics
 }
 
 TEST_F(CompareCli, RefusesAMissingFileNamingIt) {

@@ -8,9 +8,9 @@ joint), and checks every block of eodbench's JSON to 1e-9: the mean difference (
 Wilcoxon signed-rank p (scipy.stats.wilcoxon; the case each block falls in is checked, and every
 case must occur: exact, more than 50 differences, zeros, ties), the sign test
 (scipy.stats.binomtest), Holm over the scenario's pairs x metrics (by hand: statsmodels is not in
-Debian's scipy stack), Cohen's d_z, the rank-biserial correlation, the power formula, and,
-loosely, the exact noncentral-t sample size. The bootstrap interval: the same seed gives the
-same bytes, another seed other intervals, each brackets the mean and lies near
+Debian's scipy stack), Cohen's d_z, the rank-biserial correlation, the power formula, and
+loosely the exact noncentral-t sample size (within one). The bootstrap interval: the same seed
+gives the same bytes, another seed other intervals, each brackets the mean and lies near
 scipy.stats.bootstrap's percentile interval. Exit 0 when everything holds.
 """
 
@@ -107,15 +107,11 @@ def holm(p):
     return adjusted
 
 
-def power_n_noncentral(dz):
-    """The smallest n whose two-sided paired t-test at 0.05 has power >= 0.8 at d_z."""
-    for n in range(2, 100000):
-        t = stats.t.ppf(0.975, n - 1)
-        nc = abs(dz) * math.sqrt(n)
-        power = stats.nct.sf(t, n - 1, nc) + stats.nct.cdf(-t, n - 1, nc)
-        if power >= 0.8:
-            return n
-    return None
+def noncentral_power(dz, n):
+    """The power of a two-sided paired t-test at 0.05 with n pairs at effect size d_z."""
+    t = stats.t.ppf(0.975, n - 1)
+    nc = abs(dz) * math.sqrt(n)
+    return stats.nct.sf(t, n - 1, nc) + stats.nct.cdf(-t, n - 1, nc)
 
 
 def check_block(block, d, label):
@@ -142,9 +138,11 @@ def check_block(block, d, label):
     z = stats.norm.ppf(0.975) + stats.norm.ppf(0.8)
     formula = max(2, math.ceil((z / dz) ** 2 + stats.norm.ppf(0.975) ** 2 / 2))
     close(block["pairs_for_80_power"], formula, f"{label} pairs_for_80_power")
-    exact_n = power_n_noncentral(dz)
-    check(abs(block["pairs_for_80_power"] - exact_n) <= 1,
-          f"{label}: power n {block['pairs_for_80_power']}, noncentral t says {exact_n}")
+    # Within one of the exact answer, the smallest n whose noncentral-t power reaches 0.8: n + 1
+    # reaches it, n − 2 does not (when there is one; below 2 there is no t-test).
+    n = block["pairs_for_80_power"]
+    check(noncentral_power(dz, n + 1) >= 0.8, f"{label}: {n + 1} pairs have power < 0.8")
+    check(n - 2 < 2 or noncentral_power(dz, n - 2) < 0.8, f"{label}: {n - 2} pairs suffice")
     low, high = block["ci_low"], block["ci_high"]
     check(low <= block["mean_diff"] <= high, f"{label}: interval [{low}, {high}] misses the mean")
     reference = stats.bootstrap((d,), np.mean, method="percentile", n_resamples=5000,

@@ -210,6 +210,11 @@ TEST(PairedComparisonTest, SentencesSayWhichIsLowerOnlyWhenTheIntervalExcludesZe
   EXPECT_EQ(PairedSentence(block, "PID", "ABFTSMC"),
             "PID's IAE is lower than ABFTSMC's by 1.66 deg·s (95 % interval 0.5–2.82) on 40 "
             "samples, p = 0.011 after correction.");
+  block.wilcoxon_p_holm = 0.25;
+  EXPECT_EQ(PairedSentence(block, "PID", "ABFTSMC"),
+            "PID's IAE is lower than ABFTSMC's by 1.66 deg·s (95 % interval 0.5–2.82) on 40 "
+            "samples, p = 0.250 after correction: not significant at 0.05, too few samples to "
+            "be sure.");
   block.stats.interval = {-2.82, 0.1};
   block.metric.score = true;
   block.wilcoxon_p_holm = 0.2;
