@@ -178,6 +178,11 @@ class Reader {
                            std::to_string(cells.size()));
     }
     const long long sample = Sample(cells[c.sample], at);
+    for (const auto& [column, k] :
+         {std::pair{"scenario", c.scenario}, {"controller", c.controller}}) {
+      if (cells[k].empty())
+        throw InputError(at.file, Field(at, column), "expected a name, got none");
+    }
     const std::size_t scenario = Index(scenarios_, cells[c.scenario]);
     const std::size_t controller = Index(controllers_, cells[c.controller]);
     const std::string_view status = cells[c.status];

@@ -249,14 +249,15 @@ std::string SummaryMarkdown(const Campaign& campaign, const CampaignSummary& sum
            << " |\n";
       }
     }
-    md << "\n" << kPairedLegend << "\n\n";
+    md << "\n";
     std::vector<PairedComparison> comparisons;
     for (const CampaignPair& p : summary.pairs) {
       if (p.scenario == s) comparisons.push_back({p.a, p.b, p.paired});
     }
+    if (comparisons.empty()) continue;  // one controller: nothing to pair
     std::vector<std::string> labels;
     for (const CampaignController& c : campaign.controllers) labels.push_back(c.label);
-    md << PairedMarkdown(comparisons, labels) << "\n";
+    md << kPairedLegend << "\n\n" << PairedMarkdown(comparisons, labels) << "\n";
   }
   return md.str();
 }

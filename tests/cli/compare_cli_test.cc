@@ -170,6 +170,13 @@ TEST_F(CompareCli, RefusesMalformedCsvNamingTheFileLineAndColumn) {
   EXPECT_NE(Refused(no_column.string())
                 .find(no_column.string() + ": line 1 (the header): expected a column 'iae_q1'"),
             std::string::npos);
+  std::string unnamed = text;
+  unnamed.replace(unnamed.find(",exp2,pid,"), 10, ",exp2,,");
+  const fs::path no_name = Write("no_name.csv", unnamed);
+  EXPECT_NE(
+      Refused(no_name.string())
+          .find(no_name.string() + ": line 2, column 'controller': expected a name, got none"),
+      std::string::npos);
   std::string status = text;
   status.replace(status.find(",ok,"), 4, ",done,");
   const fs::path bad_status = Write("bad_status.csv", status);
