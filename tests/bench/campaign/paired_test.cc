@@ -64,6 +64,22 @@ TEST(PairedWilcoxon, MoreThanFiftyDifferencesUseTheNormalApproximation) {
   EXPECT_NEAR(w.p, 0.016733071607703435, 1e-12);
 }
 
+TEST(PairedWilcoxon, ExactUpToFiftyDifferencesThenNormal) {
+  // d = ±1 … ±n, negative when i is a multiple of 3; scipy: n = 50 exact 0.03996834652842374
+  // (its approximation would give 0.0402…), n = 51 approximate 0.02568873999366418.
+  const auto signs = [](int n) {
+    std::vector<double> d;
+    for (int i = 0; i < n; ++i) d.push_back((i + 1) * (i % 3 == 0 ? -1.0 : 1.0));
+    return d;
+  };
+  const Wilcoxon fifty = WilcoxonSignedRank(signs(50));
+  EXPECT_TRUE(fifty.exact);
+  EXPECT_NEAR(fifty.p, 0.03996834652842374, 1e-12);
+  const Wilcoxon fifty_one = WilcoxonSignedRank(signs(51));
+  EXPECT_FALSE(fifty_one.exact);
+  EXPECT_NEAR(fifty_one.p, 0.02568873999366418, 1e-12);
+}
+
 TEST(PairedWilcoxon, EveryDifferenceZeroHasNoTest) {
   const Wilcoxon w = WilcoxonSignedRank(std::vector<double>{0, 0, 0});
   EXPECT_EQ(w.n, 0u);
