@@ -42,6 +42,8 @@ add_library(bench
   metrics/metric_table.cc
   metrics/metrics.cc
   metrics/metrics_json.cc
+  metrics/tool_kinematics.cc
+  metrics/tool_metrics.cc
   metrics/trace_metrics.cc
   plant/effect_table.cc
   plant/mujoco_model.cc

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "bench/io/demand.h"
+
 namespace eodbench {
 namespace {
 
@@ -32,6 +34,12 @@ std::optional<double> SlowestRecovery(const JointMetrics& joint) {
     slowest = std::max(slowest, *d.recovery_time);
   }
   return slowest;
+}
+
+// A member of ToolMetrics (a double or an optional).
+template <auto field>
+std::optional<double> Tool(const ToolMetrics& tool) {
+  return tool.*field;
 }
 
 using T = JointTrackingMetrics;
@@ -118,15 +126,62 @@ constexpr MetricInfo kMetrics[] = {
      .unit = "s",
      .value = SlowestRecovery,
      .joint_key = false},
+    {.metric = Metric::kOvershoot,
+     .key = "overshoot",
+     .name = "overshoot",
+     .unit = "%",
+     .value = Tracking<&T::overshoot>},
+    {.metric = Metric::kRiseTime,
+     .key = "rise_time",
+     .name = "rise",
+     .unit = "s",
+     .value = Tracking<&T::rise_time>},
+    {.metric = Metric::kPeakTime,
+     .key = "peak_time",
+     .name = "peak time",
+     .unit = "s",
+     .value = Tracking<&T::peak_time>},
+    {.metric = Metric::kToolRmse,
+     .key = "tool_rmse",
+     .name = "tool RMSE",
+     .unit = "mm",
+     .scope = MetricScope::kTool,
+     .tool_value = Tool<&ToolMetrics::rmse>,
+     .joint_key = false},
+    {.metric = Metric::kToolSteadyRmse,
+     .key = "tool_steady_rmse",
+     .name = "tool steady RMSE",
+     .unit = "mm",
+     .scope = MetricScope::kTool,
+     .tool_value = Tool<&ToolMetrics::steady_rmse>,
+     .joint_key = false},
+    {.metric = Metric::kToolLimitCycle,
+     .key = "tool_limit_cycle",
+     .name = "tool limit cycle",
+     .unit = "mm",
+     .scope = MetricScope::kTool,
+     .tool_value = Tool<&ToolMetrics::limit_cycle>,
+     .joint_key = false},
 };
 
 constexpr bool InEnumOrder() {
   for (size_t k = 0; k < std::size(kMetrics); ++k) {
     if (static_cast<size_t>(kMetrics[k].metric) != k) return false;
   }
-  return std::size(kMetrics) == static_cast<size_t>(Metric::kRecoveryTime) + 1;
+  return std::size(kMetrics) == static_cast<size_t>(Metric::kToolLimitCycle) + 1;
 }
 static_assert(InEnumOrder(), "one row per Metric, in enum order");
+
+// Each row has the accessor of its scope, and only that one; only joint metrics are joint keys.
+constexpr bool AccessorsMatchScopes() {
+  for (const MetricInfo& info : kMetrics) {
+    const bool joint = info.scope == MetricScope::kJoint;
+    if ((info.value != nullptr) != joint || (info.tool_value != nullptr) == joint) return false;
+    if (info.joint_key && !joint) return false;
+  }
+  return true;
+}
+static_assert(AccessorsMatchScopes(), "a joint accessor for joint metrics, a tool one for tool");
 
 }  // namespace
 
@@ -137,7 +192,23 @@ const MetricInfo& MetricInfoOf(Metric metric) { return kMetrics[static_cast<size
 std::string_view MetricKey(Metric metric) { return MetricInfoOf(metric).key; }
 
 std::optional<double> MetricValue(Metric metric, const JointMetrics& joint) {
-  return MetricInfoOf(metric).value(joint);
+  const MetricInfo& info = MetricInfoOf(metric);
+  EODBENCH_DEMAND(info.scope == MetricScope::kJoint, info.key);
+  return info.value(joint);
+}
+
+std::optional<double> MetricValue(Metric metric, const ToolMetrics& tool) {
+  const MetricInfo& info = MetricInfoOf(metric);
+  EODBENCH_DEMAND(info.scope == MetricScope::kTool, info.key);
+  return info.tool_value(tool);
+}
+
+std::vector<Metric> MetricsIn(MetricScope scope) {
+  std::vector<Metric> metrics;
+  for (const MetricInfo& info : kMetrics) {
+    if (info.scope == scope) metrics.push_back(info.metric);
+  }
+  return metrics;
 }
 
 std::vector<Metric> MetricsWith(bool MetricInfo::*flag) {

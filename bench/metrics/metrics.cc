@@ -120,6 +120,7 @@ void MeasureSteadyState(std::span<const double> t, std::span<const double> e,
                         const SettlingSettings& settings, SegmentMetrics& segment,
                         double* steady_integral, double* steady_length) {
   const std::size_t b = segment.first_sample, l = segment.last_sample;
+  segment.steady_first = w;
   if (w < l && t[l] > t[w]) {
     const double integral = IntegralOfSquare(t, abs_e, w, l);
     const double length = t[l] - t[w];
@@ -130,6 +131,32 @@ void MeasureSteadyState(std::span<const double> t, std::span<const double> e,
   const std::size_t from = std::max(b, FirstAtOrAfter(t, b, l, t[l] - settings.cycle_window));
   const auto [lo, hi] = std::minmax_element(e.begin() + from, e.begin() + l + 1);
   segment.limit_cycle = *hi - *lo;
+}
+
+// The first time in [b, l] at which the progress y reaches `level`, linearly interpolated
+// between the samples on either side, or none.
+std::optional<double> FirstCrossing(std::span<const double> t, std::span<const double> y,
+                                    std::size_t b, std::size_t l, double level) {
+  for (std::size_t k = b; k <= l; ++k) {
+    if (y[k] < level) continue;
+    if (k == b) return t[b];
+    return t[k - 1] + (level - y[k - 1]) / (y[k] - y[k - 1]) * (t[k] - t[k - 1]);
+  }
+  return std::nullopt;
+}
+
+// Overshoot, rise and peak time of a measured segment [b, l] (metrics.h), on y = 1 − e/e_b.
+void MeasureStepResponse(std::span<const double> t, std::span<const double> e,
+                         SegmentMetrics& segment) {
+  const std::size_t b = segment.first_sample, l = segment.last_sample;
+  std::vector<double> y(l + 1, 0.0);
+  for (std::size_t k = b; k <= l; ++k) y[k] = 1.0 - e[k] / e[b];
+  const std::size_t peak =
+      static_cast<std::size_t>(std::max_element(y.begin() + b, y.end()) - y.begin());
+  segment.overshoot = 100.0 * std::max(0.0, y[peak] - 1.0);
+  segment.peak_time = t[peak] - t[b];
+  const std::optional<double> t90 = FirstCrossing(t, y, b, l, 0.9);
+  if (t90) segment.rise_time = *t90 - *FirstCrossing(t, y, b, l, 0.1);
 }
 
 // The samples [b, l] (inclusive) of one segment: its settling and steady-state figures.
@@ -150,6 +177,7 @@ SegmentMetrics MeasureSegment(std::span<const double> t, std::span<const double>
     return segment;
   }
   const double band = settings.band_fraction * segment.e0;
+  MeasureStepResponse(t, e, segment);
 
   std::size_t first_entry = l + 1;
   for (std::size_t k = b; k <= l; ++k) {
@@ -221,7 +249,8 @@ JointTrackingMetrics ComputeTrackingMetrics(int joint, std::span<const double> t
     if (std::abs(qd[i] - qd[i - 1]) > settings.reference_jump) starts.push_back(i);
   }
 
-  double settling_sum = 0.0;
+  double settling_sum = 0.0, rise_sum = 0.0, peak_sum = 0.0;
+  bool every_rise = true;
   double steady_integral = 0.0, steady_length = 0.0;
   for (std::size_t s = 0; s < starts.size(); ++s) {
     const std::size_t last = s + 1 < starts.size() ? starts[s + 1] - 1 : n - 1;
@@ -239,11 +268,19 @@ JointTrackingMetrics ComputeTrackingMetrics(int joint, std::span<const double> t
         metrics.max_error_after_settling =
             std::max(metrics.max_error_after_settling.value_or(0.0), *segment.max_error_after_band);
       }
+      metrics.overshoot = std::max(metrics.overshoot.value_or(0.0), *segment.overshoot);
+      peak_sum += *segment.peak_time;
+      every_rise = every_rise && segment.rise_time.has_value();
+      rise_sum += segment.rise_time.value_or(0.0);
     }
     metrics.segments.push_back(segment);
   }
   if (metrics.measured_segments > 0 && metrics.unsettled_segments == 0) {
     metrics.settling_time = settling_sum / metrics.measured_segments;
+  }
+  if (metrics.measured_segments > 0) {
+    metrics.peak_time = peak_sum / metrics.measured_segments;
+    if (every_rise) metrics.rise_time = rise_sum / metrics.measured_segments;
   }
   if (steady_length > 0.0) metrics.steady_rmse = std::sqrt(steady_integral / steady_length);
   return metrics;

@@ -43,12 +43,23 @@
 //   limit cycle   = max e_k − min e_k (signed error, peak to peak) over the samples k of
 //     [b, l] with t_k ≥ t_l − cycle_window (2 s; the whole segment if it is shorter) [deg]
 //
+// Step response (stepinfo), per segment that is not skipped, on the progress
+//   y_k = 1 − e_k / e_b   (0 at the segment's start, 1 on the reference; for a constant
+//                          reference y_k = (q_k − q_b) / (qd − q_b), the step's fraction done)
+//   overshoot = 100 · max(0, max_k y_k − 1)                             [%] of the step e0
+//   peak time = t_p − t_b, p the first sample of [b, l] where y is largest  [s]
+//   rise time = t(0.9) − t(0.1), t(c) the first time y reaches c, linearly interpolated
+//     between the samples on either side; nullopt if y never reaches 0.9 [s]
+//
 // Per joint, over the segments that were not skipped:
 //   settling_time = mean of T, or nullopt if any segment did not settle, and also nullopt
 //     if every segment was skipped (no settling time can be measured; the counts below
 //     tell the two cases apart).
 //   max_error_after_settling = max of the segments' max error after band, or nullopt if
 //     no segment entered its band.
+//   overshoot = the worst (largest) segment's; rise_time = mean of the rise times, nullopt
+//     if a segment never reached 90 %; peak_time = mean of the peak times. All three are
+//     nullopt if every segment was skipped.
 //
 // Control metrics, per joint, from the K control samples k = 0..K-1 at times τ_k with the
 // voltage u_k (V) held (zero-order hold) over [τ_k, τ_{k+1}), the last one until t_end:
@@ -95,6 +106,11 @@ struct SegmentMetrics {
   std::optional<double> max_error_after_band;  // deg; nullopt: never entered the band
   std::optional<double> steady_rmse;           // deg; nullopt: empty steady window
   double limit_cycle = 0.0;                    // deg, peak to peak over the last 2 s
+  // Index w of the steady window's first sample: the window is [w, l], empty if w >= l.
+  std::size_t steady_first = 0;
+  std::optional<double> overshoot;  // %, of e0; nullopt: skipped
+  std::optional<double> rise_time;  // s, 10 % to 90 %; nullopt: skipped or never reached 90 %
+  std::optional<double> peak_time;  // s after t_b; nullopt: skipped
 };
 
 struct JointTrackingMetrics {
@@ -107,6 +123,9 @@ struct JointTrackingMetrics {
   std::optional<double> max_error_after_settling;  // deg
   std::optional<double> steady_rmse;               // deg; nullopt: no steady window anywhere
   double limit_cycle = 0.0;                        // deg, the largest segment's
+  std::optional<double> overshoot;                 // %, the worst measured segment's
+  std::optional<double> rise_time;                 // s, mean over measured segments
+  std::optional<double> peak_time;                 // s, mean over measured segments
   int measured_segments = 0;                       // segments not skipped
   int unsettled_segments = 0;                      // measured segments that did not settle
   std::vector<SegmentMetrics> segments;  // every segment, skipped ones included, in time order

@@ -35,6 +35,9 @@ void to_json(nlohmann::json& j, const SegmentMetrics& m) {
       {"max_error_after_band", Optional(m.max_error_after_band, "max_error_after_band")},
       {"steady_rmse", Optional(m.steady_rmse, "steady_rmse")},
       {"limit_cycle", Finite(m.limit_cycle, "limit_cycle")},
+      {"overshoot", Optional(m.overshoot, "overshoot")},
+      {"rise_time", Optional(m.rise_time, "rise_time")},
+      {"peak_time", Optional(m.peak_time, "peak_time")},
   };
 }
 
@@ -66,6 +69,15 @@ void to_json(nlohmann::json& j, const JointMetrics& m) {
   j = std::move(out);
 }
 
+void to_json(nlohmann::json& j, const ToolMetrics& m) {
+  nlohmann::json out = nlohmann::json::object();
+  for (const Metric metric : MetricsIn(MetricScope::kTool)) {
+    const std::string_view key = MetricKey(metric);
+    out[std::string(key)] = Optional(MetricValue(metric, m), key);
+  }
+  j = std::move(out);
+}
+
 void to_json(nlohmann::json& j, const TraceMetrics& m) {
   j = nlohmann::json{
       {"rows", m.rows},
@@ -78,6 +90,7 @@ void to_json(nlohmann::json& j, const TraceMetrics& m) {
        m.control_samples ? nlohmann::json(m.control_samples_from_column ? "sample" : "rows")
                          : nlohmann::json(nullptr)},
       {"joints", m.joints},
+      {"tool", m.tool ? nlohmann::json(*m.tool) : nlohmann::json(nullptr)},
   };
 }
 

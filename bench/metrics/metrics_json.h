@@ -7,20 +7,24 @@
 // throws std::invalid_argument naming the key (the metric functions never produce one).
 //
 //   segment: {"start", "end", "e0", "skipped", "settling_time", "max_error_after_band",
-//             "steady_rmse", "limit_cycle"}
+//             "steady_rmse", "limit_cycle", "overshoot", "rise_time", "peak_time"}
 //   pulse:   {"joint", "start", "end", "window_end", "peak_deviation", "recovery_time"}
 //   joint:   {"joint", "measured_segments", "unsettled_segments", "segments": [segment...],
 //             "disturbances": [pulse...], and the key of every metric of metric_table.h that
 //             is a joint key: "rmse", "iae", "rmse_10s", "iae_paper", "settling_time",
 //             "steady_rmse", "limit_cycle", "max_error_after_settling", "effort",
-//             "saturation_fraction", "chattering" (the last three null when no voltages
-//             were recorded)}
+//             "saturation_fraction", "chattering" (these three null when no voltages
+//             were recorded), "overshoot", "rise_time", "peak_time"}
+//   tool:    {the key of every tool metric of metric_table.h: "tool_rmse",
+//             "tool_steady_rmse", "tool_limit_cycle" (mm)}
 //   trace:   {"rows", "t_start", "t_end", "voltage_limit", "control_samples",
-//             "control_sample_source": "sample" | "rows" | null, "joints": [joint...]}
+//             "control_sample_source": "sample" | "rows" | null, "joints": [joint...],
+//             "tool": tool}
 
 #include <nlohmann/json_fwd.hpp>
 
 #include "bench/metrics/metrics.h"
+#include "bench/metrics/tool_metrics.h"
 #include "bench/metrics/trace_metrics.h"
 
 namespace eodbench {
@@ -29,6 +33,7 @@ void to_json(nlohmann::json& j, const SegmentMetrics& m);
 void to_json(nlohmann::json& j, const DisturbanceMetrics& m);
 // The tracking and control keys of one joint in one flat object.
 void to_json(nlohmann::json& j, const JointMetrics& m);
+void to_json(nlohmann::json& j, const ToolMetrics& m);
 void to_json(nlohmann::json& j, const TraceMetrics& m);
 
 }  // namespace eodbench

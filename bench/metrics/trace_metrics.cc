@@ -112,6 +112,8 @@ TraceMetrics ComputeTraceMetrics(const CsvTable& table, const std::string& file,
       }
       metrics.joints.push_back(std::move(joint));
     }
+    metrics.tool = ComputeToolMetrics({t, {*qd[0], *qd[1], *qd[2]}, {*q[0], *q[1], *q[2]}},
+                                      metrics.joints, settings.settling);
   });
   return metrics;
 }

@@ -9,6 +9,7 @@
 
 #include "bench/io/csv.h"
 #include "bench/metrics/metrics.h"
+#include "bench/metrics/tool_metrics.h"
 
 namespace eodbench {
 
@@ -44,6 +45,7 @@ struct TraceMetrics {
   std::optional<std::size_t> control_samples;  // nullopt: no u columns
   bool control_samples_from_column = false;    // true: from `sample`; false: every row
   std::vector<JointMetrics> joints;            // joints 1..3, in order
+  std::optional<ToolMetrics> tool;             // at the gripper (tool_metrics.h)
 };
 
 // @throws InputError naming `file`, the column and (for a bad value) the data row

@@ -9,6 +9,7 @@
 #include "bench/metrics/metrics_json.h"
 #include "bench/runner/batch.h"
 #include "bench/runner/controller_setup.h"
+#include "bench/runner/run_report.h"
 
 namespace eodbench {
 namespace {
@@ -21,9 +22,11 @@ json RunJson(const TableRun& run) {
   if (run.status != RunStatus::kOk) {
     e["failure"] = {{"time", run.failure_time}, {"reason", run.failure_reason}};
     e["joints"] = nullptr;
+    e["tool"] = nullptr;
     return e;
   }
   e["joints"] = run.joints;
+  e["tool"] = run.tool ? json(*run.tool) : json(nullptr);
   e["parameters"] = ParametersToJson(run.parameters);
   return e;
 }
@@ -120,6 +123,7 @@ Tables BuildTables(const TablesOptions& options, const PaperTables& paper,
         out.status = run.result.status;
         out.failure_time = run.result.failure_time;
         out.failure_reason = run.result.failure_reason;
+        out.tool = ComputeRunToolMetrics(run.result, run.metrics);
         out.joints = std::move(run.metrics);
         out.parameters = std::move(run.plan.parameters);
         out.wall_seconds = run.result.wall_seconds;

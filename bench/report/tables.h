@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "bench/metrics/metrics.h"
+#include "bench/metrics/tool_metrics.h"
 #include "bench/report/claims.h"
 #include "bench/report/paper.h"
 #include "bench/runner/simulation.h"
@@ -55,6 +56,7 @@ struct TableRun {
   double failure_time = 0.0;  // s, when diverged
   std::string failure_reason;
   std::vector<JointMetrics> joints;  // empty when diverged
+  std::optional<ToolMetrics> tool;   // at the gripper; none when diverged
   ParameterList parameters;          // as run
   // Wall clock, not reproducible: timing.json only.
   double wall_seconds = 0.0;

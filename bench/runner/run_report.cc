@@ -3,6 +3,7 @@
 #include <mujoco/mujoco.h>
 
 #include <algorithm>
+#include <array>
 #include <numbers>
 
 #include "bench/metrics/metrics_json.h"
@@ -41,6 +42,23 @@ std::vector<JointMetrics> ComputeRunMetrics(const RunResult& result, const Vec3&
   return joints;
 }
 
+std::optional<ToolMetrics> ComputeRunToolMetrics(const RunResult& result,
+                                                 const std::vector<JointMetrics>& joints) {
+  if (result.status != RunStatus::kOk || joints.size() != kJoints) return std::nullopt;
+  const Trace& trace = result.trace;
+  constexpr double kDegPerRad = 180.0 / std::numbers::pi;
+  std::array<std::vector<double>, kJoints> qd, q;
+  for (int i = 0; i < kJoints; ++i) {
+    qd[i].resize(trace.rows());
+    q[i].resize(trace.rows());
+    for (size_t r = 0; r < trace.rows(); ++r) {
+      qd[i][r] = trace.qd[r][i] * kDegPerRad;
+      q[i][r] = trace.q[r][i] * kDegPerRad;
+    }
+  }
+  return ComputeToolMetrics({trace.t, {qd[0], qd[1], qd[2]}, {q[0], q[1], q[2]}}, joints);
+}
+
 nlohmann::json RunReport(const Scenario& scenario, const RunPlan& controller,
                          const RunResult& result, const std::vector<JointMetrics>& metrics) {
   nlohmann::json j;
@@ -52,7 +70,13 @@ nlohmann::json RunReport(const Scenario& scenario, const RunPlan& controller,
   } else {
     j["failure"] = nullptr;
   }
-  j["metrics"] = metrics.empty() ? nlohmann::json(nullptr) : nlohmann::json{{"joints", metrics}};
+  if (metrics.empty()) {
+    j["metrics"] = nullptr;
+  } else {
+    const std::optional<ToolMetrics> tool = ComputeRunToolMetrics(result, metrics);
+    j["metrics"] = {{"joints", metrics},
+                    {"tool", tool ? nlohmann::json(*tool) : nlohmann::json(nullptr)}};
+  }
   j["parameters"] = ParametersToJson(controller.parameters);
   j["scenario_definition"] = scenario.source;
   j["versions"] = {{"eodbench", kVersion}, {"mujoco", mj_versionString()}};

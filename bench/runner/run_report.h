@@ -2,9 +2,11 @@
 #define EODBENCH_BENCH_RUNNER_RUN_REPORT_H_
 
 #include <nlohmann/json_fwd.hpp>
+#include <optional>
 #include <vector>
 
 #include "bench/metrics/metrics.h"
+#include "bench/metrics/tool_metrics.h"
 #include "bench/plant/plant_effects.h"
 #include "bench/runner/run_plan.h"
 #include "bench/runner/simulation.h"
@@ -19,6 +21,11 @@ namespace eodbench {
 // that hit it.
 std::vector<JointMetrics> ComputeRunMetrics(const RunResult& result, const Vec3& voltage_limit,
                                             std::span<const TorquePulse> pulses = {});
+
+// The metrics at the gripper (bench/metrics/tool_metrics.h) of a finished run whose per-joint
+// metrics are `joints` (ComputeRunMetrics of the same result); none if the run diverged.
+std::optional<ToolMetrics> ComputeRunToolMetrics(const RunResult& result,
+                                                 const std::vector<JointMetrics>& joints);
 
 // The run's JSON record (DIR/<scenario>-<controller>.json): status, metrics, the scenario and
 // the parameters used, versions, and timing. "deterministic" holds what is bit-for-bit

@@ -48,7 +48,8 @@ TEST(MetricTable, AnUnknownKeyIsRefusedWithTheChoices) {
   EXPECT_EQ(ThrownMessage("speed"),
             "expected one of rmse, iae, rmse_10s, iae_paper, settling_time, steady_rmse, "
             "limit_cycle, max_error_after_settling, effort, saturation_fraction, chattering, "
-            "peak_deviation, recovery_time, got \"speed\"");
+            "peak_deviation, recovery_time, overshoot, rise_time, peak_time, tool_rmse, "
+            "tool_steady_rmse, tool_limit_cycle, got \"speed\"");
   // A metric of the table that the flag does not allow is refused like an unknown one.
   EXPECT_EQ(ThrownMessage("settling_time", &MetricInfo::campaign_score),
             "expected one of rmse, iae, rmse_10s, iae_paper, steady_rmse, limit_cycle, effort, "
@@ -67,6 +68,9 @@ JointMetrics HandFilled() {
   m.tracking.steady_rmse = 6.0;
   m.tracking.limit_cycle = 7.0;
   m.tracking.max_error_after_settling = 8.0;
+  m.tracking.overshoot = 16.0;
+  m.tracking.rise_time = 17.0;
+  m.tracking.peak_time = 18.0;
   m.control = JointControlMetrics{9.0, 10.0, 11.0};
   DisturbanceMetrics knock;
   knock.peak_deviation = 13.0;
@@ -94,11 +98,31 @@ TEST(MetricTable, EachAccessorReadsTheFieldItNames) {
       {Metric::kChattering, 11.0},
       {Metric::kPeakDeviation, 13.0},  // the larger of the two knocks'
       {Metric::kRecoveryTime, 15.0},   // the slower of the two
+      {Metric::kOvershoot, 16.0},
+      {Metric::kRiseTime, 17.0},
+      {Metric::kPeakTime, 18.0},
   };
-  ASSERT_EQ(expected.size(), Metrics().size());
+  ToolMetrics tool;
+  tool.rmse = 19.0;
+  tool.steady_rmse = 20.0;
+  tool.limit_cycle = 21.0;
+  const std::map<Metric, double> expected_tool = {
+      {Metric::kToolRmse, 19.0},
+      {Metric::kToolSteadyRmse, 20.0},
+      {Metric::kToolLimitCycle, 21.0},
+  };
+  ASSERT_EQ(expected.size() + expected_tool.size(), Metrics().size());
   for (const auto& [metric, value] : expected) {
+    EXPECT_EQ(MetricInfoOf(metric).scope, MetricScope::kJoint) << MetricKey(metric);
     EXPECT_EQ(MetricValue(metric, m), value) << MetricKey(metric);
   }
+  for (const auto& [metric, value] : expected_tool) {
+    EXPECT_EQ(MetricInfoOf(metric).scope, MetricScope::kTool) << MetricKey(metric);
+    EXPECT_EQ(MetricInfoOf(metric).unit, "mm") << MetricKey(metric);
+    EXPECT_EQ(MetricValue(metric, tool), value) << MetricKey(metric);
+  }
+  tool.steady_rmse.reset();
+  EXPECT_FALSE(MetricValue(Metric::kToolSteadyRmse, tool).has_value());
 }
 
 TEST(MetricTable, ValuesThatAreNoneAndTheDefaultsWithoutPulses) {
@@ -125,7 +149,10 @@ TEST(MetricTable, CapabilitiesAreTheReportsOwn) {
   EXPECT_EQ(Keys(MetricsWith(&MetricInfo::joint_key)),
             (std::vector<std::string>{"rmse", "iae", "rmse_10s", "iae_paper", "settling_time",
                                       "steady_rmse", "limit_cycle", "max_error_after_settling",
-                                      "effort", "saturation_fraction", "chattering"}));
+                                      "effort", "saturation_fraction", "chattering", "overshoot",
+                                      "rise_time", "peak_time"}));
+  EXPECT_EQ(Keys(MetricsIn(MetricScope::kTool)),
+            (std::vector<std::string>{"tool_rmse", "tool_steady_rmse", "tool_limit_cycle"}));
   EXPECT_EQ(
       Keys(MetricsWith(&MetricInfo::gated)),
       (std::vector<std::string>{"rmse", "iae", "settling_time", "steady_rmse", "limit_cycle"}));

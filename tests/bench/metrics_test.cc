@@ -391,6 +391,7 @@ TEST(MetricsJsonTest, JointKeysAreTheMetricTables) {
   for (const MetricInfo& info : Metrics()) {
     const std::string key(info.key);
     ASSERT_EQ(j.contains(key), info.joint_key) << key;
+    if (info.scope != MetricScope::kJoint) continue;  // the run's "tool" object has them
     const std::optional<double> value = info.value(joint);
     if (info.joint_key) {
       EXPECT_EQ(j.at(key), value ? nlohmann::json(*value) : nlohmann::json()) << key;
