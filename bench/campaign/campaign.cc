@@ -181,7 +181,37 @@ void CheckScenario(const Campaign& campaign, size_t s, const nlohmann::json& doc
   });
 }
 
+// "criterion": "tool" (the default), "joint", or {"tool_limit_cycle_mm": x}.
+FailureCriterion ReadCriterion(const nlohmann::json* value, const std::string& file) {
+  FailureCriterion criterion;
+  if (value == nullptr) return criterion;
+  if (value->is_string() && *value == "tool") return criterion;
+  if (value->is_string() && *value == "joint") {
+    criterion.kind = FailureCriterion::Kind::kJoint;
+    return criterion;
+  }
+  if (value->is_object()) {
+    JsonObjectReader r(*value, file, "criterion");
+    criterion.tool_limit_cycle_mm =
+        r.Number("tool_limit_cycle_mm", kMinToolLimitCycleMm, kMaxToolLimitCycleMm, "mm");
+    r.Finish();
+    return criterion;
+  }
+  throw InputError(file, "criterion",
+                   "expected \"tool\" (the tool's limit cycle above " +
+                       FormatExact(kToolLimitCycleFailureMm) +
+                       " mm fails a run), \"joint\" (a joint's limit cycle above " +
+                       FormatExact(kLimitCycleFailure) +
+                       " deg fails it) or {\"tool_limit_cycle_mm\": a number in [" +
+                       FormatExact(kMinToolLimitCycleMm) + ", " +
+                       FormatExact(kMaxToolLimitCycleMm) + "]}, got " + Describe(*value));
+}
+
 }  // namespace
+
+std::string_view FailureCriterionName(FailureCriterion::Kind kind) {
+  return kind == FailureCriterion::Kind::kTool ? "tool" : "joint";
+}
 
 ControllerRequest CampaignRequest(const Campaign& campaign, const CampaignController& controller) {
   return {.law = controller.law,
@@ -253,6 +283,7 @@ Campaign ReadCampaign(const fs::path& path) {
   } catch (const std::invalid_argument& e) {
     r.Fail("score", e.what());
   }
+  campaign.criterion = ReadCriterion(r.Optional("criterion"), file);
   r.Finish();
 
   // Every pointer alone, at every end of its range, on every scenario, must make a scenario
@@ -285,6 +316,10 @@ Campaign ReadCampaign(const fs::path& path) {
   }
 
   std::string canonical = std::string("eodbench campaign\n") + kVersion + "\n" + json.dump() + "\n";
+  // The failure criterion as resolved, default included: a results folder written under
+  // another rule (or before there was a choice) holds another `failed` column.
+  canonical += "criterion " + std::string(FailureCriterionName(campaign.criterion.kind)) + " " +
+               FormatExact(campaign.criterion.tool_limit_cycle_mm) + "\n";
   for (const CampaignScenario& s : campaign.scenarios) {
     canonical += s.name + "\n" + s.source.dump() + "\n";
     const Scenario parsed = ParseScenario(s.source, s.path.string(), s.path.parent_path());

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "bench/metrics/metric_table.h"
@@ -50,6 +51,27 @@ struct CampaignScenario {
   nlohmann::json source;       // the file as read
 };
 
+// When a finished run counts as failed (campaigns/README.md, "criterion"): always if a joint
+// never settled; then, with kTool, if the tool's limit cycle (tool_limit_cycle, mm) exceeds
+// tool_limit_cycle_mm, with kJoint, if a joint's limit cycle exceeds kLimitCycleFailure (deg,
+// run_row.h). A diverged run fails under either.
+struct FailureCriterion {
+  enum class Kind { kTool, kJoint };
+  Kind kind = Kind::kTool;
+  double tool_limit_cycle_mm = 2.2;  // mm, kTool only: two encoder counts at full reach
+};
+
+// With the joint criterion, a joint limit-cycling above this (deg, peak to peak) fails a run.
+inline constexpr double kLimitCycleFailure = 0.5;
+
+// The default tool threshold and the bounds a campaign may set it within (mm).
+inline constexpr double kToolLimitCycleFailureMm = FailureCriterion{}.tool_limit_cycle_mm;
+inline constexpr double kMinToolLimitCycleMm = 0.001;
+inline constexpr double kMaxToolLimitCycleMm = 1000.0;
+
+// "tool" or "joint".
+std::string_view FailureCriterionName(FailureCriterion::Kind kind);
+
 struct Campaign {
   std::string file;  // as given, for messages
   std::string description;
@@ -60,6 +82,7 @@ struct Campaign {
   std::vector<std::pair<std::string, nlohmann::json>> set;  // fixed overrides, in key order
   std::vector<VariedField> vary;                            // in pointer order
   Metric score = Metric::kIae;  // the metric (summed over the joints) of the pairwise comparison
+  FailureCriterion criterion;   // when a run counts as failed
   // SHA-256 (hex) of the campaign's canonical form: the file's JSON re-serialised with sorted
   // keys, each base scenario's likewise, and the eodbench version. A results folder is
   // refused by a campaign with another hash.

@@ -71,6 +71,21 @@ std::size_t RunRowColumn(Metric metric) {
   return static_cast<std::size_t>(it - metrics.begin());
 }
 
+std::span<const Metric> RunRowToolMetrics() {
+  static const std::vector<Metric> kMetrics = MetricsIn(MetricScope::kTool);
+  return kMetrics;
+}
+
+std::size_t RunRowToolColumn(Metric metric) {
+  const std::span<const Metric> metrics = RunRowToolMetrics();
+  const auto it = std::find(metrics.begin(), metrics.end(), metric);
+  if (it == metrics.end()) {
+    throw std::invalid_argument("'" + std::string(MetricKey(metric)) +
+                                "' is not a tool column of runs.csv");
+  }
+  return static_cast<std::size_t>(it - metrics.begin());
+}
+
 std::string_view RowStatusName(RowStatus status) {
   switch (status) {
     case RowStatus::kOk:
@@ -83,18 +98,23 @@ std::string_view RowStatusName(RowStatus status) {
   return "invalid";
 }
 
-void FillRunRowMetrics(const std::vector<JointMetrics>& joints, RunRow& row) {
+void FillRunRowMetrics(const std::vector<JointMetrics>& joints, const ToolMetrics& tool,
+                       const FailureCriterion& criterion, RunRow& row) {
   const std::span<const Metric> metrics = RunRowMetrics();
   row.metrics.assign(metrics.size(), {});
   row.failed = false;
+  const bool by_joint = criterion.kind == FailureCriterion::Kind::kJoint;
   for (int j = 0; j < kJoints && j < static_cast<int>(joints.size()); ++j) {
     for (size_t k = 0; k < metrics.size(); ++k) {
       row.metrics[k][j] = MetricValue(metrics[k], joints[j]);
     }
     const JointTrackingMetrics& t = joints[j].tracking;
     const bool unsettled = t.measured_segments > 0 && !t.settling_time;
-    row.failed = row.failed || unsettled || t.limit_cycle > kLimitCycleFailure;
+    row.failed = row.failed || unsettled || (by_joint && t.limit_cycle > kLimitCycleFailure);
   }
+  row.tool.clear();
+  for (const Metric m : RunRowToolMetrics()) row.tool.push_back(MetricValue(m, tool));
+  if (!by_joint) row.failed = row.failed || tool.limit_cycle > criterion.tool_limit_cycle_mm;
 }
 
 std::string RunRowHeader(const Campaign& campaign) {
@@ -105,6 +125,7 @@ std::string RunRowHeader(const Campaign& campaign) {
     const std::string key(MetricKey(m));
     for (int j = 1; j <= kJoints; ++j) header += "," + key + "_q" + std::to_string(j);
   }
+  for (const Metric m : RunRowToolMetrics()) header += "," + std::string(MetricKey(m));
   return header + ",reason";
 }
 
@@ -120,6 +141,10 @@ std::string FormatRunRow(const Campaign& campaign, const RunRow& row) {
       if (k < row.metrics.size() && row.metrics[k][j]) line += FormatExact(*row.metrics[k][j]);
     }
   }
+  for (size_t k = 0; k < RunRowToolMetrics().size(); ++k) {
+    line += ",";
+    if (k < row.tool.size() && row.tool[k]) line += FormatExact(*row.tool[k]);
+  }
   std::string reason = row.reason;
   for (char& c : reason) {
     if (c == ',' || c == '\n' || c == '\r') c = c == ',' ? ';' : ' ';
@@ -129,7 +154,7 @@ std::string FormatRunRow(const Campaign& campaign, const RunRow& row) {
 
 RunRow ParseRunRow(const Campaign& campaign, std::string_view line) {
   const std::vector<std::string_view> cells = Split(line);
-  const size_t metrics = RunRowMetrics().size() * kJoints;
+  const size_t metrics = RunRowMetrics().size() * kJoints + RunRowToolMetrics().size();
   const size_t expected = 4 + campaign.vary.size() + 2 + metrics + 1;
   if (cells.size() != expected) {
     throw std::invalid_argument("expected " + std::to_string(expected) + " cells, got " +
@@ -171,6 +196,8 @@ RunRow ParseRunRow(const Campaign& campaign, std::string_view line) {
   for (size_t m = 0; m < RunRowMetrics().size(); ++m) {
     for (int j = 0; j < kJoints; ++j) row.metrics[m][j] = Number(cells[k++]);
   }
+  row.tool.assign(RunRowToolMetrics().size(), {});
+  for (size_t m = 0; m < RunRowToolMetrics().size(); ++m) row.tool[m] = Number(cells[k++]);
   row.reason = std::string(cells[k]);
   const long long expected_run = (row.sample * static_cast<long long>(campaign.scenarios.size()) +
                                   static_cast<long long>(row.scenario)) *

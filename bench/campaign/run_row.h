@@ -12,6 +12,7 @@
 #include "bench/campaign/campaign.h"
 #include "bench/metrics/metric_table.h"
 #include "bench/metrics/metrics.h"
+#include "bench/metrics/tool_metrics.h"
 #include "controllers/common/types.h"
 
 namespace eodbench {
@@ -22,8 +23,12 @@ namespace eodbench {
 // Numbers in shortest round-trip form, empty cells for "no value" (a settling time that never
 // came, or any metric of a run that did not finish). status is "ok", "diverged" (the
 // simulation failed; reason says why) or "invalid" (this sample's scenario was refused; reason
-// says why). failed is 1 if the run diverged, a joint never settled, or a joint limit-cycled
-// above kLimitCycleFailure, else 0 (and 0 for invalid runs, which are not counted).
+// says why). failed is 1 if the run diverged or failed the campaign's criterion
+// (FailureCriterion, campaign.h: a joint never settled, or the tool's limit cycle above its mm
+// threshold, or with "joint" a joint's above kLimitCycleFailure), else 0 (and 0 for invalid
+// runs, which are not counted). After the joint columns come the tool metrics' (metric_table.h,
+// MetricScope::kTool), one column each, named by the key: tool_rmse, tool_steady_rmse,
+// tool_limit_cycle (mm).
 
 // The metrics of each row, per joint, in column order: every joint key of the metric table
 // (bench/metrics/metric_table.h), in its order.
@@ -32,8 +37,11 @@ std::span<const Metric> RunRowMetrics();
 // @throws std::invalid_argument if it is not a column of runs.csv.
 std::size_t RunRowColumn(Metric metric);
 
-// A joint limit-cycling above this (deg, peak to peak) counts as failed.
-inline constexpr double kLimitCycleFailure = 0.5;
+// The tool metrics of each row, in column order (every tool-scope metric, in table order).
+std::span<const Metric> RunRowToolMetrics();
+// The index k of `metric` in RunRowToolMetrics(), as in RunRow::tool[k].
+// @throws std::invalid_argument if it is not a tool column of runs.csv.
+std::size_t RunRowToolColumn(Metric metric);
 
 enum class RowStatus { kOk, kDiverged, kInvalid };
 std::string_view RowStatusName(RowStatus status);
@@ -48,11 +56,15 @@ struct RunRow {
   bool failed = false;
   // metric k of RunRowMetrics(), joint j: metrics[k][j]
   std::vector<std::array<std::optional<double>, kJoints>> metrics;
+  // tool metric k of RunRowToolMetrics(): tool[k]
+  std::vector<std::optional<double>> tool;
   std::string reason;  // empty when ok; commas and line breaks replaced
 };
 
-// A row's metrics from a finished run's per-joint metrics (kOk), and whether it failed.
-void FillRunRowMetrics(const std::vector<JointMetrics>& joints, RunRow& row);
+// A row's metrics from a finished run's (kOk) per-joint and tool metrics, and whether it failed
+// under `criterion`.
+void FillRunRowMetrics(const std::vector<JointMetrics>& joints, const ToolMetrics& tool,
+                       const FailureCriterion& criterion, RunRow& row);
 
 // The header line of runs.csv for `campaign` (no line break).
 std::string RunRowHeader(const Campaign& campaign);

@@ -35,11 +35,30 @@ json ShareJson(const Share& s) {
 
 std::string F(double v, int digits = 3) { return FormatFixed(v, digits); }
 
+json CriterionJson(const FailureCriterion& c) {
+  if (c.kind == FailureCriterion::Kind::kJoint) {
+    return {{"kind", "joint"}, {"joint_limit_cycle_deg", kLimitCycleFailure}};
+  }
+  return {{"kind", "tool"}, {"tool_limit_cycle_mm", c.tool_limit_cycle_mm}};
+}
+
+// The failure rule in words, for the summary's preamble.
+std::string CriterionText(const FailureCriterion& c) {
+  const std::string cycle =
+      c.kind == FailureCriterion::Kind::kJoint
+          ? "a joint limit-cycled above " + FormatExact(kLimitCycleFailure) + "° peak to peak"
+          : "the tool limit-cycled above " + FormatExact(c.tool_limit_cycle_mm) +
+                " mm peak to peak";
+  return "Failure (criterion \"" + std::string(FailureCriterionName(c.kind)) +
+         "\"): the run diverged, or a joint never settled, or " + cycle + ".";
+}
+
 }  // namespace
 
 CampaignSummary Summarize(const Campaign& campaign, const std::function<RunRow(long long)>& row) {
   CampaignSummary summary;
   const std::size_t metric_count = RunRowMetrics().size();
+  const std::size_t tool_count = RunRowToolMetrics().size();
   for (std::size_t s = 0; s < campaign.scenarios.size(); ++s) {
     // Per sample and controller: valid, and the comparable score (for the pairs).
     std::vector<std::vector<double>> comparable(campaign.controllers.size());
@@ -52,6 +71,7 @@ CampaignSummary Summarize(const Campaign& campaign, const std::function<RunRow(l
       cell.controller = c;
       std::vector<double> score;
       std::vector<std::array<std::vector<double>, kJoints>> values(metric_count);
+      std::vector<std::vector<double>> tool_values(tool_count);
       for (long long i = 0; i < campaign.samples; ++i) {
         const RunRow r = row(RunIndex(campaign, i, s, c));
         ++cell.runs;
@@ -74,6 +94,9 @@ CampaignSummary Summarize(const Campaign& campaign, const std::function<RunRow(l
             if (r.metrics[k][j]) values[k][j].push_back(*r.metrics[k][j]);
           }
         }
+        for (std::size_t k = 0; k < tool_count && k < r.tool.size(); ++k) {
+          if (r.tool[k]) tool_values[k].push_back(*r.tool[k]);
+        }
       }
       cell.failure_share = WilsonShare(static_cast<double>(cell.failures),
                                        static_cast<double>(cell.runs - cell.invalid));
@@ -82,6 +105,7 @@ CampaignSummary Summarize(const Campaign& campaign, const std::function<RunRow(l
       for (std::size_t k = 0; k < metric_count; ++k) {
         for (int j = 0; j < kJoints; ++j) cell.metrics[k][j] = Describe(values[k][j]);
       }
+      for (std::size_t k = 0; k < tool_count; ++k) cell.tool.push_back(Describe(tool_values[k]));
       summary.cells.push_back(std::move(cell));
     }
     for (std::size_t a = 0; a < campaign.controllers.size(); ++a) {
@@ -107,10 +131,13 @@ CampaignSummary Summarize(const Campaign& campaign, const std::function<RunRow(l
 
 json SummaryJson(const Campaign& campaign, const CampaignSummary& summary) {
   json out;
-  out["campaign"] = {
-      {"file", campaign.file},       {"hash", campaign.hash},
-      {"samples", campaign.samples}, {"seed", campaign.seed},
-      {"runs", campaign.Runs()},     {"score", std::string(MetricKey(campaign.score))}};
+  out["campaign"] = {{"file", campaign.file},
+                     {"hash", campaign.hash},
+                     {"samples", campaign.samples},
+                     {"seed", campaign.seed},
+                     {"runs", campaign.Runs()},
+                     {"score", std::string(MetricKey(campaign.score))},
+                     {"criterion", CriterionJson(campaign.criterion)}};
   json scenarios = json::array(), controllers = json::array(), vary = json::array();
   for (const CampaignScenario& s : campaign.scenarios) scenarios.push_back(s.name);
   for (const CampaignController& c : campaign.controllers) controllers.push_back(c.label);
@@ -126,6 +153,9 @@ json SummaryJson(const Campaign& campaign, const CampaignSummary& summary) {
         metrics[std::string(MetricKey(RunRowMetrics()[k])) + "_q" + std::to_string(j + 1)] =
             DistributionalJson(cell.metrics[k][j]);
       }
+    }
+    for (std::size_t k = 0; k < cell.tool.size(); ++k) {
+      metrics[std::string(MetricKey(RunRowToolMetrics()[k]))] = DistributionalJson(cell.tool[k]);
     }
     cells.push_back({{"scenario", campaign.scenarios[cell.scenario].name},
                      {"controller", campaign.controllers[cell.controller].label},
@@ -161,17 +191,19 @@ std::string SummaryMarkdown(const Campaign& campaign, const CampaignSummary& sum
      << count(static_cast<long long>(campaign.controllers.size()), "controller") << " = "
      << count(campaign.Runs(), "run") << ", seed " << campaign.seed
      << ". Score: " << MetricKey(campaign.score)
-     << " summed over the three joints (lower is better). Failure: the run diverged, or a "
-        "joint never settled or limit-cycled above 0.5° peak to peak. CVaR95: the mean of "
-        "the worst 5 % of the runs. campaigns/README.md defines every figure.\n\n";
+     << " summed over the three joints (lower is better). " << CriterionText(campaign.criterion)
+     << " CVaR95: the mean of the worst 5 % of the runs. campaigns/README.md defines every "
+        "figure.\n\n";
   if (!campaign.description.empty()) md << campaign.description << "\n\n";
   for (std::size_t s = 0; s < campaign.scenarios.size(); ++s) {
     md << "## " << campaign.scenarios[s].name << "\n\n"
        << "| controller | failure share [95 % interval] | score n | mean | p5 | median | p95 | "
-          "worst | CVaR95 | steady RMSE q1/q2/q3 (median) | limit cycle q1/q2/q3 (p95) |\n"
-       << "|---|---|---|---|---|---|---|---|---|---|---|\n";
+          "worst | CVaR95 | steady RMSE q1/q2/q3 (median) | limit cycle q1/q2/q3 (p95) | "
+          "tool limit cycle, mm (p95) |\n"
+       << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     const std::size_t steady = RunRowColumn(Metric::kSteadyRmse);
     const std::size_t cycle = RunRowColumn(Metric::kLimitCycle);
+    const std::size_t tool_cycle = RunRowToolColumn(Metric::kToolLimitCycle);
     for (const CampaignCell& cell : summary.cells) {
       if (cell.scenario != s) continue;
       md << "| " << campaign.controllers[cell.controller].label << " | "
@@ -192,7 +224,8 @@ std::string SummaryMarkdown(const Campaign& campaign, const CampaignSummary& sum
           md << (j ? " / " : "") << (d.n == 0 ? "—" : F(pick == 0 ? d.median : d.p95));
         }
       }
-      md << " |\n";
+      const Distributional& tool = cell.tool[tool_cycle];
+      md << " | " << (tool.n == 0 ? "—" : F(tool.p95)) << " |\n";
     }
     md << "\nPaired comparisons on the same samples: the share of samples where the first "
           "beats the second (a failure loses to a run that did not fail; two failures count "

@@ -20,12 +20,14 @@ struct CampaignCell {
   long long runs = 0;     // samples
   long long invalid = 0;  // samples whose scenario was refused (not counted below)
   long long diverged = 0;
-  long long failures = 0;  // diverged, or a joint unsettled or limit-cycling > 0.5 deg
+  long long failures = 0;  // diverged, or failed the campaign's criterion (campaign.h)
   Share failure_share;     // failures / valid runs, with its 95 % interval
   Distributional score;    // campaign.score summed over the joints, over the ok runs
   // per metric of RunRowMetrics() (k) and joint (j): metrics[k][j], over the ok runs that
   // have a value
   std::vector<std::array<Distributional, kJoints>> metrics;
+  // per tool metric of RunRowToolMetrics() (k): tool[k], over the ok runs that have a value
+  std::vector<Distributional> tool;
 };
 
 struct CampaignPair {

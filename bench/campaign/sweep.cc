@@ -17,6 +17,7 @@
 #include "bench/campaign/results_folder.h"
 #include "bench/campaign/sampler.h"
 #include "bench/campaign/summary.h"
+#include "bench/io/demand.h"
 #include "bench/io/files.h"
 #include "bench/io/format.h"
 #include "bench/io/input_error.h"
@@ -27,6 +28,7 @@
 #include "bench/runner/experiment.h"
 #include "bench/runner/job_pool.h"
 #include "bench/runner/memory_budget.h"
+#include "bench/runner/run_report.h"
 #include "controllers/common/parameters.h"
 
 namespace eodbench {
@@ -137,6 +139,7 @@ RunRow RunCampaignRow(const Campaign& campaign, long long run, std::string* trac
   row.sample = run / controllers / scenarios;
   row.values = DrawSample(campaign, static_cast<std::uint64_t>(row.sample));
   row.metrics.assign(RunRowMetrics().size(), {});
+  row.tool.assign(RunRowToolMetrics().size(), {});
   const CampaignScenario& base = campaign.scenarios[row.scenario];
   const CampaignController& c = campaign.controllers[row.controller];
   std::optional<PreparedScenario> prepared;
@@ -166,7 +169,9 @@ RunRow RunCampaignRow(const Campaign& campaign, long long run, std::string* trac
     row.reason = "at t = " + FormatExact(result.failure_time) + " s: " + result.failure_reason;
     return row;
   }
-  FillRunRowMetrics(metrics, row);
+  const std::optional<ToolMetrics> tool = ComputeRunToolMetrics(result, metrics);
+  EODBENCH_DEMAND(tool.has_value(), "a finished run has tool metrics");
+  FillRunRowMetrics(metrics, *tool, campaign.criterion, row);
   return row;
 }
 

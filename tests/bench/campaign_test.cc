@@ -29,6 +29,7 @@
 #include "bench/io/counter_random.h"
 #include "bench/io/input_error.h"
 #include "bench/runner/experiment.h"
+#include "bench/runner/run_report.h"
 #include "bench/scenario/set_at_pointer.h"
 #include "tests/bench/test_paths.h"
 
@@ -295,7 +296,10 @@ void ExpectRowsEqualPlainRuns(const Campaign& campaign, std::initializer_list<lo
     const ExperimentRun expected = RunExperiment(prepared, {.law = law, .params_file = params});
     std::filesystem::remove(params);
     RunRow from_run;
-    FillRunRowMetrics(expected.metrics, from_run);
+    const std::optional<ToolMetrics> tool =
+        ComputeRunToolMetrics(expected.result, expected.metrics);
+    ASSERT_TRUE(tool.has_value());
+    FillRunRowMetrics(expected.metrics, *tool, campaign.criterion, from_run);
     ASSERT_EQ(from_run.metrics.size(), row.metrics.size());
     for (size_t k = 0; k < row.metrics.size(); ++k) {
       for (int j = 0; j < kJoints; ++j) {
@@ -303,6 +307,8 @@ void ExpectRowsEqualPlainRuns(const Campaign& campaign, std::initializer_list<lo
             << "run " << run << " " << MetricKey(RunRowMetrics()[k]) << " q" << j + 1;
       }
     }
+    EXPECT_EQ(row.tool, from_run.tool) << "run " << run;
+    EXPECT_EQ(row.failed, from_run.failed) << "run " << run;
     // The row survives its CSV form.
     const RunRow parsed = ParseRunRow(campaign, FormatRunRow(campaign, row));
     EXPECT_EQ(FormatRunRow(campaign, parsed), FormatRunRow(campaign, row));
