@@ -149,6 +149,13 @@ TEST_F(CampaignSchema, TheShippedCampaignsValidate) {
     EXPECT_TRUE(Valid(ReadJsonFile(entry.path()))) << entry.path();
   }
   EXPECT_TRUE(Valid(ReadJsonFile(testing::SourceDir() / "tests/bench/data/small_campaign.json")));
+  // The criterion's three accepted forms.
+  nlohmann::json with = ReadJsonFile(testing::SourceDir() / "tests/bench/data/small_campaign.json");
+  for (const nlohmann::json& criterion : {nlohmann::json("tool"), nlohmann::json("joint"),
+                                          nlohmann::json{{"tool_limit_cycle_mm", 3}}}) {
+    with["criterion"] = criterion;
+    EXPECT_TRUE(Valid(with)) << criterion;
+  }
 }
 
 TEST_F(CampaignSchema, RejectsTheMistakesTheReaderRejects) {
@@ -162,6 +169,10 @@ TEST_F(CampaignSchema, RejectsTheMistakesTheReaderRejects) {
       {"/scenarios", nlohmann::json::array()},
       {"/vary/~1payload_mass", {{"gaussian", {0, 1}}}},
       {"/score", "speed"},
+      {"/criterion", "elbow"},
+      {"/criterion", 2.2},
+      {"/criterion", {{"tool_limit_cycle_mm", 0}}},
+      {"/criterion", {{"limit_cycle_mm", 2}}},
       {"/vary/~1payload_mass", {{"uniform", {0}}}}};
   for (const auto& [pointer, value] : mistakes) {
     nlohmann::json bad = good;
