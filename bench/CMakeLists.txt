@@ -73,6 +73,7 @@ add_library(bench
   tuning/nelder_mead.cc
   tuning/box_overrides.cc
   tuning/tuner.cc
+  tuning/protocol.cc
 )
 target_include_directories(bench PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/generated)
 target_link_libraries(bench PUBLIC catalog controllers mujoco::mujoco nlohmann_json::nlohmann_json
@@ -95,6 +96,7 @@ add_executable(eodbench
   cli/metrics_command.cc
   cli/tables_command.cc
   cli/tune_command.cc
+  cli/protocol_command.cc
   cli/render_command.cc
   cli/sweep_command.cc
   cli/conform_command.cc

@@ -34,6 +34,7 @@ void AddRunCommand(CLI::App& app);
 void AddMetricsCommand(CLI::App& app);
 void AddTablesCommand(CLI::App& app);  // tables, thresholds, check
 void AddTuneCommand(CLI::App& app);
+void AddProtocolCommand(CLI::App& app);
 void AddRenderCommand(CLI::App& app);
 void AddSweepCommand(CLI::App& app);  // sweep, merge
 void AddConformCommand(CLI::App& app);

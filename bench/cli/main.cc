@@ -53,6 +53,7 @@ int main(int argc, char** argv) {
   eodbench::AddMetricsCommand(app);
   eodbench::AddTablesCommand(app);
   eodbench::AddTuneCommand(app);
+  eodbench::AddProtocolCommand(app);
   eodbench::AddRenderCommand(app);
   eodbench::AddSweepCommand(app);
   eodbench::AddConformCommand(app);

@@ -19,6 +19,7 @@
 #include "bench/runner/experiment.h"
 #include "bench/runner/job_pool.h"
 #include "bench/runner/memory_budget.h"
+#include "bench/tuning/protocol.h"
 
 namespace eodbench {
 namespace {
@@ -32,8 +33,10 @@ struct TablesArgs {
   std::vector<std::string> controllers;
   std::optional<fs::path> paper;  // empty: reports/paper.json here or in the data folder
   std::optional<fs::path> traces;
-  std::vector<std::string> params;  // NAME=FILE
-  std::optional<fs::path> model;    // instead of every scenario's own
+  std::vector<std::string> params;         // NAME=FILE
+  std::optional<fs::path> params_set;      // an `eodbench protocol` --out folder
+  std::optional<std::string> set_profile;  // its profile for the --scenarios section
+  std::optional<fs::path> model;           // instead of every scenario's own
 };
 
 // --params NAME=FILE, repeatable: one parameter file per controller, each controller once.
@@ -54,6 +57,43 @@ std::map<std::string, fs::path> ParamsByController(const std::vector<std::string
     }
   }
   return params;
+}
+
+// --params-set DIR: each section runs every controller with the file DIR holds for the section's
+// profile (ideal sections the ideal profile's, real-arm and precision sections the real-arm
+// profile's); --params NAME=FILE still wins for its controller. InputError naming the missing
+// entry or file before anything runs.
+void UseProtocolSet(const TablesArgs& args, TablesOptions& options) {
+  if (!args.params_set) {
+    if (args.set_profile) {
+      throw InputError("command line", "--params-profile",
+                       "expected --params-set too: the protocol folder whose profile this names");
+    }
+    return;
+  }
+  const ProtocolSet set = ProtocolSet::Read(*args.params_set, "--params-set");
+  for (TablesSection& section : options.sections) {
+    if (!args.scenarios.empty()) {
+      if (!args.set_profile) {
+        throw InputError("command line", "--params-profile",
+                         "expected the profile whose gains the --scenarios run with (one of " +
+                             JoinNames(set.Profiles()) + " in " +
+                             (*args.params_set / "protocol.json").string() + ")");
+      }
+      const std::vector<std::string> profiles = set.Profiles();
+      if (std::find(profiles.begin(), profiles.end(), *args.set_profile) == profiles.end()) {
+        throw InputError("command line", "--params-profile",
+                         "'" + *args.set_profile + "' is not a profile of " +
+                             (*args.params_set / "protocol.json").string() + "; expected one of " +
+                             JoinNames(profiles));
+      }
+      section.profile = *args.set_profile;
+    }
+    for (const std::string& name : options.controllers) {
+      if (options.params.count(name) != 0) continue;  // --params wins: its file, everywhere
+      section.params[name] = {"protocol:" + section.profile, set.File(section.profile, name)};
+    }
+  }
 }
 
 // Two controllers of one name would overwrite each other's results.
@@ -88,10 +128,16 @@ void WriteTables(const TablesArgs& args) {
   for (const TablesSection& section : options.sections) {
     scenario_files.insert(scenario_files.end(), section.scenarios.begin(), section.scenarios.end());
   }
+  UseProtocolSet(args, options);
 
   OutputSet outputs;
   outputs.AddInput(paper_path);
   for (const auto& [name, file] : options.params) outputs.AddInput(file);
+  for (const TablesSection& section : options.sections) {
+    for (const auto& [name, source] : section.params) {
+      if (source.file) outputs.AddInput(*source.file);
+    }
+  }
   const size_t runs = scenario_files.size() * options.controllers.size();
   const int threads = JobThreads(args.jobs, runs);
   std::vector<PreparedScenario> prepared;
@@ -122,15 +168,16 @@ void WriteTables(const TablesArgs& args) {
   }
   // Every controller builds on every scenario, and the runs of `threads` jobs fit in memory at
   // once (a finished run keeps only its metrics).
-  for (const PreparedScenario& p : prepared) {
-    for (const std::string& name : options.controllers) {
-      const auto params = options.params.find(name);
-      MakeRunPlan(p, {.law = name,
-                      .params_file = params == options.params.end() ? std::nullopt
-                                                                    : std::optional(params->second),
-                      .csv_trace = args.traces.has_value(),
-                      .runs_at_once = std::min<int>(threads, static_cast<int>(runs)),
-                      .budget_flag = "--jobs"});
+  for (size_t s = 0, k = 0; s < options.sections.size(); ++s) {
+    for (size_t n = 0; n < options.sections[s].scenarios.size(); ++n, ++k) {
+      for (const std::string& name : options.controllers) {
+        MakeRunPlan(prepared[k],
+                    {.law = name,
+                     .params_file = SectionParams(options, options.sections[s], name).file,
+                     .csv_trace = args.traces.has_value(),
+                     .runs_at_once = std::min<int>(threads, static_cast<int>(runs)),
+                     .budget_flag = "--jobs"});
+      }
     }
   }
 
@@ -197,6 +244,14 @@ void AddTablesCommand(CLI::App& app) {
       "--params", args->params,
       "NAME=FILE: parameter overrides for controller NAME (a JSON file as run --params "
       "reads, e.g. tune --out's), applied in every scenario; repeatable, one per controller");
+  tables->add_option(
+      "--params-set", args->params_set,
+      "DIR: the --out folder of eodbench protocol; each section runs every controller with the "
+      "gains tuned on its own plant (ideal sections: DIR/ideal/, real-arm and precision "
+      "sections: DIR/real-arm/); --params NAME=FILE still wins for NAME");
+  tables->add_option("--params-profile", args->set_profile,
+                     "With --params-set and --scenarios: the profile of DIR whose gains the "
+                     "--scenarios run with");
   tables->callback([args] { WriteTables(*args); });
 
   struct ThresholdsArgs {

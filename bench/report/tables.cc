@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "bench/io/demand.h"
 #include "bench/io/files.h"
 #include "bench/io/input_error.h"
 #include "bench/metrics/metrics_json.h"
@@ -38,16 +39,28 @@ std::vector<TablesSection> DefaultSections(const std::filesystem::path& scenario
   return {
       {"The paper's experiments on the ideal plant",
        SectionKind::kPaper,
-       {scenarios / "exp1.json", scenarios / "exp2.json", scenarios / "exp3.json"}},
+       {scenarios / "exp1.json", scenarios / "exp2.json", scenarios / "exp3.json"},
+       "ideal"},
       {"The paper's experiments on the real-arm profile",
        SectionKind::kPaper,
        {scenarios / "real-arm/exp1.json", scenarios / "real-arm/exp2.json",
-        scenarios / "real-arm/exp3.json"}},
+        scenarios / "real-arm/exp3.json"},
+       "real-arm"},
       {"The precision suite (real arm, 10 kg)",
        SectionKind::kPrecision,
        {scenarios / "precision/small-steps.json", scenarios / "precision/slow-tracking.json",
-        scenarios / "precision/knocks.json", scenarios / "precision/grab.json"}},
+        scenarios / "precision/knocks.json", scenarios / "precision/grab.json"},
+       "real-arm"},
   };
+}
+
+ParamsSource SectionParams(const TablesOptions& options, const TablesSection& section,
+                           const std::string& controller) {
+  if (const auto given = options.params.find(controller); given != options.params.end())
+    return {"--params", given->second};
+  if (const auto own = section.params.find(controller); own != section.params.end())
+    return own->second;
+  return {};
 }
 
 Tables BuildTables(const TablesOptions& options, const PaperTables& paper) {
@@ -90,21 +103,28 @@ Tables BuildTables(const TablesOptions& options, const PaperTables& paper,
           "'" + name + "' is not one of the tables' controllers; expected one of --controllers");
     }
   }
-  auto params_of = [&](const std::string& name) -> std::optional<std::filesystem::path> {
-    const auto it = options.params.find(name);
-    if (it == options.params.end()) return std::nullopt;
-    return it->second;
-  };
-  for (const std::string& name : options.controllers) {
-    MakeRunPlan(scenarios.front(), {.law = name, .params_file = params_of(name)});
+  // The requests of each scenario: its section's parameter sources.
+  std::vector<std::vector<ControllerRequest>> requests;
+  std::vector<std::vector<ParamsSource>> sources;  // per section, per controller
+  for (const TablesSection& section : options.sections) {
+    std::vector<ControllerRequest> section_requests;
+    sources.emplace_back();
+    for (const std::string& name : options.controllers) {
+      sources.back().push_back(SectionParams(options, section, name));
+      section_requests.push_back({.law = name, .params_file = sources.back().back().file});
+    }
+    for (size_t k = 0; k < section.scenarios.size(); ++k) requests.push_back(section_requests);
+  }
+  EODBENCH_DEMAND(requests.size() == scenarios.size(), "one prepared scenario per section entry");
+  // Every controller builds with each section's parameters (on the section's first scenario).
+  for (size_t s = 0, first = 0; s < options.sections.size(); ++s) {
+    if (options.sections[s].scenarios.empty()) continue;
+    for (const ControllerRequest& request : requests[first]) MakeRunPlan(scenarios[first], request);
+    first += options.sections[s].scenarios.size();
   }
 
   tables.controllers = options.controllers;
-  std::vector<ControllerRequest> requests;
-  for (const std::string& name : options.controllers) {
-    requests.push_back({.law = name, .params_file = params_of(name)});
-  }
-  tables.runs.resize(scenarios.size() * requests.size());
+  tables.runs.resize(scenarios.size() * options.controllers.size());
   // A finished run keeps only its metrics: its trace is written (--traces) and dropped.
   tables.jobs = RunBatch(
       scenarios, requests, options.jobs,
@@ -133,10 +153,12 @@ Tables BuildTables(const TablesOptions& options, const PaperTables& paper,
 
   tables.paper = paper;
   size_t next = 0;
-  for (const TablesSection& section : options.sections) {
+  for (size_t i = 0; i < options.sections.size(); ++i) {
+    const TablesSection& section = options.sections[i];
     SectionResult result;
     result.title = section.title;
     result.kind = section.kind;
+    result.params = sources[i];
     for (size_t k = 0; k < section.scenarios.size(); ++k) result.scenarios.push_back(next++);
     if (section.kind == SectionKind::kPaper) {
       result.claims = EvaluateClaims(PaperClaims(), RunScores(tables, result.scenarios, true));
@@ -234,9 +256,16 @@ json TablesJson(const Tables& tables) {
     for (size_t s : section.scenarios) names.push_back(tables.scenarios[s]);
     for (const ClaimVerdict& v : section.claims) claims.push_back(ClaimVerdictJson(v));
     for (const ClaimVerdict& v : section.claims_on_paper) on_paper.push_back(ClaimVerdictJson(v));
+    json params = json::object();
+    for (size_t c = 0; c < tables.controllers.size(); ++c) {
+      const ParamsSource& source = section.params[c];
+      json& entry = params[tables.controllers[c]] = {{"set", source.set}};
+      if (source.file) entry["file"] = source.file->generic_string();
+    }
     sections.push_back({{"title", section.title},
                         {"kind", SectionKindName(section.kind)},
                         {"scenarios", names},
+                        {"params", params},
                         {"claims", claims},
                         {"claims_on_paper_numbers", on_paper}});
   }

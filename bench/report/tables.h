@@ -26,10 +26,25 @@ enum class SectionKind { kPaper, kPrecision };
 
 std::string_view SectionKindName(SectionKind kind);  // "paper", "precision"
 
+// Where a section's controller takes its parameters from, recorded in tables.json and tables.md.
+// set: "scenario" (no file: the law's defaults, then each scenario's own "controllers" gains),
+// "--params" (TablesOptions::params, in every section) or "protocol:<profile>" (a set of
+// `eodbench protocol`, tables --params-set).
+struct ParamsSource {
+  std::string set = "scenario";
+  std::optional<std::filesystem::path> file;  // applied after the scenario's gains
+};
+
 struct TablesSection {
   std::string title;
   SectionKind kind = SectionKind::kPaper;
   std::vector<std::filesystem::path> scenarios;  // in report order
+  // The plant profile whose tuned gains this section runs with (tables --params-set): "ideal" or
+  // "real-arm" for the default sections; empty for the --scenarios section unless given.
+  std::string profile{};
+  // Per controller, a parameter file for this section only (before TablesOptions::params, which
+  // wins): a protocol set's.
+  std::map<std::string, ParamsSource> params{};
 };
 
 struct TablesOptions {
@@ -43,8 +58,9 @@ struct TablesOptions {
 };
 
 // The sections `eodbench tables` reports by default: the paper's experiments on the ideal plant
-// (scenarios/exp1-3), the same on the real-arm profile (scenarios/real-arm/), and the
-// precision suite (scenarios/precision/); paths under `scenarios`.
+// (scenarios/exp1-3, profile "ideal"), the same on the real-arm profile (scenarios/real-arm/,
+// "real-arm"), and the precision suite (scenarios/precision/, which runs on the real arm:
+// "real-arm"); paths under `scenarios`.
 std::vector<TablesSection> DefaultSections(const std::filesystem::path& scenarios);
 
 // One scenario x controller of the tables.
@@ -99,6 +115,7 @@ struct SectionResult {
   std::vector<size_t> scenarios;
   std::vector<ClaimVerdict> claims;           // on our runs
   std::vector<ClaimVerdict> claims_on_paper;  // on the paper's own numbers (kPaper only)
+  std::vector<ParamsSource> params{};         // per controller, in Tables::controllers' order
 };
 
 // Everything `eodbench tables` reports, as values; tables.json and tables.md render it.
@@ -120,6 +137,11 @@ struct Tables {
     return runs[scenario * controllers.size() + controller];
   }
 };
+
+// Where `controller` takes its parameters from in `section`: TablesOptions::params, else the
+// section's own, else the scenario's.
+ParamsSource SectionParams(const TablesOptions& options, const TablesSection& section,
+                           const std::string& controller);
 
 // Runs every scenario with every controller on `jobs` threads (one plant and mjData per job)
 // and collects the results in a fixed order, so the output is identical for any number of
@@ -146,7 +168,8 @@ PaperWindowNote MakePaperWindowNote(const Tables& tables);
 // "experiments": {"<scenario>": {"pid": {"status", "joints" (every metric of
 // bench/metrics/metrics.h, segments and pulses included), "parameters"} or {"status":
 // "diverged", "failure": {"time", "reason"}, "joints": null}}}, "sections": [{"title", "kind",
-// "scenarios", "claims", "claims_on_paper_numbers"}], "paper", "paper_iae_note",
+// "scenarios", "params": {"<controller>": {"set", "file" (absent for "scenario")}}, "claims",
+// "claims_on_paper_numbers"}], "paper", "paper_iae_note",
 // "paper_window_note"}. Reproducible bit for bit.
 nlohmann::json TablesJson(const Tables& tables);
 

@@ -1,5 +1,6 @@
 #include "bench/report/tables_markdown.h"
 
+#include <algorithm>
 #include <optional>
 #include <sstream>
 #include <utility>
@@ -192,6 +193,29 @@ void PaperIaeNoteText(std::ostringstream& md, const Tables& tables) {
      << "whole run are in the second table of each experiment.\n\n";
 }
 
+// One line saying where each controller of a section took its parameters from: a protocol
+// set's file, a --params file, or the scenario's own gains.
+void ParamsLine(std::ostringstream& md, const Tables& tables, const SectionResult& section) {
+  md << "Parameters: ";
+  const bool all_scenario =
+      std::all_of(section.params.begin(), section.params.end(),
+                  [](const ParamsSource& p) { return p.set == "scenario" && !p.file; });
+  if (all_scenario) {
+    md << "every controller's own (its defaults, then the scenario's `controllers` gains).\n\n";
+    return;
+  }
+  for (size_t c = 0; c < section.params.size(); ++c) {
+    const ParamsSource& p = section.params[c];
+    md << (c ? "; " : "") << Label(tables.controllers[c]) << " ";
+    if (p.file) {
+      md << "`" << p.set << "` (`" << p.file->generic_string() << "`)";
+    } else {
+      md << "the scenario's own";
+    }
+  }
+  md << ".\n\n";
+}
+
 }  // namespace
 
 std::string TablesMarkdown(const Tables& tables) {
@@ -208,6 +232,7 @@ std::string TablesMarkdown(const Tables& tables) {
   bool noted = false;
   for (const SectionResult& section : tables.sections) {
     md << "## " << section.title << "\n\n";
+    ParamsLine(md, tables, section);
     for (size_t s : section.scenarios) {
       md << "### " << tables.scenarios[s] << "\n\n";
       if (!tables.descriptions[s].empty()) md << tables.descriptions[s] << "\n\n";

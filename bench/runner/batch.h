@@ -32,6 +32,12 @@ int RunBatch(std::span<const PreparedScenario> scenarios,
              std::span<const ControllerRequest> requests, int jobs, TraceDetail detail,
              const std::function<void(std::size_t k, BatchRun& run)>& done);
 
+// The same with requests of their own per scenario: scenario s runs requests[s] (each of the
+// same length), e.g. the tables' sections, each with its own parameter files.
+int RunBatch(std::span<const PreparedScenario> scenarios,
+             std::span<const std::vector<ControllerRequest>> requests, int jobs, TraceDetail detail,
+             const std::function<void(std::size_t k, BatchRun& run)>& done);
+
 }  // namespace eodbench
 
 #endif  // EODBENCH_BENCH_RUNNER_BATCH_H_

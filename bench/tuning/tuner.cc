@@ -95,6 +95,7 @@ TuningResult Tune(const PreparedScenario& prepared, const RunPlan& start_plan,
   TuningResult result;
   result.default_objective = score(defaults).objective;
   const double start_objective = score(with(start)).objective;
+  result.start_objective = start_objective;
   NelderMeadOptions nm;
   nm.budget = options.budget;
   nm.seed = options.seed;

@@ -31,6 +31,7 @@ struct TuningResult {
   ParameterList parameters;      // the starting parameters with the tuned values in place
   double default_objective = 0;  // J at the starting parameters (the frozen defaults, or
                                  // whatever the scenario and --params make of them)
+  double start_objective = 0;    // J at the box's start values (where the search begins)
   double best_objective = 0;
   int evaluations = 0;
   int restarts = 0;
