@@ -21,6 +21,9 @@ set(eodbench_slow_tests
   PaperLikePass.RunsTheFittedGainsOnEveryExperiment
   Interrupt.CtrlCLeavesNoHalfWrittenFile
   PluginCli.TablesRunTheTunedParametersOfTune
+  ProtocolCli.TunesThePluginAndTheBuiltInsWithEqualBudgetsOnEveryProfile
+  ProtocolCli.OneAndTwoJobsWriteTheSameSet
+  ProtocolCli.TablesRunEachSectionWithItsOwnProfilesSet
 )
 if(NOT EODBENCH_SLOW_TESTS_ONLY_LIST)
   foreach(name IN LISTS eodbench_slow_tests)
