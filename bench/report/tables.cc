@@ -258,7 +258,8 @@ json TablesJson(const Tables& tables) {
     for (const ClaimVerdict& v : section.claims_on_paper) on_paper.push_back(ClaimVerdictJson(v));
     json params = json::object();
     for (size_t c = 0; c < tables.controllers.size(); ++c) {
-      const ParamsSource& source = section.params[c];
+      // A section built by hand may leave params empty: the scenario's own gains.
+      const ParamsSource source = c < section.params.size() ? section.params[c] : ParamsSource{};
       json& entry = params[tables.controllers[c]] = {{"set", source.set}};
       if (source.file) entry["file"] = source.file->generic_string();
     }

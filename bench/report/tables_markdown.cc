@@ -1,6 +1,5 @@
 #include "bench/report/tables_markdown.h"
 
-#include <algorithm>
 #include <optional>
 #include <sstream>
 #include <utility>
@@ -196,16 +195,19 @@ void PaperIaeNoteText(std::ostringstream& md, const Tables& tables) {
 // One line saying where each controller of a section took its parameters from: a protocol
 // set's file, a --params file, or the scenario's own gains.
 void ParamsLine(std::ostringstream& md, const Tables& tables, const SectionResult& section) {
+  // A section built by hand may leave params empty: the scenario's own gains.
+  auto source = [&](size_t c) {
+    return c < section.params.size() ? section.params[c] : ParamsSource{};
+  };
+  bool all_scenario = true;
+  for (size_t c = 0; c < tables.controllers.size(); ++c) all_scenario &= !source(c).file;
   md << "Parameters: ";
-  const bool all_scenario =
-      std::all_of(section.params.begin(), section.params.end(),
-                  [](const ParamsSource& p) { return p.set == "scenario" && !p.file; });
   if (all_scenario) {
     md << "every controller's own (its defaults, then the scenario's `controllers` gains).\n\n";
     return;
   }
-  for (size_t c = 0; c < section.params.size(); ++c) {
-    const ParamsSource& p = section.params[c];
+  for (size_t c = 0; c < tables.controllers.size(); ++c) {
+    const ParamsSource p = source(c);
     md << (c ? "; " : "") << Label(tables.controllers[c]) << " ";
     if (p.file) {
       md << "`" << p.set << "` (`" << p.file->generic_string() << "`)";
