@@ -257,6 +257,15 @@ TEST_F(ProtocolCli, BadInputExitsTwoNamingItAndWritesNothing) {
     EXPECT_NE(r.output.find(c.named), std::string::npos) << c.arguments << "\n" << r.output;
     EXPECT_FALSE(fs::exists(out)) << c.arguments;
   }
+  // A listed file outside the set is refused, not read.
+  WriteJson(
+      set / "protocol.json",
+      {{"entries", {{{"controller", "pid"}, {"profile", "ideal"}, {"file", "../../pid.json"}}}}});
+  testing::Outcome escape = Eodbench(tables + " --params-set " + set.string() +
+                                     " --params-profile ideal --controllers pid");
+  EXPECT_EQ(escape.code, 2) << escape.output;
+  EXPECT_NE(escape.output.find("entries[0].file: expected \"ideal/pid.json\""), std::string::npos)
+      << escape.output;
   WriteJson(set / "protocol.json", {{"entries", "none"}});
   const testing::Outcome r =
       Eodbench(tables + " --params-set " + set.string() + " --params-profile ideal");
