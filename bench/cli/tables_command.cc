@@ -71,6 +71,11 @@ void UseProtocolSet(const TablesArgs& args, TablesOptions& options) {
     }
     return;
   }
+  if (args.set_profile && args.scenarios.empty()) {
+    throw InputError("command line", "--params-profile",
+                     "expected --scenarios too: the default sections take their profiles "
+                     "themselves (ideal, real-arm, real-arm)");
+  }
   const ProtocolSet set = ProtocolSet::Read(*args.params_set, "--params-set");
   for (TablesSection& section : options.sections) {
     if (!args.scenarios.empty()) {

@@ -257,6 +257,13 @@ TEST_F(ProtocolCli, BadInputExitsTwoNamingItAndWritesNothing) {
     EXPECT_NE(r.output.find(c.named), std::string::npos) << c.arguments << "\n" << r.output;
     EXPECT_FALSE(fs::exists(out)) << c.arguments;
   }
+  // The default sections name their profiles themselves.
+  const testing::Outcome own = Eodbench("tables --params-set " + set.string() +
+                                        " --params-profile ideal --out " + out.string());
+  EXPECT_EQ(own.code, 2) << own.output;
+  EXPECT_NE(own.output.find("--params-profile: expected --scenarios too"), std::string::npos)
+      << own.output;
+  EXPECT_FALSE(fs::exists(out));
   // A listed file outside the set is refused, not read.
   WriteJson(
       set / "protocol.json",
