@@ -80,6 +80,7 @@ add_library(bench
   tuning/nelder_mead.cc
   tuning/box_overrides.cc
   tuning/tuner.cc
+  tuning/protocol.cc
   ${EODBENCH_BUILD_ID_CC}
 )
 add_dependencies(bench build_id_text)
@@ -104,6 +105,7 @@ add_executable(eodbench
   cli/metrics_command.cc
   cli/tables_command.cc
   cli/tune_command.cc
+  cli/protocol_command.cc
   cli/render_command.cc
   cli/sweep_command.cc
   cli/conform_command.cc
