@@ -160,8 +160,11 @@ Tables BuildTables(const TablesOptions& options, const PaperTables& paper,
       tables.inputs.push_back(std::move(d));
     }
   }
-  for (const auto& [law, file] : options.params)
-    tables.inputs.push_back(InputDigest("params", file));
+  for (const std::vector<ParamsSource>& section : sources) {
+    for (const ParamsSource& source : section) {
+      if (source.file) tables.inputs.push_back(InputDigest("params", *source.file));
+    }
+  }
   tables.inputs = Unique(std::move(tables.inputs));
 
   tables.paper = paper;
