@@ -21,6 +21,7 @@ set(eodbench_slow_tests
   PaperLikePass.RunsTheFittedGainsOnEveryExperiment
   Interrupt.CtrlCLeavesNoHalfWrittenFile
   PluginCli.TablesRunTheTunedParametersOfTune
+  ModelLookup.DefaultInputsAreFoundFromAnyFolder
 )
 if(NOT EODBENCH_SLOW_TESTS_ONLY_LIST)
   foreach(name IN LISTS eodbench_slow_tests)

@@ -8,6 +8,7 @@
 #include "bench/identify/identify.h"
 #include "bench/identify/identify_report.h"
 #include "bench/identify/prediction.h"
+#include "bench/io/data_files.h"
 #include "bench/io/files.h"
 #include "bench/io/format.h"
 #include "bench/io/input_error.h"
@@ -38,19 +39,22 @@ void AddIdentifyCommand(CLI::App& app) {
       "identify",
       "Fit the real-arm profile's effects so that ABFTSMC on exp1 matches the paper's Tables 4-5, "
       "then predict every other cell of Tables 4-9 out of sample");
-  cmd->add_option("--scenarios", args->scenarios,
-                  "Folder with the real-arm exp1.json, exp2.json, exp3.json")
-      ->capture_default_str();
-  cmd->add_option("--paper", args->paper, "The paper's tables")->capture_default_str();
+  CLI::Option* scenarios_option =
+      cmd->add_option("--scenarios", args->scenarios,
+                      "Folder with the real-arm exp1.json, exp2.json, exp3.json")
+          ->capture_default_str();
+  CLI::Option* paper_option =
+      cmd->add_option("--paper", args->paper, "The paper's tables")->capture_default_str();
   cmd->add_option("--out", args->out, "Folder for identification.json and real-arm.md")
       ->capture_default_str();
   cmd->add_option("--precision", args->precision,
                   "With --write-scenarios: the precision suite's scenarios, which get the fitted "
                   "arm and its gains (default: scenarios/precision/*, as tables runs them)");
-  cmd->add_option("--campaign", args->campaign,
-                  "With --write-scenarios: the evidence campaign, whose draws of the fitted "
-                  "effects become their identified ranges")
-      ->capture_default_str();
+  CLI::Option* campaign_option =
+      cmd->add_option("--campaign", args->campaign,
+                      "With --write-scenarios: the evidence campaign, whose draws of the fitted "
+                      "effects become their identified ranges")
+          ->capture_default_str();
   cmd->add_option("--bounds", args->bounds,
                   "JSON file of search bounds ({\"worm_efficiency\": [lo, hi], ..., "
                   "\"latency_samples\": [1, 2]}); "
@@ -108,7 +112,11 @@ void AddIdentifyCommand(CLI::App& app) {
       "--write-scenarios", args->write_scenarios,
       "Also write the fitted values and the re-tuned gains into the --scenarios files (run once, "
       "then commit them)");
-  cmd->callback([args] {
+  cmd->callback([args, scenarios_option, paper_option, campaign_option] {
+    // The defaults are eodbench's own files, wherever eodbench runs from (data_files.h).
+    if (scenarios_option->count() == 0) args->scenarios = HereOrDataFolder(args->scenarios);
+    if (paper_option->count() == 0) args->paper = HereOrDataFile(args->paper);
+    if (campaign_option->count() == 0) args->campaign = HereOrDataFile(args->campaign);
     const auto began = std::chrono::steady_clock::now();
     if (args->write_scenarios && args->fit_only) {
       throw InputError("--write-scenarios", "", "needs the re-tuned gains: not with --fit-only");
@@ -148,7 +156,7 @@ void AddIdentifyCommand(CLI::App& app) {
       }
       precision = args->precision;
       if (precision.empty()) {
-        for (const TablesSection& section : DefaultSections("scenarios")) {
+        for (const TablesSection& section : DefaultSections(HereOrDataFolder("scenarios"))) {
           if (section.kind != SectionKind::kPrecision) continue;
           precision.insert(precision.end(), section.scenarios.begin(), section.scenarios.end());
         }

@@ -81,7 +81,7 @@ void WriteTables(const TablesArgs& args) {
   options.params = ParamsByController(args.params);
   std::vector<fs::path> scenario_files;
   if (args.scenarios.empty()) {
-    options.sections = DefaultSections(HereOrDataFile("scenarios"));
+    options.sections = DefaultSections(HereOrDataFolder("scenarios"));
   } else {
     options.sections = {{"Scenarios", SectionKind::kPaper, args.scenarios}};
   }

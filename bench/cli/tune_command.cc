@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "bench/cli/commands.h"
+#include "bench/io/data_files.h"
 #include "bench/io/input_error.h"
 #include "bench/io/json_reader.h"
 #include "bench/io/output_set.h"
@@ -88,7 +89,8 @@ void AddTuneCommand(CLI::App& app) {
   tune->add_option("--controller", args->controller,
                    "A control law of the catalog: " + CatalogNames())
       ->required();
-  tune->add_option("--scenario", args->scenario, "Scenario to tune on")->capture_default_str();
+  CLI::Option* scenario_option =
+      tune->add_option("--scenario", args->scenario, "Scenario to tune on")->capture_default_str();
   tune->add_option("--budget", args->options.budget, "Simulations")
       ->capture_default_str()
       ->check(CLI::Range(1, 100000));
@@ -105,7 +107,9 @@ void AddTuneCommand(CLI::App& app) {
                    "NAME=LOWER:UPPER: that parameter's box (after --box); repeatable");
   tune->add_option("--start", args->starts,
                    "NAME=VALUE: where the search of that parameter starts; repeatable");
-  tune->callback([args] {
+  tune->callback([args, scenario_option] {
+    // The default is eodbench's own exp1, wherever eodbench runs from (data_files.h).
+    if (scenario_option->count() == 0) args->scenario = HereOrDataFile(args->scenario);
     // Everything is read and checked before the first simulation: the inputs, the output
     // path, the memory of one run (the runs come one after another).
     const PreparedScenario prepared = PrepareScenario(args->scenario, args->model);

@@ -29,9 +29,25 @@ std::optional<std::filesystem::path> FindDataFile(const std::filesystem::path& r
   return std::nullopt;
 }
 
+std::optional<std::filesystem::path> FindDataFolder(const std::filesystem::path& relative) {
+  for (const std::filesystem::path& dir : DataDirectories()) {
+    std::error_code ec;
+    const std::filesystem::path candidate = dir / relative;
+    if (std::filesystem::is_directory(candidate, ec)) return candidate;
+  }
+  return std::nullopt;
+}
+
 std::filesystem::path HereOrDataFile(const std::filesystem::path& relative) {
-  if (std::filesystem::exists(relative)) return relative;
+  std::error_code ec;
+  if (std::filesystem::exists(relative, ec)) return relative;
   return FindDataFile(relative).value_or(relative);
+}
+
+std::filesystem::path HereOrDataFolder(const std::filesystem::path& relative) {
+  std::error_code ec;
+  if (std::filesystem::exists(relative, ec)) return relative;
+  return FindDataFolder(relative).value_or(relative);
 }
 
 }  // namespace eodbench

@@ -16,9 +16,15 @@ std::vector<std::filesystem::path> DataDirectories();
 // `relative` (e.g. "models/eod3.xml") in the first data directory that has it, or nothing.
 std::optional<std::filesystem::path> FindDataFile(const std::filesystem::path& relative);
 
+// The folder `relative` (e.g. "scenarios/real-arm") in the first data directory that has it.
+std::optional<std::filesystem::path> FindDataFolder(const std::filesystem::path& relative);
+
 // `relative` in the current folder if it is there, else in the first data directory that has it
-// (an installed eodbench run from anywhere), else `relative` itself, for an error to name.
+// as a file (an installed eodbench run from anywhere, or a built one run outside its checkout),
+// else `relative` itself, for an error to name. What the commands' default inputs go through.
 std::filesystem::path HereOrDataFile(const std::filesystem::path& relative);
+// The same for a folder (tables' "scenarios", identify's "scenarios/real-arm").
+std::filesystem::path HereOrDataFolder(const std::filesystem::path& relative);
 
 }  // namespace eodbench
 

@@ -51,5 +51,35 @@ TEST(ModelLookup, ModelFlagReplacesTheScenariosModel) {
   fs::remove_all(dir);
 }
 
+// Runs the built binary with `arguments` from `cwd` (a folder outside the checkout).
+testing::Outcome EodbenchIn(const fs::path& cwd, const std::string& arguments) {
+  return testing::Shell("cd " + cwd.string() + " && /usr/bin/timeout -k 5 120 " +
+                        std::string(build_paths::EodbenchBinary()) + " 2>&1 < /dev/null " +
+                        arguments);
+}
+
+// The default inputs of tables (the folder scenarios/), tune (scenarios/exp1.json) and
+// identify (the folder scenarios/real-arm, reports/paper.json) are eodbench's own, found
+// through the data folder from any current folder: the built binary finds its checkout's. Each
+// run is stopped at its first output check (--out is a file), which comes after every input
+// was read and checked, so what it refuses is the output, not a default.
+TEST(ModelLookup, DefaultInputsAreFoundFromAnyFolder) {
+  const fs::path dir = testing::ScratchFolder("default_inputs");
+  const fs::path file = testing::WriteText(dir / "a-file", "not a folder\n");
+  for (const std::string& command :
+       {std::string("tables --controllers pid --out a-file"), std::string("identify --out a-file"),
+        std::string("tune --controller pid --budget 1 --out a-file/tuned.json")}) {
+    const testing::Outcome r = EodbenchIn(dir, command);
+    EXPECT_EQ(r.code, 2) << command << "\n" << r.output;
+    EXPECT_EQ(r.output.find("no such"), std::string::npos) << command << "\n" << r.output;
+    EXPECT_NE(r.output.find("a-file"), std::string::npos) << command << "\n" << r.output;
+  }
+  // And one that runs: tune's default scenario, one simulation.
+  const testing::Outcome r = EodbenchIn(dir, "tune --controller pid --budget 1 --out tuned.json");
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_TRUE(fs::exists(dir / "tuned.json"));
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace eodbench
