@@ -22,6 +22,7 @@ set(eodbench_slow_tests
   Interrupt.CtrlCLeavesNoHalfWrittenFile
   PluginCli.TablesRunTheTunedParametersOfTune
   ModelLookup.DefaultInputsAreFoundFromAnyFolder
+  HostileInput.AMillionRowReferenceTableIsReadInLinearTime
 )
 if(NOT EODBENCH_SLOW_TESTS_ONLY_LIST)
   foreach(name IN LISTS eodbench_slow_tests)

@@ -1,7 +1,6 @@
 #include "bench/io/json_reader.h"
 
 #include <cmath>
-#include <functional>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <vector>
@@ -18,69 +17,120 @@ nlohmann::json ReadJsonFile(const std::filesystem::path& path) {
 
 namespace {
 
-// Follows the parser's events to refuse what nlohmann would accept silently: nesting deeper
-// than kMaxJsonDepth, and a key given twice in one object (nlohmann keeps the last one, so a
-// forgotten earlier value would be ignored without a word). Knows the dotted path of where it
-// is, for the message.
+using Json = nlohmann::json;
+
+// Builds the DOM from nlohmann's SAX events, in one pass, and refuses what nlohmann would
+// accept silently: nesting deeper than kMaxJsonDepth, and a key given twice in one object
+// (nlohmann keeps the last one, so a forgotten earlier value would be ignored without a word).
+// Not the DOM parser's callback: that one rescans the parent container at the end of every
+// object and array, so a long array of objects took quadratic time (30 s for 1 MB of {}).
+// The dotted path of where it is ("a.b[2].c") is made only for a message.
 class StrictJson {
  public:
   explicit StrictJson(const std::string& file) : file_(file) {}
 
-  bool operator()(int depth, nlohmann::json::parse_event_t event, nlohmann::json& parsed) {
-    using Event = nlohmann::json::parse_event_t;
-    if (depth >= kMaxJsonDepth) {  // depth counts from 0
-      throw InputError(
-          file_, "",
-          "expected JSON nested at most " + std::to_string(kMaxJsonDepth) + " levels deep");
+  Json Take() { return std::move(root_); }
+
+  bool null() { return Value(nullptr); }
+  bool boolean(bool value) { return Value(value); }
+  bool number_integer(Json::number_integer_t value) { return Value(value); }
+  bool number_unsigned(Json::number_unsigned_t value) { return Value(value); }
+  bool number_float(Json::number_float_t value, const Json::string_t&) { return Value(value); }
+  bool string(Json::string_t& value) { return Value(std::move(value)); }
+  bool binary(Json::binary_t& value) { return Value(Json::binary(std::move(value))); }
+
+  bool start_object(std::size_t) { return Open(Json::value_t::object); }
+  bool start_array(std::size_t) { return Open(Json::value_t::array); }
+  bool end_object() { return Close(); }
+  bool end_array() { return Close(); }
+
+  bool key(Json::string_t& key) {
+    CheckDepth();
+    Frame& object = frames_.back();
+    auto [it, inserted] = object.value->get_ref<Json::object_t&>().try_emplace(key, nullptr);
+    if (!inserted) {
+      throw InputError(file_, Join(PathOfInnermost(), key),
+                       "appears twice in one object; expected each key once");
     }
-    switch (event) {
-      case Event::object_start:
-      case Event::array_start:
-        frames_.push_back({event == Event::object_start, ElementPath(), {}, {}, 0});
-        break;
-      case Event::key: {
-        Frame& object = frames_.back();
-        object.key = parsed.get<std::string>();
-        if (!object.keys.insert(object.key).second) {
-          throw InputError(file_, Join(object.path, object.key),
-                           "appears twice in one object; expected each key once");
-        }
-        break;
-      }
-      case Event::value:
-        (void)ElementPath();  // counts an array's element
-        break;
-      case Event::object_end:
-      case Event::array_end:
-        if (!frames_.empty()) frames_.pop_back();
-        break;
-    }
+    object.key = &it->first;
+    member_ = &it->second;
     return true;
+  }
+
+  // Syntax errors and numbers too large for a double: thrown as nlohmann made them, with
+  // their type (parse_error, out_of_range), for ParseJsonText to translate.
+  template <class Exception>
+  bool parse_error(std::size_t, const std::string&, const Exception& error) {
+    throw error;
   }
 
  private:
   struct Frame {
-    bool object;
-    std::string path;
-    std::set<std::string> keys;
-    std::string key;  // the member being read
-    size_t index;     // the next element of an array
+    Json* value;                       // the object or array being filled
+    const std::string* key = nullptr;  // an object's member being read
   };
+
+  // The value that starts now: not nested in kMaxJsonDepth containers or more.
+  void CheckDepth() const {
+    if (frames_.size() >= static_cast<size_t>(kMaxJsonDepth)) {
+      throw InputError(
+          file_, "",
+          "expected JSON nested at most " + std::to_string(kMaxJsonDepth) + " levels deep");
+    }
+  }
+
+  // Puts `value` where the next value goes: the top level, the array's end or the member
+  // whose key was just read. Returns where it now is.
+  Json* Place(Json&& value) {
+    CheckDepth();
+    if (frames_.empty()) {
+      root_ = std::move(value);
+      return &root_;
+    }
+    Json& parent = *frames_.back().value;
+    if (parent.is_array()) {
+      auto& array = parent.get_ref<Json::array_t&>();
+      array.push_back(std::move(value));
+      return &array.back();
+    }
+    *member_ = std::move(value);
+    return member_;
+  }
+
+  bool Value(Json&& value) {
+    Place(std::move(value));
+    return true;
+  }
+  bool Open(Json::value_t type) {
+    // The parent's storage does not move while this child is filled: nothing else is added
+    // to the parent until it ends.
+    frames_.push_back({Place(Json(type))});
+    return true;
+  }
+  bool Close() {
+    frames_.pop_back();
+    return true;
+  }
 
   static std::string Join(const std::string& path, const std::string& key) {
     return path.empty() ? key : path + "." + key;
   }
 
-  // The path of the value that starts now; advances the enclosing array.
-  std::string ElementPath() {
-    if (frames_.empty()) return "";
-    Frame& parent = frames_.back();
-    if (parent.object) return Join(parent.path, parent.key);
-    return parent.path + "[" + std::to_string(parent.index++) + "]";
+  // The dotted path of the innermost container, e.g. "a.b[2]".
+  std::string PathOfInnermost() const {
+    std::string path;
+    for (size_t i = 0; i + 1 < frames_.size(); ++i) {
+      const Frame& frame = frames_[i];
+      path = frame.value->is_array() ? path + "[" + std::to_string(frame.value->size() - 1) + "]"
+                                     : Join(path, *frame.key);
+    }
+    return path;
   }
 
   const std::string& file_;
+  Json root_;
   std::vector<Frame> frames_;
+  Json* member_ = nullptr;
 };
 
 }  // namespace
@@ -88,9 +138,9 @@ class StrictJson {
 nlohmann::json ParseJsonText(std::string_view text, const std::string& file) {
   // A UTF-8 byte-order mark is skipped by nlohmann's lexer: such files are accepted.
   StrictJson strict(file);
-  const nlohmann::json::parser_callback_t callback = std::ref(strict);
   try {
-    return nlohmann::json::parse(text, callback);
+    nlohmann::json::sax_parse(text, &strict);
+    return strict.Take();
   } catch (const nlohmann::json::parse_error& e) {
     // Translate the byte offset into a line and column a person can find.
     const size_t offset = std::min<size_t>(e.byte == 0 ? 0 : e.byte - 1, text.size());

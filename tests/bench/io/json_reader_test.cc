@@ -77,6 +77,22 @@ TEST(ParseJsonText, AKeyTwiceInOneObjectIsRefusedWithItsPath) {
   EXPECT_EQ(ParseJsonText(R"([{"a": 1}, {"a": 2}])", "f.json").size(), 2u);
 }
 
+TEST(ParseJsonText, BuildsTheSameValueAsNlohmannsParser) {
+  const std::string text = R"({"z": [1, -2, 3.5, 1e-3, 18446744073709551615, -9223372036854775808],
+    "a": {"": null, "b": [[], {}, [{}], {"c": [true, false, "\u00e9\n"]}]}, "m": "x"})";
+  EXPECT_EQ(ParseJsonText(text, "f.json"), json::parse(text));
+  EXPECT_EQ(ParseJsonText("3", "f.json"), json(3));
+  EXPECT_EQ(ParseJsonText(R"("s")", "f.json"), json("s"));
+}
+
+TEST(ParseJsonText, ARepeatDeepInALongArrayIsNamedByItsIndex) {
+  std::string text = "{\"rows\": [";
+  for (int k = 0; k < 5000; ++k) text += "{\"t\": " + std::to_string(k) + "}, ";
+  text += R"({"t": 1, "q": [{"x": 1, "x": 2}]}]})";
+  EXPECT_EQ(ParseError(text),
+            "f.json: rows[5000].q[0].x: appears twice in one object; expected each key once");
+}
+
 using ReadJsonFileTest = testing::ScratchFolder;
 
 TEST_F(ReadJsonFileTest, ReadsAFileAndNamesItInErrors) {
