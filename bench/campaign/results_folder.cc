@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <sys/file.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -26,8 +27,17 @@ using Clock = std::chrono::steady_clock;
 
 FolderLock::FolderLock(const fs::path& folder, std::chrono::milliseconds wait) {
   const fs::path path = folder / ".lock";
-  fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC | O_NOFOLLOW, 0644);
+  // O_NONBLOCK and fstat: a FIFO or a device planted at .lock is refused, not waited on.
+  fd_ =
+      ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC | O_NOFOLLOW | O_NONBLOCK | O_NOCTTY, 0644);
   if (fd_ < 0) throw InputError(folder.string(), "", "cannot create its lock file: " + Errno());
+  struct stat st {};
+  if (::fstat(fd_, &st) != 0 || !S_ISREG(st.st_mode)) {
+    ::close(fd_);
+    throw InputError(path.string(), "",
+                     "expected a regular file for the folder's lock, found " +
+                         DescribeFileType(st.st_mode) + "; remove it");
+  }
   const auto deadline = Clock::now() + wait;
   while (::flock(fd_, LOCK_EX | LOCK_NB) != 0 && Clock::now() < deadline) {
     std::this_thread::sleep_for(std::chrono::milliseconds(20));

@@ -7,7 +7,6 @@
 #include <charconv>
 #include <chrono>
 #include <cstdio>
-#include <fstream>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -321,11 +320,12 @@ SweepReport MergeShards(const fs::path& out, const FigureStep& figures) {
     }
     const std::vector<long long> share = ShareOf(campaign, shard);
     const int file = index.Open(folder / kShardRows);
-    std::ifstream in(folder / kShardRows, std::ios::binary);
+    RowLines lines(index.Descriptor(file));
     std::string row;
+    bool whole = false;  // the line has its line break
     off_t position = 0;
     for (long long r : share) {
-      if (!std::getline(in, row) || in.eof()) {
+      if (!lines.Next(&row, &whole) || !whole) {
         throw InputError((folder / kShardRows).string(), "", "has fewer rows than its runs");
       }
       const RunRow parsed = Translate<std::invalid_argument>(
@@ -338,7 +338,7 @@ SweepReport MergeShards(const fs::path& out, const FigureStep& figures) {
       index.Set(r, {file, position, row.size()});
       position += static_cast<off_t>(row.size() + 1);
     }
-    if (std::getline(in, row)) {
+    if (lines.Next(&row, &whole)) {
       throw InputError((folder / kShardRows).string(), "", "has more rows than its runs");
     }
   }

@@ -15,20 +15,6 @@
 namespace eodbench {
 namespace {
 
-class Descriptor {
- public:
-  explicit Descriptor(int fd) : fd_(fd) {}
-  ~Descriptor() {
-    if (fd_ >= 0) ::close(fd_);
-  }
-  Descriptor(const Descriptor&) = delete;
-  Descriptor& operator=(const Descriptor&) = delete;
-  int get() const { return fd_; }
-
- private:
-  int fd_;
-};
-
 std::string TooLarge(std::uintmax_t size, std::uintmax_t max_bytes) {
   return "expected a file of at most " + FormatBytes(static_cast<double>(max_bytes)) +
          " (the input size cap), this one is " + FormatBytes(static_cast<double>(size));
@@ -86,21 +72,37 @@ void CheckInputFile(const std::filesystem::path& path, std::uintmax_t max_bytes,
   }
 }
 
-std::string ReadTextFile(const std::filesystem::path& path, std::uintmax_t max_bytes) {
-  CheckInputFile(path, max_bytes);
+InputFile::InputFile(const std::filesystem::path& path, std::uintmax_t max_bytes,
+                     std::string_view what) {
+  CheckInputFile(path, max_bytes, what);
   // O_NONBLOCK: if the name now points at a FIFO, open returns at once and fstat refuses it.
-  const Descriptor fd(::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NOCTTY | O_NONBLOCK));
-  if (fd.get() < 0) Unreachable(path, errno, "file");
+  fd_ = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NOCTTY | O_NONBLOCK);
+  if (fd_ < 0) Unreachable(path, errno, what);
   struct stat st {};
-  if (::fstat(fd.get(), &st) != 0 || !S_ISREG(st.st_mode)) {
+  if (::fstat(fd_, &st) != 0 || !S_ISREG(st.st_mode)) {
+    ::close(fd_);
+    fd_ = -1;
     throw InputError(path.string(), "",
                      "expected a regular file, found " + DescribeFileType(st.st_mode));
   }
+  size_ = static_cast<std::uintmax_t>(st.st_size);
+}
+
+InputFile::~InputFile() {
+  if (fd_ >= 0) ::close(fd_);
+}
+
+InputFile::InputFile(InputFile&& other) noexcept : fd_(other.fd_), size_(other.size_) {
+  other.fd_ = -1;
+}
+
+std::string ReadTextFile(const std::filesystem::path& path, std::uintmax_t max_bytes) {
+  const InputFile file(path, max_bytes);
   std::string contents;
-  contents.reserve(static_cast<size_t>(st.st_size));
+  contents.reserve(static_cast<size_t>(file.size()));
   char buffer[65536];
   while (true) {
-    const ssize_t n = ::read(fd.get(), buffer, sizeof(buffer));
+    const ssize_t n = ::read(file.fd(), buffer, sizeof(buffer));
     if (n < 0) {
       if (errno == EINTR) continue;
       throw InputError(path.string(), "", std::string("cannot read: ") + std::strerror(errno));

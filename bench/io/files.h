@@ -39,6 +39,31 @@ void CheckInputFile(const std::filesystem::path& path, std::uintmax_t max_bytes 
 std::string ReadTextFile(const std::filesystem::path& path,
                          std::uintmax_t max_bytes = kMaxInputBytes);
 
+// An input file opened for reading piece by piece (a campaign's journal and rows, which may be
+// larger than memory), checked as ReadTextFile checks: CheckInputFile, then opened with
+// O_NONBLOCK and checked again on the descriptor, so a FIFO, a folder or a device is refused
+// (InputError naming the path) instead of blocking. Owns the descriptor.
+class InputFile {
+ public:
+  explicit InputFile(const std::filesystem::path& path, std::uintmax_t max_bytes = kMaxInputBytes,
+                     std::string_view what = "file");
+  ~InputFile();
+  InputFile(InputFile&& other) noexcept;
+  InputFile& operator=(InputFile&&) = delete;
+  InputFile(const InputFile&) = delete;
+  InputFile& operator=(const InputFile&) = delete;
+
+  int fd() const { return fd_; }
+  std::uintmax_t size() const { return size_; }  // when opened
+
+ private:
+  int fd_ = -1;
+  std::uintmax_t size_ = 0;
+};
+
+// No size cap: for the files a command writes and later reads back (a campaign's journal).
+inline constexpr std::uintmax_t kAnySize = ~std::uintmax_t{0};
+
 // What an existing path is, following symbolic links (device and inode), to tell whether two
 // names are one file; nullopt if it does not exist.
 struct FileId {

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <string>
@@ -41,6 +42,57 @@ TEST_F(HostileInput, AMillionRowReferenceTableIsReadInLinearTime) {
   const testing::Outcome r = Eodbench("run --controller pid --scenario " + scenario.string());
   EXPECT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("long-pid: ok"), std::string::npos) << r.output;
+}
+
+// A two-run campaign of 0.5 s each, in the test's folder.
+fs::path TinyCampaign(const fs::path& dir) {
+  return testing::WriteText(
+      dir / "tiny.json",
+      R"({"scenarios": [")" + testing::RepoScenario("exp2") + R"("], "controllers": ["pid"],
+      "samples": 2, "seed": 3,
+      "set": {"/duration": 0.5, "/reference/table": [{"t": 0, "q": [100, 130, 100]}]},
+      "vary": {"/payload_mass": {"uniform": [0, 5]}}})");
+}
+
+// A FIFO where a sweep keeps its journal (DIR/journal.tsv, or a shard's), and where merge reads
+// a shard's rows (DIR/shards/K-of-N/rows.csv): each is refused, exit 2 with one line naming it,
+// where an open() of it used to wait forever for a writer.
+TEST_F(HostileInput, AFifoInACampaignFolderIsRefusedNotWaitedOn) {
+  const fs::path campaign = TinyCampaign(dir_);
+  const fs::path out = dir_ / "results";
+  const std::string sweep = "sweep --campaign " + campaign.string() + " --out " + out.string();
+  ASSERT_EQ(Eodbench(sweep + " --shard 0/2").code, 0);
+
+  const fs::path shard_journal = out / "shards" / "1-of-2" / "journal.tsv";
+  fs::create_directories(shard_journal.parent_path());
+  ASSERT_EQ(::mkfifo(shard_journal.c_str(), 0644), 0);
+  testing::Outcome r = Eodbench(sweep + " --shard 1/2");
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find(shard_journal.string() + ": expected a regular file, found a FIFO"),
+            std::string::npos)
+      << r.output;
+  fs::remove(shard_journal);
+  ASSERT_EQ(Eodbench(sweep + " --shard 1/2").code, 0);
+
+  const fs::path rows = out / "shards" / "0-of-2" / "rows.csv";
+  fs::remove(rows);
+  ASSERT_EQ(::mkfifo(rows.c_str(), 0644), 0);
+  r = Eodbench("merge --out " + out.string());
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find(rows.string() + ": expected a regular file, found a FIFO"),
+            std::string::npos)
+      << r.output;
+  EXPECT_FALSE(fs::exists(out / "runs.csv"));
+
+  // The one-machine journal, in a folder this campaign already claimed.
+  const fs::path journal = out / "journal.tsv";
+  ASSERT_EQ(::mkfifo(journal.c_str(), 0644), 0);
+  r = Eodbench(sweep);
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find(journal.string() + ": expected a regular file, found a FIFO"),
+            std::string::npos)
+      << r.output;
+  EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
 }
 
 }  // namespace

@@ -3,7 +3,10 @@
 // index of where each run's row is.
 #include "bench/campaign/journal.h"
 
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -15,6 +18,7 @@
 
 #include "bench/campaign/campaign.h"
 #include "bench/campaign/run_row.h"
+#include "bench/io/input_error.h"
 #include "tests/bench/scratch_folder.h"
 
 namespace eodbench {
@@ -154,15 +158,42 @@ TEST_F(JournalTest, AJournalThatCannotBeOpenedIsNamed) {
   const auto opens = [](const fs::path& path) {
     return MessageOf<std::runtime_error>([&] { Journal(path, 0); });
   };
-  EXPECT_EQ(opens(folder()), folder().string() + ": cannot open: Is a directory");
+  EXPECT_EQ(opens(folder()), folder().string() +
+                                 ": expected a regular file for the campaign's journal, found a "
+                                 "folder; remove it");
   EXPECT_EQ(opens(folder() / "no" / "journal"),
-            (folder() / "no" / "journal").string() + ": cannot open: No such file or directory");
+            (folder() / "no" / "journal").string() +
+                ": cannot open the journal: No such file or directory");
   // A symbolic link planted at the journal's name is not followed.
   const fs::path target = Write("target", "keep\n");
   fs::create_symlink(target, JournalPath());
-  EXPECT_EQ(opens(JournalPath()),
-            JournalPath().string() + ": cannot open: Too many levels of symbolic links");
+  const std::string link = JournalPath().string() +
+                           ": expected a regular file for the campaign's journal, found a "
+                           "symbolic link; remove it";
+  EXPECT_EQ(opens(JournalPath()), link);
+  EXPECT_EQ(MessageOf<InputError>([&] { ScanJournal(JournalPath(), campaign_, index_); }), link);
   EXPECT_EQ(Read(target), "keep\n");
+}
+
+// A FIFO at the journal's name, with no writer and with a reader: neither scanning nor
+// appending waits on it (an open() without O_NONBLOCK would block forever); both refuse it.
+TEST_F(JournalTest, AFifoAtTheJournalIsRefusedWithoutBlocking) {
+  ASSERT_EQ(::mkfifo(JournalPath().c_str(), 0644), 0);
+  const std::string fifo = "expected a regular file, found a FIFO (named pipe)";
+  const std::string scan =
+      MessageOf<InputError>([&] { ScanJournal(JournalPath(), campaign_, index_); });
+  EXPECT_NE(scan.find(JournalPath().string() + ": " + fifo), std::string::npos) << scan;
+  const std::string journal = JournalPath().string() +
+                              ": expected a regular file for the campaign's journal, found a "
+                              "FIFO (named pipe); remove it";
+  EXPECT_EQ(MessageOf<InputError>([&] { Journal(JournalPath(), 0); }), journal);
+  // With a reader holding it open, an O_NONBLOCK open for writing succeeds: fstat refuses it.
+  const int reader = ::open(JournalPath().c_str(), O_RDONLY | O_NONBLOCK);
+  ASSERT_GE(reader, 0);
+  EXPECT_EQ(MessageOf<InputError>([&] { Journal(JournalPath(), 0); }), journal);
+  ::close(reader);
+  EXPECT_NE(MessageOf<InputError>([&] { index_.Open(JournalPath()); }).find(fifo),
+            std::string::npos);
 }
 
 // One write(2) per row under a mutex: rows appended from several threads stay whole lines.
@@ -185,7 +216,7 @@ TEST_F(JournalTest, RowsAppendedFromSeveralThreadsStayWhole) {
 TEST_F(JournalTest, RowIndexNamesWhatItCannotReadBack) {
   const fs::path missing = folder() / "missing";
   EXPECT_EQ(MessageOf<std::runtime_error>([&] { index_.Open(missing); }),
-            missing.string() + ": cannot open: No such file or directory");
+            missing.string() + ": no such file");
   EXPECT_EQ(MessageOf<std::runtime_error>([&] { index_.Text(7); }),
             "run 7 has no finished row to read back");
   Append({Row(0), Row(1)});
