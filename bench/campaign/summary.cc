@@ -108,9 +108,14 @@ CampaignSummary Summarize(const Campaign& campaign, const std::function<RunRow(l
 json SummaryJson(const Campaign& campaign, const CampaignSummary& summary) {
   json out;
   out["campaign"] = {
-      {"file", campaign.file},       {"hash", campaign.hash},
-      {"samples", campaign.samples}, {"seed", campaign.seed},
-      {"runs", campaign.Runs()},     {"score", std::string(MetricKey(campaign.score))}};
+      // The file's name, not its path as typed: a sweep, a merge (which reads the path from
+      // campaign.json) and a resume with another spelling of the path write the same bytes.
+      {"file", std::filesystem::path(campaign.file).filename().string()},
+      {"hash", campaign.hash},
+      {"samples", campaign.samples},
+      {"seed", campaign.seed},
+      {"runs", campaign.Runs()},
+      {"score", std::string(MetricKey(campaign.score))}};
   json scenarios = json::array(), controllers = json::array(), vary = json::array();
   for (const CampaignScenario& s : campaign.scenarios) scenarios.push_back(s.name);
   for (const CampaignController& c : campaign.controllers) controllers.push_back(c.label);

@@ -60,6 +60,20 @@ std::map<std::string, std::string> Outputs(const fs::path& dir) {
   return out;
 }
 
+// The names of the files that differ between two folders' Outputs ("" if none), so that a
+// failure does not print the figures' bytes.
+std::string Differences(const std::map<std::string, std::string>& a,
+                        const std::map<std::string, std::string>& b) {
+  std::string names;
+  for (const auto& [name, bytes] : a) {
+    if (!b.count(name) || b.at(name) != bytes) names += name + " ";
+  }
+  for (const auto& [name, bytes] : b) {
+    if (!a.count(name)) names += name + " ";
+  }
+  return names;
+}
+
 // The complete lines of `file` (0 if it does not exist): a journal's finished rows.
 int Lines(const fs::path& file) {
   std::ifstream in(file, std::ios::binary);
@@ -256,6 +270,27 @@ TEST_F(SweepCli, MergedShardsEqualTheOneMachineRun) {
     ASSERT_EQ(merged.code, 0) << merged.output;
     EXPECT_EQ(Outputs(out), reference) << n << " shards";
   }
+  // The campaign named another way (relative to the current folder, through a detour): its
+  // shards merged, and a sweep resumed with yet another spelling, give the same bytes, since
+  // summary.json records the campaign by its file name.
+  const fs::path campaign = Campaign();
+  const std::string relative = "cd " + campaign.parent_path().string() + "/.. && ";
+  const std::string spelled = "./data/../data/" + campaign.filename().string();
+  const fs::path out = dir_ / "spelled";
+  for (const char* shard : {"0/2", "1/2"}) {
+    const testing::Outcome r =
+        testing::Shell(relative + build_paths::EodbenchBinary() + " sweep --campaign " + spelled +
+                       " --out " + out.string() + " --shard " + shard + " 2>&1");
+    ASSERT_EQ(r.code, 0) << r.output;
+  }
+  const testing::Outcome merged = Eodbench("merge --out " + out.string());
+  ASSERT_EQ(merged.code, 0) << merged.output;
+  EXPECT_EQ(Differences(Outputs(out), reference), "") << "merged after a relative spelling";
+  const testing::Outcome resumed =
+      testing::Shell(relative + build_paths::EodbenchBinary() + " sweep --campaign " + "data/" +
+                     campaign.filename().string() + " --out " + out.string() + " 2>&1");
+  ASSERT_EQ(resumed.code, 0) << resumed.output;
+  EXPECT_EQ(Differences(Outputs(out), reference), "") << "swept again with another spelling";
 }
 
 // The shards of one split started together into one DIR (as a Slurm job array does): each
