@@ -27,6 +27,7 @@
 #include "bench/io/files.h"
 #include "bench/io/format.h"
 #include "bench/io/input_error.h"
+#include "bench/io/output_set.h"
 #include "bench/plant/mujoco_model.h"
 #include "bench/runner/controller_setup.h"
 #include "bench/runner/experiment.h"
@@ -35,6 +36,7 @@
 
 #ifdef EODBENCH_HAVE_RENDER
 #include "bench/render/arm_renderer.h"
+#include "bench/render/frame_schedule.h"
 #include "bench/render/image.h"
 #include "bench/render/run_pictures.h"
 #include "bench/render/video.h"
@@ -129,10 +131,10 @@ void Render(const RenderOptions& options) {
                      sequence_mode ? "expected a folder for the sequence PNGs"
                                    : "expected a folder for the PNG frames, or --video FILE");
   }
-  if (options.video && options.video->extension().empty()) {
+  if (options.video && !IsVideoExtension(options.video->extension().string())) {
     throw InputError("", "--video",
-                     "expected a file name with the container's extension (run.mp4, run.mkv, "
-                     "...), got '" +
+                     std::string("expected a video file name ending in one of ") +
+                         kVideoExtensions + " (the container ffmpeg writes), got '" +
                          options.video->string() + "'");
   }
   if (!(options.fps > 0.0 && options.fps <= kMaxFps)) {
@@ -186,11 +188,44 @@ void Render(const RenderOptions& options) {
     }
   }
 
+  // The outputs, by the rule every command follows (OutputSet): none is an input or another
+  // output, a FIFO or a device is written into, not replaced; refused here, before anything
+  // runs. The video is encoded into a staging folder beside it and put in place with the trace.
+  OutputSet outputs;
+  for (const auto& input : {std::optional(options.scenario), std::optional(scenario.model),
+                            options.params, options.voltages}) {
+    if (input) outputs.AddInput(*input);
+  }
+  std::optional<size_t> trace_out;
+  if (options.trace) trace_out = outputs.AddFile(*options.trace, "--trace");
+  const bool video_wanted = options.video && ffmpeg;
+  if (video_wanted) outputs.AddFile(*options.video, "--video");
+  if (options.out) {
+    if (sequence_mode) {
+      outputs.AddFolder(*options.out, "--out");
+    } else {
+      outputs.AddFolderOfOutputs(*options.out, "--out", &IsFrameFileName);
+    }
+  }
+  std::vector<size_t> sequence_out;
+  if (sequence_mode) {
+    for (const RunPlan& controller : built) {
+      sequence_out.push_back(outputs.AddFile(
+          *options.out / (scenario.name + "-" + controller.name + "-sequence.png"), "--out"));
+    }
+    if (built.size() > 1) {
+      sequence_out.push_back(
+          outputs.AddFile(*options.out / (scenario.name + "-sequence.png"), "--out"));
+    }
+  }
+
   ModelPtr render_model = CopyModel(model);
   SetPayloadMass(*render_model, scenario.payload_mass);  // visible in exp3, hidden otherwise
   ArmRenderer renderer(*render_model, settings);
   if (options.out) fs::create_directories(*options.out);
 
+  // When an output is stdout (--video /dev/stdout), stdout holds only it.
+  std::ostream& summary = outputs.WritesToStdout() ? std::cerr : std::cout;
   std::vector<Image> panels;
   for (RunPlan& controller : built) {
     const RunResult result = Simulate(scenario, prepared.PlantModel(), *controller.controller);
@@ -199,12 +234,16 @@ void Render(const RenderOptions& options) {
                 << RunStatusName(result.status) << " at t = " << result.failure_time << " s ("
                 << result.failure_reason << "); drawing up to there\n";
     }
-    if (options.trace) WriteFileAtomically(*options.trace, TraceCsv(result.trace));
+    if (trace_out) outputs.Put(*trace_out, TraceCsv(result.trace));
     if (!sequence_mode) {
       const auto start = std::chrono::steady_clock::now();
       std::optional<VideoStream> video;
-      if (ffmpeg)
-        video.emplace(*ffmpeg, *options.video, options.width, options.height, options.fps);
+      if (video_wanted) {
+        const fs::path staging = outputs.StagingFolder(
+            options.video->has_parent_path() ? options.video->parent_path() : fs::path("."));
+        video.emplace(*ffmpeg, staging / options.video->filename(), options.width, options.height,
+                      options.fps);
+      }
       const size_t frames =
           WriteRunFrames(renderer, result.trace, {scenario.name, controller.name}, options.fps,
                          {.folder = options.out, .video = video ? &*video : nullptr});
@@ -214,22 +253,25 @@ void Render(const RenderOptions& options) {
       std::string where;
       if (options.out) where += " in " + options.out->string();
       if (video) where += (where.empty() ? " to " : " and ") + options.video->string();
-      std::cout << scenario.name << " / " << controller.name << ": " << frames << " frames "
-                << options.width << "x" << options.height << where << " ("
-                << FormatFixed(frames / seconds, 1) << " frames/s)\n";
+      summary << scenario.name << " / " << controller.name << ": " << frames << " frames "
+              << options.width << "x" << options.height << where << " ("
+              << FormatFixed(frames / seconds, 1) << " frames/s)\n";
     } else {
       Image image = RunSequence(renderer, result.trace, {scenario.name, controller.name}, times);
-      const fs::path file =
-          *options.out / (scenario.name + "-" + controller.name + "-sequence.png");
-      WritePng(file, image);
-      std::cout << file.string() << "\n";
+      outputs.Put(sequence_out[panels.size()], EncodePng(image));
       panels.push_back(std::move(image));
     }
   }
-  if (panels.size() > 1) {
-    const fs::path file = *options.out / (scenario.name + "-sequence.png");
-    WritePng(file, SideBySide(panels, kSheetGap));
-    std::cout << file.string() << "\n";
+  if (panels.size() > 1) outputs.Put(sequence_out.back(), EncodePng(SideBySide(panels, kSheetGap)));
+  outputs.Commit();
+  if (sequence_mode) {
+    for (const RunPlan& controller : built) {
+      summary << (*options.out / (scenario.name + "-" + controller.name + "-sequence.png")).string()
+              << "\n";
+    }
+    if (panels.size() > 1) {
+      summary << (*options.out / (scenario.name + "-sequence.png")).string() << "\n";
+    }
   }
 }
 

@@ -291,6 +291,35 @@ size_t OutputSet::AddFile(const fs::path& path, const std::string& flag) {
   return outputs_.size() - 1;
 }
 
+void OutputSet::AddFolderOfOutputs(const fs::path& folder, const std::string& flag,
+                                   bool (*is_output)(std::string_view name)) {
+  AddFolder(folder, flag);
+  const std::optional<FileId> folder_id = IdentifyFile(folder);
+  if (!folder_id) return;  // created later: nothing is in it yet, so nothing else is one of them
+  std::vector<std::pair<fs::path, std::string>> others;  // every input and output: its flag
+  for (size_t i = 0; i < inputs_.size(); ++i) others.emplace_back(input_names_[i], "an input");
+  for (const auto& out : outputs_) others.emplace_back(out->path, "the output of " + out->flag);
+  const auto refuse = [&](const fs::path& path, const std::string& what) {
+    throw InputError(Shown(path), flag,
+                     "is " + what + " and a file that " + flag +
+                         " writes or removes in its folder; expected another name or folder");
+  };
+  for (const auto& [path, what] : others) {
+    if (is_output(path.filename().string()) && IdentifyFile(FolderOf(path)) == folder_id) {
+      refuse(path, what);
+    }
+  }
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(folder, ec)) {
+    if (!is_output(entry.path().filename().string())) continue;
+    const std::optional<FileId> id = IdentifyFile(entry.path());
+    for (const auto& [path, what] : others) {
+      if (id && IdentifyFile(path) == id)
+        refuse(entry.path(), "one file with " + path.string() + ", " + what + ",");
+    }
+  }
+}
+
 bool OutputSet::WritesToStdout() const {
   return std::any_of(outputs_.begin(), outputs_.end(),
                      [](const auto& out) { return out->destination == Destination::kStdout; });

@@ -75,6 +75,13 @@ class OutputSet {
   // Checks an output file that `flag` names, as described above, and returns its index.
   size_t AddFile(const std::filesystem::path& path, const std::string& flag);
 
+  // Checks a folder (AddFolder) into which a writer outside the set puts, replaces or removes
+  // the files whose names `is_output` accepts (render's frame_NNNNN.png, too many to declare
+  // one by one): no input and no output of the set may be such a file in it, by name or by
+  // device and inode (a link). Call after every AddInput and AddFile.
+  void AddFolderOfOutputs(const std::filesystem::path& folder, const std::string& flag,
+                          bool (*is_output)(std::string_view name));
+
   // True if an output is this process's stdout: the command then prints its own summary on
   // stderr, so that stdout holds only the file.
   bool WritesToStdout() const;

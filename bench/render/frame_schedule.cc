@@ -30,6 +30,17 @@ size_t NearestRow(const Trace& trace, double t) {
   return (*it - t) < (t - trace.t[after - 1]) ? after : after - 1;
 }
 
+bool IsFrameFileName(std::string_view name) {
+  constexpr std::string_view kPrefix = "frame_", kSuffix = ".png";
+  if (name.size() < kPrefix.size() + 5 + kSuffix.size() || !name.starts_with(kPrefix) ||
+      !name.ends_with(kSuffix)) {
+    return false;
+  }
+  const std::string_view digits =
+      name.substr(kPrefix.size(), name.size() - kPrefix.size() - kSuffix.size());
+  return std::all_of(digits.begin(), digits.end(), [](char c) { return c >= '0' && c <= '9'; });
+}
+
 std::string FrameFileName(size_t index) {
   char name[32];
   std::snprintf(name, sizeof name, kFramePattern, static_cast<int>(index));

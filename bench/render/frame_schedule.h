@@ -3,6 +3,7 @@
 
 #include <cstddef>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "bench/runner/simulation.h"
@@ -20,6 +21,9 @@ size_t NearestRow(const Trace& trace, double t);
 // "frame_00042.png": five digits, the pattern ffmpeg is given.
 std::string FrameFileName(size_t index);
 inline constexpr const char* kFramePattern = "frame_%05d.png";
+// Whether `name` is a frame's file name (frame_ and five or more digits, .png): what a render
+// writes into its --out folder, or removes from it when numbered past the run's last frame.
+bool IsFrameFileName(std::string_view name);
 
 }  // namespace eodbench
 

@@ -9,6 +9,7 @@
 
 #include <array>
 #include <atomic>
+#include <cctype>
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
@@ -91,6 +92,15 @@ std::optional<std::filesystem::path> FindOnPath(std::string_view program) {
     }
   }
   return std::nullopt;
+}
+
+bool IsVideoExtension(std::string_view extension) {
+  std::string lower(extension);
+  for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  for (const char* known : {".mp4", ".m4v", ".mkv", ".mov", ".avi"}) {
+    if (lower == known) return true;
+  }
+  return false;
 }
 
 std::vector<std::string> VideoStream::Arguments(const std::filesystem::path& ffmpeg, int width,

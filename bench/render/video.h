@@ -18,6 +18,12 @@ namespace eodbench {
 // on Debian: apt-get install ffmpeg.
 std::optional<std::filesystem::path> FindOnPath(std::string_view program);
 
+// Whether `extension` (".mp4") names a container that the command below writes H.264 into:
+// .mp4, .m4v, .mkv, .mov, .avi (in any case). Anything else (.json, .png, none) is refused
+// before rendering, so that a slip of the keyboard cannot turn an input into a video.
+bool IsVideoExtension(std::string_view extension);
+inline constexpr const char* kVideoExtensions = ".mp4, .m4v, .mkv, .mov, .avi";
+
 // A video encoded by ffmpeg from frames streamed to its stdin as raw RGB (no image files):
 //
 //   ffmpeg -f rawvideo -pix_fmt rgb24 -s WxH -framerate FPS -i -  -c:v libx264

@@ -1,7 +1,9 @@
 // `eodbench render` as a user meets it: frames, sequences and sheets on disk, the same trace
 // as `eodbench run`, exit 2 and nothing written for bad input, a clear word about ffmpeg.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
+#include <algorithm>
 #include <csignal>
 #include <cstdlib>
 #include <cstring>
@@ -168,9 +170,11 @@ TEST_F(RenderCli, VideoStreamsRawFramesToFfmpegsStdinAndIsRenamedIntoPlace) {
   EXPECT_NE(arguments.find("-f rawvideo -pix_fmt rgb24 -s 64x48 -framerate 5 -i - "),
             std::string::npos)
       << arguments;
-  EXPECT_NE(arguments.find("yuv420p -y " + (dir_ / "videos" / ".run.partial-").string()),
+  // ffmpeg writes a temporary in a staging folder beside the video (bench/io/output_set.h).
+  EXPECT_NE(arguments.find("yuv420p -y " + (dir_ / "videos" / ".eodbench-tmp-").string()),
             std::string::npos)
       << arguments;
+  EXPECT_NE(arguments.find("/.run.partial-"), std::string::npos) << arguments;
   EXPECT_EQ(arguments.find("frame_"), std::string::npos) << "no PNG goes to ffmpeg: " << arguments;
 
   // Exactly the frames, in order: the bytes on ffmpeg's stdin are the PNGs' pixels.
@@ -241,13 +245,86 @@ TEST_F(RenderCli, CtrlCDuringAVideoLeavesNoPartialFile) {
                            "--controller", "replay", "--fps", "30", "--width", "64", "--height",
                            "48", "--video", (dir_ / "videos" / "run.mp4").string()});
   ASSERT_TRUE(testing::WaitFor(started)) << "the stand-in ffmpeg never started";
+  // The staging folder beside the video, holding ffmpeg's partial file.
   const std::set<std::string> during = testing::Names(dir_ / "videos");
   ASSERT_EQ(during.size(), 1u);
-  EXPECT_EQ(during.begin()->rfind(".run.partial-", 0), 0u) << *during.begin();
+  EXPECT_EQ(during.begin()->rfind(".eodbench-tmp-", 0), 0u) << *during.begin();
+  const std::set<std::string> staged = testing::Names(dir_ / "videos" / *during.begin());
+  ASSERT_EQ(staged.size(), 1u);
+  EXPECT_EQ(staged.begin()->rfind(".run.partial-", 0), 0u) << *staged.begin();
   const int status = render.Interrupt();
   EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGINT) << "wait status " << status;
   EXPECT_TRUE(testing::Names(dir_ / "videos").empty())
       << "left: " << *testing::Names(dir_ / "videos").begin();
+}
+
+// render follows the output rule of every command (bench/io/output_set.h), --video included:
+// no output is an input or another output (by name, or by device and inode through a link),
+// a FIFO is written into rather than replaced, and --video must name a video container. Each
+// refusal is exit 2 before anything runs: the stand-in ffmpeg never starts.
+TEST_F(RenderCli, OutputsFollowTheOneOutputRuleVideoIncluded) {
+  const fs::path bin = dir_ / "bin";
+  const fs::path started = dir_ / "ffmpeg-started";
+  testing::WriteScript(bin / "ffmpeg", "for last; do :; done\n: > '" + started.string() +
+                                           "'\ncat > /dev/null\nprintf fake > \"$last\"\n");
+  const testing::PathPrepended path(bin);
+  const std::string scenario_text = Read(scenario_);
+  const fs::path params = testing::WriteText(dir_ / "params.json", "{}\n");
+  const std::string render =
+      "render --scenario " + scenario_ + " --fps 5 --width 64 --height 48 --controller ";
+  const auto refused = [&](const std::string& arguments, const std::string& said) {
+    const Outcome r = Eodbench(render + arguments);
+    EXPECT_EQ(r.code, 2) << arguments << ": " << r.output;
+    EXPECT_NE(r.output.find(said), std::string::npos) << arguments << ": " << r.output;
+    EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
+    EXPECT_FALSE(fs::exists(started)) << arguments << ": ffmpeg ran";
+    EXPECT_EQ(Read(scenario_), scenario_text) << arguments;
+    EXPECT_EQ(Read(params), "{}\n") << arguments;
+  };
+  // The inputs themselves (by extension first), and through a link with a video's name.
+  refused("replay --video " + scenario_, "expected a video file name ending in one of .mp4");
+  refused("pid --params " + params.string() + " --video " + params.string(), "--video");
+  fs::create_symlink(scenario_, dir_ / "scenario.mp4");
+  refused("replay --video " + (dir_ / "scenario.mp4").string(), "is also an input of this command");
+  fs::create_hard_link(params, dir_ / "params.mkv");
+  refused("pid --params " + params.string() + " --video " + (dir_ / "params.mkv").string(),
+          "is also an input of this command");
+  // Another output.
+  refused(
+      "replay --trace " + (dir_ / "run.mp4").string() + " --video " + (dir_ / "run.mp4").string(),
+      "is also the output of --trace");
+  EXPECT_FALSE(fs::exists(dir_ / "run.mp4"));
+  // The frames of --out over an input, or over another output.
+  fs::create_directories(dir_ / "out");
+  const fs::path framed = dir_ / "out" / "frame_00000.png";
+  fs::copy_file(scenario_, framed);
+  {
+    const Outcome r = Eodbench("render --scenario " + framed.string() +
+                               " --controller replay --fps 5 --width 64 --height 48 --out " +
+                               (dir_ / "out").string());
+    EXPECT_EQ(r.code, 2) << r.output;
+    EXPECT_NE(r.output.find("writes or removes in its folder"), std::string::npos) << r.output;
+    EXPECT_EQ(Read(framed), scenario_text);
+  }
+  fs::remove(framed);
+  fs::create_hard_link(scenario_, dir_ / "out" / "frame_00003.png");
+  refused("replay --out " + (dir_ / "out").string(), "writes or removes in its folder");
+  fs::remove(dir_ / "out" / "frame_00003.png");
+  refused("replay --out " + (dir_ / "out").string() + " --trace " +
+              (dir_ / "out" / "frame_00001.png").string(),
+          "writes or removes in its folder");
+
+  // A FIFO is written into: its reader gets the video, and the FIFO stays a FIFO.
+  const fs::path fifo = dir_ / "pipe.mp4";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0644), 0);
+  const fs::path got = dir_ / "got";
+  const Outcome r =
+      testing::Shell("(/usr/bin/timeout 60 cat '" + fifo.string() + "' > '" + got.string() +
+                     "' &) ; /usr/bin/timeout -k 5 120 " + build_paths::EodbenchBinary() + " " +
+                     render + "replay --video " + fifo.string() + " 2>&1 < /dev/null; sleep 0.2");
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_TRUE(fs::is_fifo(fifo));
+  EXPECT_EQ(Read(got), "fake");
 }
 
 TEST_F(RenderCli, RealFfmpegMakesAVideoOfEveryFrame) {
