@@ -25,6 +25,8 @@ set(eodbench_slow_tests
   ProtocolCli.TunesThePluginAndTheBuiltInsWithEqualBudgetsOnEveryProfile
   ProtocolCli.OneAndTwoJobsWriteTheSameSet
   ProtocolCli.TablesRunEachSectionWithItsOwnProfilesSet
+  ModelLookup.DefaultInputsAreFoundFromAnyFolder
+  HostileInput.AMillionRowReferenceTableIsReadInLinearTime
 )
 if(NOT EODBENCH_SLOW_TESTS_ONLY_LIST)
   foreach(name IN LISTS eodbench_slow_tests)
