@@ -1,9 +1,11 @@
 # The catalog of control laws (catalog/) with the number formatting its messages use: no
-# MuJoCo, so that controllers/'s tests can go over every law without it.
+# MuJoCo, so that controllers/'s tests can go over every law without it; with the guard of a
+# law's run (run_guard.h), which the plugins' adapter reports into.
 add_library(catalog
   catalog/control_laws.cc
   catalog/plugins.cc
   catalog/tuning_box.cc
+  catalog/run_guard.cc
   io/names.cc
   io/format.cc
 )
@@ -56,6 +58,7 @@ add_library(bench
   runner/controller_setup.cc
   runner/experiment.cc
   runner/batch.cc
+  runner/isolation.cc
   runner/job_pool.cc
   runner/memory_budget.cc
   runner/model_cache.cc
@@ -98,6 +101,7 @@ add_executable(eodbench
   cli/render_command.cc
   cli/sweep_command.cc
   cli/conform_command.cc
+  cli/containment_options.cc
   cli/sensitivity_command.cc
   cli/identify_command.cc
   cli/list_command.cc

@@ -81,7 +81,8 @@ target_include_directories(my_controller_plugin PRIVATE ${PROJECT_SOURCE_DIR})
 set_target_properties(my_controller_plugin PROPERTIES OUTPUT_NAME my_controller
                       CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 set(bad_plugin_definitions "")
-foreach(fault abi missing_symbol duplicate throws empty bad_start path_name line_break_name)
+foreach(fault abi missing_symbol duplicate throws empty bad_start path_name line_break_name
+              update_throws update_crashes update_exits update_hangs)
   add_library(bad_plugin_${fault} MODULE plugin/bad_plugin.cc)
   target_compile_definitions(bad_plugin_${fault} PRIVATE BAD_PLUGIN_${fault})
   target_link_libraries(bad_plugin_${fault} PRIVATE controllers)
@@ -89,7 +90,7 @@ foreach(fault abi missing_symbol duplicate throws empty bad_start path_name line
   set_target_properties(bad_plugin_${fault} PROPERTIES CXX_VISIBILITY_PRESET hidden)
   list(APPEND bad_plugin_definitions BAD_PLUGIN_${fault}="$<TARGET_FILE:bad_plugin_${fault}>")
 endforeach()
-add_executable(plugin_tests plugin/plugin_cli_test.cc
+add_executable(plugin_tests plugin/plugin_cli_test.cc plugin/misbehaving_plugin_test.cc
                ${PROJECT_SOURCE_DIR}/examples/my_controller/src/sliding_mode.cc)
 target_link_libraries(plugin_tests PRIVATE bench test_build_paths test_main)
 target_precompile_headers(plugin_tests REUSE_FROM test_pch)

@@ -79,6 +79,10 @@ std::string_view RowStatusName(RowStatus status) {
       return "diverged";
     case RowStatus::kInvalid:
       return "invalid";
+    case RowStatus::kCrashed:
+      return "crashed";
+    case RowStatus::kTimedOut:
+      return "timed_out";
   }
   return "invalid";
 }
@@ -161,6 +165,10 @@ RunRow ParseRunRow(const Campaign& campaign, std::string_view line) {
     row.status = RowStatus::kDiverged;
   } else if (status == "invalid") {
     row.status = RowStatus::kInvalid;
+  } else if (status == "crashed") {
+    row.status = RowStatus::kCrashed;
+  } else if (status == "timed_out") {
+    row.status = RowStatus::kTimedOut;
   } else {
     throw std::invalid_argument("unknown status '" + std::string(status) + "'");
   }

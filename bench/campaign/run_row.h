@@ -21,9 +21,12 @@ namespace eodbench {
 //   <metric>_q1, <metric>_q2, <metric>_q3 for each of kRowMetrics, reason
 // Numbers in shortest round-trip form, empty cells for "no value" (a settling time that never
 // came, or any metric of a run that did not finish). status is "ok", "diverged" (the
-// simulation failed; reason says why) or "invalid" (this sample's scenario was refused; reason
-// says why). failed is 1 if the run diverged, a joint never settled, or a joint limit-cycled
-// above kLimitCycleFailure, else 0 (and 0 for invalid runs, which are not counted).
+// simulation failed; reason says why), "invalid" (this sample's scenario was refused; reason
+// says why), "crashed" (the law threw, crashed or ended its process; reason names the law and
+// the simulated time reached) or "timed_out" (the run overran its wall-clock deadline,
+// bench/catalog/run_guard.h; reason likewise). failed is 1 if the run diverged, crashed or timed
+// out, a joint never settled, or a joint limit-cycled above kLimitCycleFailure, else 0 (and 0
+// for invalid runs, which are not counted).
 
 // The metrics of each row, per joint, in column order: every joint key of the metric table
 // (bench/metrics/metric_table.h), in its order.
@@ -35,7 +38,7 @@ std::size_t RunRowColumn(Metric metric);
 // A joint limit-cycling above this (deg, peak to peak) counts as failed.
 inline constexpr double kLimitCycleFailure = 0.5;
 
-enum class RowStatus { kOk, kDiverged, kInvalid };
+enum class RowStatus { kOk, kDiverged, kInvalid, kCrashed, kTimedOut };
 std::string_view RowStatusName(RowStatus status);
 
 struct RunRow {

@@ -25,8 +25,10 @@
 #include "bench/io/temporaries.h"
 #include "bench/runner/controller_setup.h"
 #include "bench/runner/experiment.h"
+#include "bench/runner/isolation.h"
 #include "bench/runner/job_pool.h"
 #include "bench/runner/memory_budget.h"
+#include "bench/catalog/run_guard.h"
 #include "controllers/common/parameters.h"
 
 namespace eodbench {
@@ -110,6 +112,37 @@ RunRow InvalidRow(RunRow row, const std::exception& error) {
   return row;
 }
 
+// `row` as crashed or timed out: its law misbehaved (bench/catalog/run_guard.h). Counted as
+// failed, and never run again by a resume: the row is in the journal like any other.
+RunRow ContainedRow(RunRow row, LawFailureKind kind, std::string reason) {
+  row.status = kind == LawFailureKind::kTimedOut ? RowStatus::kTimedOut : RowStatus::kCrashed;
+  row.failed = true;
+  row.reason = std::move(reason);
+  return row;
+}
+
+// The cells of run `run` that do not depend on how it went: its place and its drawn values.
+RunRow RowOfRun(const Campaign& campaign, long long run) {
+  const long long controllers = static_cast<long long>(campaign.controllers.size());
+  const long long scenarios = static_cast<long long>(campaign.scenarios.size());
+  RunRow row;
+  row.run = run;
+  row.controller = static_cast<size_t>(run % controllers);
+  row.scenario = static_cast<size_t>((run / controllers) % scenarios);
+  row.sample = run / controllers / scenarios;
+  row.values = DrawSample(campaign, static_cast<std::uint64_t>(row.sample));
+  row.metrics.assign(RunRowMetrics().size(), {});
+  return row;
+}
+
+// The row of a run whose worker process did not send one back (sweep --isolate).
+RunRow IsolatedFailureRow(const Campaign& campaign, long long run, const IsolatedOutcome& outcome) {
+  return ContainedRow(RowOfRun(campaign, run),
+                      outcome.kind == IsolatedOutcome::Kind::kTimedOut ? LawFailureKind::kTimedOut
+                                                                       : LawFailureKind::kCrashed,
+                      outcome.text);
+}
+
 }  // namespace
 
 Shard ParseShard(const std::string& text) {
@@ -128,15 +161,7 @@ Shard ParseShard(const std::string& text) {
 }
 
 RunRow RunCampaignRow(const Campaign& campaign, long long run, std::string* trace_csv) {
-  const long long controllers = static_cast<long long>(campaign.controllers.size());
-  const long long scenarios = static_cast<long long>(campaign.scenarios.size());
-  RunRow row;
-  row.run = run;
-  row.controller = static_cast<size_t>(run % controllers);
-  row.scenario = static_cast<size_t>((run / controllers) % scenarios);
-  row.sample = run / controllers / scenarios;
-  row.values = DrawSample(campaign, static_cast<std::uint64_t>(row.sample));
-  row.metrics.assign(RunRowMetrics().size(), {});
+  RunRow row = RowOfRun(campaign, run);
   const CampaignScenario& base = campaign.scenarios[row.scenario];
   const CampaignController& c = campaign.controllers[row.controller];
   std::optional<PreparedScenario> prepared;
@@ -156,9 +181,13 @@ RunRow RunCampaignRow(const Campaign& campaign, long long run, std::string* trac
   }
   std::vector<JointMetrics> metrics;
   // Without --traces only what the metrics need is kept (same metrics: TraceDetail).
-  const RunResult result =
-      SimulateAndScore(*prepared, *controller, &metrics,
-                       trace_csv != nullptr ? TraceDetail::kFull : TraceDetail::kMetrics);
+  RunResult result;
+  try {
+    result = SimulateAndScore(*prepared, *controller, &metrics,
+                              trace_csv != nullptr ? TraceDetail::kFull : TraceDetail::kMetrics);
+  } catch (const LawFailure& e) {  // the law threw in Reset, or overran the deadline
+    return ContainedRow(std::move(row), e.kind(), e.what());
+  }
   if (trace_csv != nullptr) *trace_csv = TraceCsv(result.trace);
   if (result.status != RunStatus::kOk) {
     row.status = RowStatus::kDiverged;
@@ -216,7 +245,9 @@ SweepReport RunSweep(const SweepOptions& options) {
     Journal journal(work / kJournalFile, valid);
     Progress progress(options.progress, report.runs, report.resumed);
     report.jobs = JobThreads(options.jobs, todo.size());
-    RunJobs(todo.size(), report.jobs, [&](size_t k) {
+    report.isolated = options.isolate;
+    // Run k of `todo`, its trace written, as the journal's line.
+    const auto line_of = [&](size_t k) {
       std::string trace;
       const RunRow row = RunCampaignRow(campaign, todo[k], options.traces ? &trace : nullptr);
       if (options.traces) {
@@ -225,9 +256,23 @@ SweepReport RunSweep(const SweepOptions& options) {
                                  std::to_string(row.sample) + ".csv";
         WriteFileAtomically(options.out / "traces" / name, trace);
       }
-      journal.Append(FormatRunRow(campaign, row));
-      progress.Tick();
-    });
+      return FormatRunRow(campaign, row);
+    };
+    if (options.isolate) {
+      RunIsolatedJobs(
+          todo.size(), report.jobs, line_of, [&](size_t k, const IsolatedOutcome& outcome) {
+            journal.Append(
+                outcome.kind == IsolatedOutcome::Kind::kDone
+                    ? outcome.text
+                    : FormatRunRow(campaign, IsolatedFailureRow(campaign, todo[k], outcome)));
+            progress.Tick();
+          });
+    } else {
+      RunJobs(todo.size(), report.jobs, [&](size_t k) {
+        journal.Append(line_of(k));
+        progress.Tick();
+      });
+    }
     journal.Sync();
     report.computed = static_cast<long long>(todo.size());
   }

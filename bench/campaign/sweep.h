@@ -53,7 +53,10 @@ struct SweepOptions {
   bool traces = false;
   std::optional<Shard> shard;
   bool progress = false;  // a progress line on stderr (when it is a terminal)
-  FigureStep figures;     // none: no figures
+  // Each run in a worker process (bench/runner/isolation.h) instead of a thread: a law that
+  // crashes, exits or hangs makes its run's row "crashed" or "timed_out" and the sweep goes on.
+  bool isolate = false;
+  FigureStep figures;  // none: no figures
 };
 
 struct SweepReport {
@@ -62,7 +65,8 @@ struct SweepReport {
   long long computed = 0;  // run now
   double seconds = 0.0;    // wall time
   int jobs = 1;
-  bool figures = false;  // whether the figures were drawn
+  bool isolated = false;  // whether the runs ran in worker processes
+  bool figures = false;   // whether the figures were drawn
 };
 
 // Runs (or resumes) the campaign into options.out. InputError (exit 2) for a bad campaign,
@@ -75,7 +79,8 @@ SweepReport MergeShards(const std::filesystem::path& out, const FigureStep& figu
 
 // The row of run `run` of the campaign, computed as a sweep does (for tests and tools); with
 // `trace_csv`, also the run's trace (TraceCsv). A sample whose scenario or parameters are
-// refused (InputError, ParameterError) is an invalid row saying why; anything else it throws
+// refused (InputError, ParameterError) is an invalid row saying why; a law that throws in Reset
+// or overruns the deadline (LawFailure) a crashed or timed_out row; anything else it throws
 // (a bug, std::bad_alloc) propagates and stops the sweep.
 RunRow RunCampaignRow(const Campaign& campaign, long long run, std::string* trace_csv = nullptr);
 

@@ -7,9 +7,11 @@
 #include <stdexcept>
 
 #include "bench/catalog/control_laws.h"
+#include "bench/io/format.h"
 #include "bench/io/input_error.h"
 #include "bench/io/names.h"
 #include "bench/plugin/plugin_api.h"
+#include "bench/catalog/run_guard.h"
 
 namespace eodbench {
 namespace {
@@ -24,6 +26,52 @@ class Collector final : public PluginRegistry {
   void Add(LawEntry law) override { laws.push_back(std::move(law)); }
   std::vector<LawEntry> laws;
 };
+
+// A plugin's controller as the bench runs it: it names the law in the run's probe (for the
+// messages of bench/catalog/run_guard.h) and turns an exception from Reset into a LawFailure,
+// so that the run, not the program, ends. Update is the plugin's own noexcept one: an exception
+// there calls std::terminate inside the plugin, before any caller could catch it, and is
+// reported by the terminate handler (InstallLawFailureHandlers).
+class PluginController final : public Controller {
+ public:
+  PluginController(std::string law, std::unique_ptr<Controller> inner)
+      : law_(std::move(law)), inner_(std::move(inner)) {}
+
+  void Reset(const Measurement& measurement, const Reference& reference) override {
+    NameRunLaw(law_);
+    try {
+      inner_->Reset(measurement, reference);
+    } catch (const std::exception& e) {
+      throw LawFailure(LawFailureKind::kCrashed,
+                       "law '" + law_ + "' threw in Reset at t = " + FormatExact(measurement.t) +
+                           " s: " + e.what());
+    } catch (...) {
+      throw LawFailure(LawFailureKind::kCrashed,
+                       "law '" + law_ + "' threw something that is not a std::exception in Reset");
+    }
+  }
+  Vec3 Update(const Measurement& measurement, const Reference& reference) noexcept override {
+    return inner_->Update(measurement, reference);
+  }
+  std::span<const std::string> SignalNames() const override { return inner_->SignalNames(); }
+  void ReadSignals(std::span<double> out) const noexcept override { inner_->ReadSignals(out); }
+
+ private:
+  std::string law_;
+  std::unique_ptr<Controller> inner_;
+};
+
+// `law` with its factory wrapped in PluginController.
+ControlLaw Adapted(ControlLaw law) {
+  auto make = std::move(law.make);
+  law.make = [name = law.name, make](const ParameterList& parameters,
+                                     const ControllerContext& context) {
+    std::unique_ptr<Controller> inner = make(parameters, context);
+    if (inner == nullptr) return inner;
+    return std::unique_ptr<Controller>(std::make_unique<PluginController>(name, std::move(inner)));
+  };
+  return law;
+}
 
 }  // namespace
 
@@ -88,6 +136,9 @@ std::vector<std::string> LoadPlugin(const std::filesystem::path& library) {
       throw InputError(file, "--plugin", "law '" + e.law.name + "': defaults() threw: " + x.what());
     }
     names.push_back(e.law.name);
+  }
+  for (LawEntry& e : collector.laws) {
+    if (e.law.make) e.law = Adapted(std::move(e.law));
   }
   Translate<std::invalid_argument>({file, "--plugin", ""},
                                    [&] { AppendToCatalog(std::move(collector.laws)); });

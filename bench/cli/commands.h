@@ -3,6 +3,7 @@
 
 #include <CLI/CLI.hpp>
 #include <filesystem>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -39,6 +40,13 @@ void AddSweepCommand(CLI::App& app);  // sweep, merge
 void AddConformCommand(CLI::App& app);
 void AddSensitivityCommand(CLI::App& app);
 void AddIdentifyCommand(CLI::App& app);
+
+// --run-timeout SECONDS and --isolate / --no-isolate on a verb that runs control laws (run,
+// tables, tune, conform, sweep): bench/cli/containment_options.cc. main() reads --isolate from
+// argv itself, before the verb parses (ShouldWatchVerb); sweep reads IsolateFlag().
+void AddContainmentOptions(CLI::App& verb);
+// --isolate (true) or --no-isolate (false) as given; none when neither was.
+std::optional<bool> IsolateFlag();
 
 // Top-level flags that print a table and exit (throwing CLI::Success, which main.cc turns into
 // exit 0) instead of running a verb.

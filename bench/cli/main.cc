@@ -12,6 +12,8 @@
 #include "bench/io/files.h"
 #include "bench/io/input_error.h"
 #include "bench/plant/mujoco_model.h"
+#include "bench/runner/isolation.h"
+#include "bench/catalog/run_guard.h"
 
 namespace {
 
@@ -23,10 +25,11 @@ int Fail(const std::string& line, int code) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+int Main(int argc, char** argv) {
   eodbench::ReserveStandardDescriptors();
   eodbench::InstallInterruptCleanup();
   eodbench::InstallMujocoHandlers();
+  eodbench::InstallLawFailureHandlers();
   // Plugins first, so that every verb (and --help) sees their laws like the built-ins.
   try {
     eodbench::LoadPlugins(eodbench::PluginPathLibraries());
@@ -34,6 +37,10 @@ int main(int argc, char** argv) {
   } catch (const eodbench::InputError& e) {
     return Fail(std::string("eodbench: error: ") + e.what(), 2);
   }
+  // Other people's code: a verb with a plugin loaded runs in a child process that this one
+  // watches, so that a law that crashes, exits or hangs is one line and exit 2 (sweep isolates
+  // each run instead).
+  if (eodbench::ShouldWatchVerb(argc, argv)) eodbench::WatchVerbInChild();
   CLI::App app{"eodbench: benchmark robust trajectory-tracking controllers on the EOD-3 arm"};
   app.require_subcommand(0, 1);  // one verb, or --list-laws / --list-effects
   app.fallthrough();             // --plugin may come after the verb too
@@ -59,6 +66,9 @@ int main(int argc, char** argv) {
   eodbench::AddSensitivityCommand(app);
   eodbench::AddIdentifyCommand(app);
   eodbench::AddListEffectsFlag(app);
+  for (const char* verb : {"run", "tables", "tune", "conform", "sweep"}) {
+    eodbench::AddContainmentOptions(*app.get_subcommand(verb));
+  }
   try {
     app.parse(argc, argv);
     if (list_laws) {
@@ -83,10 +93,18 @@ int main(int argc, char** argv) {
   } catch (const eodbench::MujocoError& e) {
     // The commands name the scenario when they can; this is the fallback.
     return Fail(std::string("eodbench: error: MuJoCo stopped the simulation: ") + e.what(), 2);
+  } catch (const eodbench::LawFailure& e) {  // a law threw in Reset or overran its deadline
+    return Fail(std::string("eodbench: error: ") + e.what(), 2);
   } catch (const eodbench::CheckFailed& e) {
     return Fail(e.what(), 1);
   } catch (const std::exception& e) {
     return Fail(std::string("eodbench: internal error: ") + e.what(), 3);
   }
   return 0;
+}
+
+int main(int argc, char** argv) {
+  const int code = Main(argc, argv);
+  eodbench::VerbFinished(code);  // a watched child tells its parent that it ended by itself
+  return code;
 }

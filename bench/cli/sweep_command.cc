@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "bench/campaign/sweep.h"
+#include "bench/catalog/plugins.h"
 #include "bench/cli/commands.h"
 #include "bench/io/data_files.h"
 #include "bench/io/files.h"
@@ -63,7 +64,9 @@ void Print(const SweepReport& r, const std::string& out, bool merged) {
   std::cout << (merged ? "merge: " : "sweep: ") << out << ": " << r.runs << " runs";
   if (!merged) {
     std::cout << " (" << r.resumed << " already done, " << r.computed << " run now on " << r.jobs
-              << (r.jobs == 1 ? " thread" : " threads") << ")";
+              << (r.isolated ? (r.jobs == 1 ? " worker process" : " worker processes")
+                             : (r.jobs == 1 ? " thread" : " threads"))
+              << ")";
   }
   std::cout << " in " << FormatFixed(r.seconds, 1) << " s"
             << (r.figures                                    ? ""
@@ -98,6 +101,9 @@ void AddSweepCommand(CLI::App& app) {
     SweepOptions options = args->options;
     if (!args->shard.empty()) options.shard = ParseShard(args->shard);
     options.progress = ::isatty(STDERR_FILENO) != 0;
+    // Other people's code runs in worker processes unless told otherwise (campaigns/README.md
+    // has the cost).
+    options.isolate = IsolateFlag().value_or(!LoadedPlugins().empty());
     options.figures = DrawFigures;
     Print(RunSweep(options), options.out.string(), false);
   });

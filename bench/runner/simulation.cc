@@ -11,6 +11,7 @@
 #include "bench/io/files.h"
 #include "bench/io/format.h"
 #include "bench/plant/plant.h"
+#include "bench/catalog/run_guard.h"
 #include "bench/sensors/sensor_model.h"
 
 namespace eodbench {
@@ -36,6 +37,8 @@ RunResult Simulate(const Scenario& scenario, const mjModel& model, Controller& c
                    TraceDetail detail) {
   using Clock = std::chrono::steady_clock;
   const auto wall_start = Clock::now();
+  // The run's deadline, and what a watcher is told of it (bench/catalog/run_guard.h).
+  RunGuard guard(scenario.duration);
 
   RunResult result;
   Trace& trace = result.trace;
@@ -86,10 +89,19 @@ RunResult Simulate(const Scenario& scenario, const mjModel& model, Controller& c
       measurement.t = t;
       measurement.q = sensors.Sample(plant.q(), plant.qdot(), &measurement.qdot);
       measurement.u_applied = u_applied;
-      if (step == 0) controller.Reset(measurement, reference);
+      if (step == 0) {
+        guard.Enter(LawPhase::kReset, t);
+        controller.Reset(measurement, reference);
+      }
+      guard.Enter(LawPhase::kUpdate, t);
       const auto before = Clock::now();
       const Vec3 command = controller.Update(measurement, reference);
-      const double ns = std::chrono::duration<double, std::nano>(Clock::now() - before).count();
+      const auto after = Clock::now();
+      guard.Leave();
+      // An Update that returned past the deadline ends the run here; one that never returns
+      // is the watcher's (bench/runner/isolation.h).
+      guard.CheckDeadline(std::chrono::duration<double>(after.time_since_epoch()).count());
+      const double ns = std::chrono::duration<double, std::nano>(after - before).count();
       update_ns_total += ns;
       result.update_ns_max = std::max(result.update_ns_max, ns);
       ++updates;

@@ -68,6 +68,8 @@ struct RunResult {
 // With backlash, q is the link's angle (what the encoder reads), as everywhere else.
 // A non-finite command, a non-finite state or a MuJoCo warning that invalidates the step ends
 // the run with RunStatus::kDiverged; the trace then stops at the last good row.
+// The run has a wall-clock deadline (RunDeadlineSeconds, bench/catalog/run_guard.h): an Update
+// that returns past it ends the run with LawFailure(kTimedOut).
 RunResult Simulate(const Scenario& scenario, const mjModel& model, Controller& controller,
                    TraceDetail detail = TraceDetail::kFull);
 

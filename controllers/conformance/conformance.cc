@@ -1,9 +1,22 @@
 #include "controllers/conformance/conformance.h"
 
+#include <poll.h>
+#include <signal.h>
+#include <sys/mman.h>
+#include <sys/wait.h>
+#include <time.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
+#include <exception>
 #include <functional>
 #include <limits>
+#include <new>
 #include <regex>
 #include <set>
 #include <stdexcept>
@@ -310,10 +323,191 @@ std::string Signals(const ControlLaw& law, const ControllerContext& context) {
   return "";
 }
 
+// --- throwing and overrun: a law that throws in its noexcept Update (std::terminate), crashes,
+// exits or never returns would take the checking process with it, so these two run the law in a
+// forked child, with a time limit, and read its verdict from a pipe.
+
+// Whether the last child ran to its end (returned a verdict); the checks after a child that did
+// not would call the same Update in this process, and are not run.
+bool child_returned = true;
+// Where the child is, in memory shared with the parent: for the child's terminate handler, and
+// for the parent when the child crashed or exited. `where` points to a string literal, at the same
+// address in both processes.
+struct ChildPlace {
+  volatile double t = 0.0;
+  const char* volatile where = "";
+};
+ChildPlace& Place() {
+  static ChildPlace* place = [] {
+    void* memory = ::mmap(nullptr, sizeof(ChildPlace), PROT_READ | PROT_WRITE,
+                          MAP_SHARED | MAP_ANONYMOUS, -1, 0);
+    return memory == MAP_FAILED ? new ChildPlace : new (memory) ChildPlace;
+  }();
+  return *place;
+}
+int child_out = -1;
+
+void At(const char* where, double t) {
+  Place().where = where;
+  Place().t = t;
+}
+
+// "in Update at t = 0.5 s", or "while its controller was built".
+std::string PlaceText() {
+  const std::string where = Place().where;
+  if (where.rfind("in ", 0) != 0) return where;
+  return where + " at t = " + NumberText(Place().t) + " s";
+}
+
+std::string CurrentExceptionText() {
+  try {
+    if (const std::exception_ptr e = std::current_exception()) std::rethrow_exception(e);
+  } catch (const std::exception& e) {
+    return e.what();
+  } catch (...) {
+    return "something that is not a std::exception";
+  }
+  return "no exception (std::terminate was called)";
+}
+
+[[noreturn]] void ChildTerminate() {
+  const std::string text = "threw " + PlaceText() + ": " + CurrentExceptionText();
+  [[maybe_unused]] const ssize_t n = ::write(child_out, text.data(), text.size());
+  ::_exit(3);
+}
+
+// Runs `body` (empty string: pass, else why it failed) in a forked child that gets `limit` s.
+std::string InChild(const std::function<std::string()>& body, double limit) {
+  child_returned = false;
+  int pipe_fds[2];
+  if (::pipe(pipe_fds) != 0) return "cannot make a pipe to a child process";
+  std::fflush(nullptr);
+  const pid_t pid = ::fork();
+  if (pid < 0) return "cannot fork a child process";
+  At("while its controller was built", 0.0);
+  if (pid == 0) {
+    ::close(pipe_fds[0]);
+    child_out = pipe_fds[1];
+    std::set_terminate(ChildTerminate);
+    std::string verdict;
+    try {
+      verdict = "ok:" + body();
+    } catch (const std::exception& e) {
+      verdict = "threw " + PlaceText() + ": " + e.what();
+    }
+    [[maybe_unused]] const ssize_t n = ::write(child_out, verdict.data(), verdict.size());
+    ::_exit(0);
+  }
+  ::close(pipe_fds[1]);
+  std::string text;
+  const auto start = std::chrono::steady_clock::now();
+  bool killed = false;
+  char buffer[512];
+  while (true) {
+    const double left =
+        limit - std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (left <= 0) {
+      ::kill(pid, SIGKILL);
+      killed = true;
+      break;
+    }
+    pollfd fd{pipe_fds[0], POLLIN, 0};
+    const int ready = ::poll(&fd, 1, static_cast<int>(std::ceil(left * 1000.0)));
+    if (ready <= 0) continue;
+    const ssize_t n = ::read(pipe_fds[0], buffer, sizeof buffer);
+    if (n <= 0) break;  // the child ended
+    text.append(buffer, static_cast<std::size_t>(n));
+  }
+  ::close(pipe_fds[0]);
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  if (killed)
+    return "the law did not return within " + NumberText(limit) + " s (" + PlaceText() + ")";
+  if (text.rfind("ok:", 0) == 0 && WIFEXITED(status) && WEXITSTATUS(status) == 0) {
+    child_returned = true;
+    return text.substr(3);
+  }
+  if (!text.empty()) return text;
+  if (WIFSIGNALED(status)) {
+    return "the law crashed (signal " + std::to_string(WTERMSIG(status)) + ") " + PlaceText();
+  }
+  return "the law ended its process (exit status " + std::to_string(WEXITSTATUS(status)) + ") " +
+         PlaceText();
+}
+
+// Feeds a fresh instance `samples` in order (from Reset), noting where it is for the handler.
+void Feed(Controller& controller, const std::vector<Sample>& samples) {
+  At("in Reset", samples[0].measurement.t);
+  controller.Reset(samples[0].measurement, samples[0].reference);
+  for (const Sample& s : samples) {
+    At("in Update", s.measurement.t);
+    controller.Update(s.measurement, s.reference);
+  }
+}
+
+// Samples the throwing check feeds: 1000 plausible inputs, 10 s at the default 0.01 s period.
+constexpr int kThrowingSamples = 1000;
+
+// The time limit of a child that calls Update `calls` times: far more than a law within its
+// period needs, even on a loaded machine or under a sanitizer.
+double ChildLimit(int calls, const ControllerContext& context) {
+  return 1.0 + 2.0 * calls * context.control_period;
+}
+
+std::string Throwing(const ControlLaw& law, const ControllerContext& context) {
+  return InChild(
+      [&]() -> std::string {
+        auto controller = Make(law, context);
+        Feed(*controller, RandomSamples(13, kThrowingSamples, context.control_period));
+        return "";
+      },
+      ChildLimit(kThrowingSamples, context));
+}
+
+// The overrun check: the median of kTimedCalls Update calls (after kWarmUpCalls untimed) must be
+// at most kOverrunShare of the control period. The median, so that a call the machine preempted
+// does not fail a law; half the period, so that the sensors, the motor driver and the loop keep
+// the other half.
+constexpr int kWarmUpCalls = 20;
+constexpr int kTimedCalls = 101;
+constexpr double kOverrunShare = 0.5;
+
+double MonotonicSeconds() {
+  timespec now{};
+  ::clock_gettime(CLOCK_MONOTONIC, &now);
+  return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
+}
+
+std::string Overrun(const ControlLaw& law, const ControllerContext& context) {
+  const int calls = kWarmUpCalls + kTimedCalls;
+  return InChild(
+      [&]() -> std::string {
+        auto controller = Make(law, context);
+        const std::vector<Sample> samples = RandomSamples(17, calls, context.control_period);
+        At("in Reset", 0.0);
+        controller->Reset(samples[0].measurement, samples[0].reference);
+        std::vector<double> seconds;
+        for (int k = 0; k < calls; ++k) {
+          At("in Update", samples[k].measurement.t);
+          const double before = MonotonicSeconds();
+          controller->Update(samples[k].measurement, samples[k].reference);
+          if (k >= kWarmUpCalls) seconds.push_back(MonotonicSeconds() - before);
+        }
+        std::nth_element(seconds.begin(), seconds.begin() + kTimedCalls / 2, seconds.end());
+        const double median = seconds[kTimedCalls / 2];
+        if (median <= kOverrunShare * context.control_period) return "";
+        return "the median Update takes " + NumberText(median) + " s, more than half the " +
+               NumberText(context.control_period) + " s control period";
+      },
+      ChildLimit(calls, context));
+}
+
 const std::vector<std::pair<std::string, Check>>& Checks() {
   static const std::vector<std::pair<std::string, Check>> kChecks = {
       {"defaults", Defaults},       {"ranges", Ranges},
-      {"context", Context},         {"clamping", Clamping},
+      {"context", Context},         {"throwing", Throwing},
+      {"overrun", Overrun},         {"clamping", Clamping},
       {"closed-loop", ClosedLoop},  {"non-finite", NonFinite},
       {"determinism", Determinism}, {"reset", Reset},
       {"allocation", Allocation},   {"signals", Signals},
@@ -335,8 +529,15 @@ const std::vector<std::string>& ConformanceChecks() {
 std::vector<ConformanceResult> CheckConformance(const ControlLaw& law,
                                                 const ControllerContext& context) {
   std::vector<ConformanceResult> results;
+  std::string blocked;  // why the checks after a child that did not return are not run
   for (const auto& [name, check] : Checks()) {
     ConformanceResult r{name, false, ""};
+    if (!blocked.empty()) {
+      r.detail = blocked;
+      results.push_back(std::move(r));
+      continue;
+    }
+    child_returned = true;
     try {
       r.detail = check(law, context);
       r.passed = r.detail.empty();
@@ -345,6 +546,7 @@ std::vector<ConformanceResult> CheckConformance(const ControlLaw& law,
     } catch (...) {
       r.detail = "threw something that is not a std::exception";
     }
+    if (!child_returned) blocked = "not run: Update does not return normally (see " + name + ")";
     results.push_back(std::move(r));
   }
   return results;

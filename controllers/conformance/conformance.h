@@ -20,6 +20,13 @@ namespace eodbench {
 //   ranges       every out-of-range value (NaN, +-inf, above max, below min) and a wrong
 //                number of values is refused with the parameter's name in the message
 //   context      a context without a nominal model is refused
+//   throwing     1000 plausible inputs (10 s at 0.01 s) go through Reset and Update without a
+//                throw, a crash or an exit, within 1 s + 2 x their simulated time; run in a
+//                forked child, since a throw from the noexcept Update ends the process
+//                (std::terminate). The checks after a child that did not return are not run.
+//   overrun      the median of 101 timed Update calls (after 20 untimed) is at most half the
+//                control period, leaving the other half to the sensors and the motor driver;
+//                the median, so that a preempted call cannot fail a law. In a child, likewise
 //   clamping     random plausible inputs give finite volts within each motor's limit, and
 //                finite signals
 //   closed-loop  300 samples of a fast sinusoid on the nominal model stay finite, in range
@@ -40,7 +47,8 @@ struct ConformanceResult {
 const std::vector<std::string>& ConformanceChecks();
 
 // Runs every check on `law` with `context` (its nominal model must outlive the call).
-// Never throws: a law that throws where it must not fails that check.
+// Never throws: a law that throws where it must not fails that check. Forks (POSIX) for the
+// throwing and overrun checks: call it while the process runs one thread.
 std::vector<ConformanceResult> CheckConformance(const ControlLaw& law,
                                                 const ControllerContext& context);
 

@@ -31,8 +31,11 @@ LAYERS = [
 ALLOWED = set()  # (file, included) pairs let through while a move is under way; none now
 
 # The files that may start a process: the one helper, and the video stream, which feeds ffmpeg
-# frames through a pipe while it renders.
-SPAWNERS = {"bench/io/subprocess.cc", "bench/render/video.cc"}
+# frames through a pipe while it renders. And two that fork without exec, to contain a control
+# law that may crash, exit or hang (other people's code): the runs' isolation, and the
+# conformance checks that must survive the law they check.
+SPAWNERS = {"bench/io/subprocess.cc", "bench/render/video.cc", "bench/runner/isolation.cc",
+            "controllers/conformance/conformance.cc"}
 
 SPAWN = re.compile(r"(?<![\w.])(?:::|std::)?"
                    r"(?:fork|vfork|posix_spawnp?|exec[lv]p?e?|system|popen)\s*\(")

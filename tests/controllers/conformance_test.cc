@@ -4,7 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <ostream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -54,7 +56,18 @@ INSTANTIATE_TEST_SUITE_P(EveryBuiltInLaw, Conformance, ::testing::ValuesIn(Cases
 // The checks must be able to fail: a law that breaks each rule on purpose fails that check.
 class Misbehaving final : public Controller {
  public:
-  enum class Fault { kNone, kAllocates, kNaN, kOverVoltage, kStateful, kBadSignal, kNoModelCheck };
+  static constexpr double kSlow = 2e-4;  // s an Update of kSlow takes
+  enum class Fault {
+    kNone,
+    kAllocates,
+    kNaN,
+    kOverVoltage,
+    kStateful,
+    kBadSignal,
+    kNoModelCheck,
+    kThrows,
+    kSlow
+  };
   explicit Misbehaving(Fault fault) : fault_(fault) {}
   void Reset(const Measurement&, const Reference&) override { calls_ = 0; }
   Vec3 Update(const Measurement& m, const Reference& r) noexcept override {
@@ -69,6 +82,15 @@ class Misbehaving final : public Controller {
         return Vec3::Constant(50.0);
       case Fault::kStateful:
         return Vec3::Constant(0.001 * static_cast<double>(calls_ + hidden_++));
+      case Fault::kThrows:
+        if (m.t >= 0.5) Throw();
+        break;
+      case Fault::kSlow: {  // busy for kSlowSeconds: sleep is coarser than that
+        const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(kSlow);
+        while (std::chrono::steady_clock::now() < until) {
+        }
+        break;
+      }
       default:
         break;
     }
@@ -84,6 +106,8 @@ class Misbehaving final : public Controller {
  private:
   Fault fault_;
   long long calls_ = 0;
+  // Not inlined into the noexcept Update, so that the compiler does not see it always throws.
+  [[gnu::noinline]] static void Throw() { throw std::runtime_error("misbehaving threw"); }
   long long hidden_ = 0;  // not reset: the state Reset() forgets to clear
   std::vector<double> scratch_;
 };
@@ -103,12 +127,15 @@ ControlLaw MisbehavingLaw(Misbehaving::Fault fault) {
   return law;
 }
 
-bool Passed(const ControlLaw& law, const std::string& check) {
-  for (const ConformanceResult& r : CheckConformance(law, TestContext())) {
-    if (r.check == check) return r.passed;
+ConformanceResult Result(const ControlLaw& law, const std::string& check,
+                         const ControllerContext& context = TestContext()) {
+  for (const ConformanceResult& r : CheckConformance(law, context)) {
+    if (r.check == check) return r;
   }
-  return true;
+  return {check, true, "no such check"};
 }
+
+bool Passed(const ControlLaw& law, const std::string& check) { return Result(law, check).passed; }
 
 TEST(ConformanceChecks, CatchEachFaultTheyLookFor) {
   using F = Misbehaving::Fault;
@@ -122,6 +149,32 @@ TEST(ConformanceChecks, CatchEachFaultTheyLookFor) {
   EXPECT_FALSE(Passed(MisbehavingLaw(F::kBadSignal), "signals"));
   EXPECT_TRUE(Passed(MisbehavingLaw(F::kNone), "context"));
   EXPECT_FALSE(Passed(MisbehavingLaw(F::kNoModelCheck), "context"));
+}
+
+// A throw from the noexcept Update ends the process that runs it (std::terminate): the check runs
+// the law in a child, reports the exception, and the checks after it are not run here.
+TEST(ConformanceChecks, AThrowInUpdateFailsThrowingAndStopsTheChecksAfterIt) {
+  using F = Misbehaving::Fault;
+  EXPECT_TRUE(Passed(MisbehavingLaw(F::kNone), "throwing"));
+  const ConformanceResult thrown = Result(MisbehavingLaw(F::kThrows), "throwing");
+  EXPECT_FALSE(thrown.passed);
+  EXPECT_EQ(thrown.detail, "threw in Update at t = 0.5 s: misbehaving threw");
+  const ConformanceResult after = Result(MisbehavingLaw(F::kThrows), "clamping");
+  EXPECT_FALSE(after.passed);
+  EXPECT_EQ(after.detail, "not run: Update does not return normally (see throwing)");
+}
+
+// At a 0.1 ms period, an Update that takes 0.2 ms overruns it and one that does almost nothing
+// does not (the median of 101 calls against half the period).
+TEST(ConformanceChecks, AnUpdateSlowerThanHalfThePeriodFailsOverrun) {
+  using F = Misbehaving::Fault;
+  ControllerContext fast = TestContext();
+  fast.control_period = 1e-4;
+  EXPECT_TRUE(Result(MisbehavingLaw(F::kNone), "overrun", fast).passed);
+  const ConformanceResult slow = Result(MisbehavingLaw(F::kSlow), "overrun", fast);
+  EXPECT_FALSE(slow.passed);
+  EXPECT_NE(slow.detail.find("more than half the 0.0001 s control period"), std::string::npos)
+      << slow.detail;
 }
 
 TEST(CatalogTest, FindsEveryLawByItsNameAndNothingElse) {
