@@ -382,9 +382,9 @@ std::string InChild(const std::function<std::string()>& body, double limit) {
   int pipe_fds[2];
   if (::pipe(pipe_fds) != 0) return "cannot make a pipe to a child process";
   std::fflush(nullptr);
+  At("while its controller was built", 0.0);  // before the fork: the child alone writes it after
   const pid_t pid = ::fork();
   if (pid < 0) return "cannot fork a child process";
-  At("while its controller was built", 0.0);
   if (pid == 0) {
     ::close(pipe_fds[0]);
     child_out = pipe_fds[1];

@@ -12,6 +12,10 @@
 //     contention between the workers that is 1, and the speed-up on two free cores would be
 //     about 2 / it.
 //
+//   BM_CampaignIsolatedOverThreads: 200 runs on 2 threads, then the same 200 in 2 forked worker
+//     processes (sweep --isolate), alternately; prints the ratio of their wall times and the
+//     extra cost per run of the isolation.
+//
 //   build/tests/campaign_benchmark
 #include <benchmark/benchmark.h>
 #include <time.h>
@@ -25,6 +29,7 @@
 #include "bench/campaign/campaign.h"
 #include "bench/campaign/sweep.h"
 #include "bench/plant/mujoco_model.h"
+#include "bench/runner/isolation.h"
 #include "bench/runner/job_pool.h"
 #include "bench/scenario/scenario.h"
 #include "tests/benchmarks/counter_reporter.h"
@@ -124,6 +129,41 @@ void BM_CampaignJobsSpeedUp(benchmark::State& state) {
 }
 BENCHMARK(BM_CampaignJobsSpeedUp)->Unit(benchmark::kMillisecond)->Iterations(4);
 
+// The cost of sweep --isolate: the same 200 runs on 2 threads (RunJobs) and in 2 worker processes
+// (RunIsolatedJobs, each worker forked fresh and compiling its models, as a sweep's), alternately;
+// the ratio of their wall times, and the extra milliseconds per run.
+void BM_CampaignIsolatedOverThreads(benchmark::State& state) {
+  const Campaign& campaign = Exp2Campaign();
+  constexpr std::size_t kRuns = 200;
+  RunJobs(2, 2, [&](size_t) { RunCampaignRow(campaign, 0); });  // the threads' models
+  double threads_ns = 0.0, isolated_ns = 0.0;
+  for (auto _ : state) {
+    const auto t0 = Clock::now();
+    RunJobs(kRuns, 2, [&](size_t k) {
+      benchmark::DoNotOptimize(RunCampaignRow(campaign, static_cast<long long>(k)));
+    });
+    const auto t1 = Clock::now();
+    std::size_t rows = 0;
+    RunIsolatedJobs(
+        kRuns, 2,
+        [&](size_t k) {
+          return FormatRunRow(campaign, RunCampaignRow(campaign, static_cast<long long>(k)));
+        },
+        [&](size_t, const IsolatedOutcome& outcome) {
+          rows += outcome.kind == IsolatedOutcome::Kind::kDone ? 1 : 0;
+        });
+    const auto t2 = Clock::now();
+    if (rows != kRuns) state.SkipWithError("a worker process did not return its row");
+    threads_ns += std::chrono::duration<double, std::nano>(t1 - t0).count();
+    isolated_ns += std::chrono::duration<double, std::nano>(t2 - t1).count();
+  }
+  const double n = static_cast<double>(state.iterations()) * kRuns;
+  state.counters["isolated_ratio"] = isolated_ns / threads_ns;
+  state.counters["extra_ms_per_run"] = (isolated_ns - threads_ns) / n * 1e-6;
+  state.counters["thread_ms_per_run"] = threads_ns / n * 1e-6;
+}
+BENCHMARK(BM_CampaignIsolatedOverThreads)->Unit(benchmark::kMillisecond)->Iterations(2);
+
 }  // namespace
 }  // namespace eodbench
 
@@ -145,6 +185,13 @@ int main(int argc, char** argv) {
         "times 1 thread's CPU time per run\n",
         reporter.counter("speed_up"), sysconf(_SC_NPROCESSORS_ONLN), reporter.counter("cores_used"),
         reporter.counter("cpu_ratio"));
+  }
+  if (reporter.has("isolated_ratio")) {
+    std::printf(
+        "200 campaign runs in 2 worker processes (sweep --isolate) vs 2 threads, alternately: "
+        "%.3f times the wall time (%+.2f ms per run on %.1f ms per run)\n",
+        reporter.counter("isolated_ratio"), reporter.counter("extra_ms_per_run"),
+        reporter.counter("thread_ms_per_run"));
   }
   benchmark::Shutdown();
   return 0;

@@ -173,7 +173,7 @@ TEST(ConformanceChecks, AnUpdateSlowerThanHalfThePeriodFailsOverrun) {
   EXPECT_TRUE(Result(MisbehavingLaw(F::kNone), "overrun", fast).passed);
   const ConformanceResult slow = Result(MisbehavingLaw(F::kSlow), "overrun", fast);
   EXPECT_FALSE(slow.passed);
-  EXPECT_NE(slow.detail.find("more than half the 0.0001 s control period"), std::string::npos)
+  EXPECT_NE(slow.detail.find("more than half the 1e-04 s control period"), std::string::npos)
       << slow.detail;
 }
 

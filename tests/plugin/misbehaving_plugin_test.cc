@@ -127,7 +127,10 @@ TEST_P(ContainedLaw, ConformFailsTheThrowingCheckAndRunsNoCheckAfterIt) {
   const testing::Outcome r = Eodbench(Plugin() + "conform --period 0.001");
   EXPECT_EQ(r.code, 1) << r.output;
   const std::string row = "| " + f.law + " | throwing | FAIL | ";
-  EXPECT_NE(r.output.find(row), std::string::npos) << r.output;
+  const size_t at = r.output.find(row);
+  ASSERT_NE(at, std::string::npos) << r.output;
+  const std::string line = r.output.substr(at, r.output.find('\n', at) - at);
+  EXPECT_NE(line.find("in Update at t = 0.5 s"), std::string::npos) << line;
   EXPECT_NE(r.output.find("| " + f.law + " | clamping | FAIL | not run: "), std::string::npos)
       << r.output;
   EXPECT_NE(r.output.find("| " + f.law + " | defaults | pass |"), std::string::npos) << r.output;
