@@ -17,6 +17,7 @@
 #include "bench/campaign/results_folder.h"
 #include "bench/campaign/sampler.h"
 #include "bench/campaign/summary.h"
+#include "bench/catalog/run_guard.h"
 #include "bench/io/files.h"
 #include "bench/io/format.h"
 #include "bench/io/input_error.h"
@@ -28,7 +29,6 @@
 #include "bench/runner/isolation.h"
 #include "bench/runner/job_pool.h"
 #include "bench/runner/memory_budget.h"
-#include "bench/catalog/run_guard.h"
 #include "controllers/common/parameters.h"
 
 namespace eodbench {

@@ -7,11 +7,11 @@
 #include <stdexcept>
 
 #include "bench/catalog/control_laws.h"
+#include "bench/catalog/run_guard.h"
 #include "bench/io/format.h"
 #include "bench/io/input_error.h"
 #include "bench/io/names.h"
 #include "bench/plugin/plugin_api.h"
-#include "bench/catalog/run_guard.h"
 
 namespace eodbench {
 namespace {

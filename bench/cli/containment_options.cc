@@ -2,8 +2,8 @@
 // bench/runner/isolation.h).
 #include <cstdint>
 
-#include "bench/cli/commands.h"
 #include "bench/catalog/run_guard.h"
+#include "bench/cli/commands.h"
 
 namespace eodbench {
 namespace {

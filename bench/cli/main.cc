@@ -7,13 +7,13 @@
 
 #include "bench/catalog/control_laws.h"
 #include "bench/catalog/plugins.h"
+#include "bench/catalog/run_guard.h"
 #include "bench/cli/commands.h"
 #include "bench/cli/list_laws.h"
 #include "bench/io/files.h"
 #include "bench/io/input_error.h"
 #include "bench/plant/mujoco_model.h"
 #include "bench/runner/isolation.h"
-#include "bench/catalog/run_guard.h"
 
 namespace {
 

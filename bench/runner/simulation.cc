@@ -7,11 +7,11 @@
 #include <optional>
 #include <utility>
 
+#include "bench/catalog/run_guard.h"
 #include "bench/io/demand.h"
 #include "bench/io/files.h"
 #include "bench/io/format.h"
 #include "bench/plant/plant.h"
-#include "bench/catalog/run_guard.h"
 #include "bench/sensors/sensor_model.h"
 
 namespace eodbench {
