@@ -22,13 +22,15 @@ namespace eodbench {
 //   <metric>_q1, <metric>_q2, <metric>_q3 for each of kRowMetrics, reason
 // Numbers in shortest round-trip form, empty cells for "no value" (a settling time that never
 // came, or any metric of a run that did not finish). status is "ok", "diverged" (the
-// simulation failed; reason says why) or "invalid" (this sample's scenario was refused; reason
-// says why). failed is 1 if the run diverged or failed the campaign's criterion
-// (FailureCriterion, campaign.h: a joint never settled, or the tool's limit cycle above its mm
-// threshold, or with "joint" a joint's above kLimitCycleFailure), else 0 (and 0 for invalid
-// runs, which are not counted). After the joint columns come the tool metrics' (metric_table.h,
-// MetricScope::kTool), one column each, named by the key: tool_rmse, tool_steady_rmse,
-// tool_limit_cycle (mm).
+// simulation failed; reason says why), "invalid" (this sample's scenario was refused; reason
+// says why), "crashed" (the law threw, crashed or ended its process; reason names the law and
+// the simulated time reached) or "timed_out" (the run overran its wall-clock deadline,
+// bench/catalog/run_guard.h; reason likewise). failed is 1 if the run diverged, crashed or timed
+// out, or failed the campaign's criterion (FailureCriterion, campaign.h: a joint never settled,
+// or the tool's limit cycle above its mm threshold, or with "joint" a joint's above
+// kLimitCycleFailure), else 0 (and 0 for invalid runs, which are not counted). After the joint
+// columns come the tool metrics' (metric_table.h, MetricScope::kTool), one column each, named by
+// the key: tool_rmse, tool_steady_rmse, tool_limit_cycle (mm).
 
 // The metrics of each row, per joint, in column order: every joint key of the metric table
 // (bench/metrics/metric_table.h), in its order.
@@ -43,7 +45,7 @@ std::span<const Metric> RunRowToolMetrics();
 // @throws std::invalid_argument if it is not a tool column of runs.csv.
 std::size_t RunRowToolColumn(Metric metric);
 
-enum class RowStatus { kOk, kDiverged, kInvalid };
+enum class RowStatus { kOk, kDiverged, kInvalid, kCrashed, kTimedOut };
 std::string_view RowStatusName(RowStatus status);
 
 struct RunRow {
