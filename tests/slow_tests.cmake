@@ -27,6 +27,8 @@ set(eodbench_slow_tests
   ProtocolCli.OneAndTwoJobsWriteTheSameSet
   ProtocolCli.TablesRunEachSectionWithItsOwnProfilesSet
   ModelLookup.DefaultInputsAreFoundFromAnyFolder
+  ProvenanceCli.AFolderIsRefusedWhenAnythingItsRunsReadHasChanged
+  ProvenanceCli.CompareRefusesToPairRunsOfDifferentScenariosUnderOneName
   HostileInput.AMillionRowReferenceTableIsReadInLinearTime
   "EveryFault/ContainedLaw.RunExitsTwoWithOneLineNamingTheLaw/Hangs  # GetParam() = Hangs"
   "EveryFault/ContainedLaw.SweepRecordsItsRowsCompletesAndAResumeKeepsThem/Throws  # GetParam() = Throws"

@@ -347,6 +347,15 @@ Campaign ReadCampaign(const fs::path& path) {
   campaign.identity.emplace_back("failure criterion",
                                  std::string(FailureCriterionName(campaign.criterion.kind)) + " " +
                                      FormatExact(campaign.criterion.tool_limit_cycle_mm));
+  for (const CampaignScenario& s : campaign.scenarios) {
+    const Scenario parsed = ParseScenario(s.source, s.path.string(), s.path.parent_path());
+    std::string what = s.source.dump() + "\n";
+    for (const auto& set : campaign.set) what += set.first + "=" + set.second.dump() + "\n";
+    for (const FileDigest& d : ScenarioDigests(s.path, parsed.model)) {
+      if (d.role != "scenario") what += d.role + " " + d.sha256 + "\n";
+    }
+    campaign.scenario_hashes.push_back(Sha256Hex(what));
+  }
   std::string canonical = "eodbench campaign identity\n";
   for (const auto& [what, digest] : campaign.identity) canonical += what + "\t" + digest + "\n";
   campaign.hash = Sha256Hex(canonical);

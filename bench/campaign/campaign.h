@@ -92,6 +92,11 @@ struct Campaign {
   std::vector<std::pair<std::string, std::string>> identity;
   std::string hash;                // SHA-256 of `identity`, one "what<TAB>digest" line each
   std::vector<FileDigest> inputs;  // the campaign, scenario and model files, for provenance
+  // Per scenario (in `scenarios` order): SHA-256 of what its runs simulate before the draws, its
+  // JSON (sorted keys), the campaign's `set` and the digest of every file its model reads.
+  // campaign.json keeps them; `eodbench compare` pairs two folders' rows of one scenario name
+  // only when these agree.
+  std::vector<std::string> scenario_hashes;
 
   // runs in the campaign: samples x scenarios x controllers.
   long long Runs() const;

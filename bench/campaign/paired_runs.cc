@@ -5,11 +5,14 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <tuple>
 
+#include "bench/campaign/results_folder.h"
 #include "bench/io/files.h"
 #include "bench/io/input_error.h"
+#include "bench/io/json_reader.h"
 
 namespace eodbench {
 namespace {
@@ -112,6 +115,7 @@ class Reader {
     std::error_code ec;
     const fs::path path = fs::is_directory(input, ec) ? input / "runs.csv" : input;
     const std::string file = path.string();
+    CheckScenarioHashes(path.parent_path() / kCampaignMetaFile);
     const std::string text = ReadTextFile(path, kMaxTraceBytes);
     std::size_t position = 0, line_number = 0;
     std::optional<Columns> columns;
@@ -130,6 +134,29 @@ class Reader {
       Row(SplitCells(line), *columns, {file, line_number});
     }
     if (!columns) throw InputError(file, "line 1", "expected runs.csv's header, found nothing");
+  }
+
+  // A results folder's campaign.json (beside its runs.csv) says what each scenario simulated
+  // (Campaign::scenario_hashes): a scenario name seen before with another hash is another
+  // experiment under the same name, whose rows must not be paired. A runs.csv alone, or a
+  // campaign.json from before the hashes, is not checked.
+  void CheckScenarioHashes(const fs::path& meta) {
+    std::error_code ec;
+    if (!fs::is_regular_file(meta, ec)) return;
+    const nlohmann::json j = ReadJsonFile(meta);
+    if (!j.is_object() || !j.contains("scenario_hashes") || !j["scenario_hashes"].is_object()) {
+      return;
+    }
+    for (const auto& [name, hash] : j["scenario_hashes"].items()) {
+      if (!hash.is_string()) continue;
+      const auto [seen, fresh] = scenario_hashes_.try_emplace(name, hash.get<std::string>(), meta);
+      if (!fresh && seen->second.first != hash.get<std::string>()) {
+        throw InputError(meta.string(), "scenario_hashes." + name,
+                         "differs from " + seen->second.second.string() +
+                             "'s: the two folders ran different scenarios (or models) under the "
+                             "name '" + name + "'; compare pairs only runs of the same scenario");
+      }
+    }
   }
 
   PairedRuns Finish(const std::string& inputs) {
@@ -171,6 +198,7 @@ class Reader {
   }
 
  private:
+  std::map<std::string, std::pair<std::string, fs::path>> scenario_hashes_;  // name -> hash, file
   void Row(const std::vector<std::string_view>& cells, const Columns& c, const Origin& at) {
     if (cells.size() != c.count) {
       throw InputError(at.file, "line " + std::to_string(at.line),

@@ -129,12 +129,17 @@ void ClaimFolder(const fs::path& out, const Campaign& campaign) {
 void WriteMeta(const fs::path& out, const Campaign& campaign) {
   nlohmann::json identity = nlohmann::json::object();
   for (const auto& [what, digest] : campaign.identity) identity[what] = digest;
+  nlohmann::json scenarios = nlohmann::json::object();
+  for (size_t s = 0; s < campaign.scenarios.size(); ++s) {
+    scenarios[campaign.scenarios[s].name] = campaign.scenario_hashes[s];
+  }
   const nlohmann::json meta = {
       {"campaign", fs::absolute(campaign.file).lexically_normal().string()},
       {"hash", campaign.hash},
       {"runs", campaign.Runs()},
       {"eodbench", kVersion},
       {"identity", identity},
+      {"scenario_hashes", scenarios},
       {"provenance", ProvenanceJson(campaign.inputs)}};
   WriteFileAtomically(out / kCampaignMetaFile, meta.dump(2) + "\n");
 }
