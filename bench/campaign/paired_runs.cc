@@ -154,7 +154,8 @@ class Reader {
         throw InputError(meta.string(), "scenario_hashes." + name,
                          "differs from " + seen->second.second.string() +
                              "'s: the two folders ran different scenarios (or models) under the "
-                             "name '" + name + "'; compare pairs only runs of the same scenario");
+                             "name '" +
+                             name + "'; compare pairs only runs of the same scenario");
       }
     }
   }

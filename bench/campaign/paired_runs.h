@@ -32,11 +32,12 @@ struct PairedRuns {
 // Reads each input: a results folder (its runs.csv) or a runs.csv file. InputError (exit 2)
 // naming the file and the field for: a missing or unreadable file; a header without sample,
 // scenario, controller, status or a metric's _q1 … _q3; a row with the wrong number of cells,
-// a sample that is not a whole number ≥ 0, an empty scenario or controller, an unknown status, a metric cell that is not a
-// finite number; a second row for one (scenario, sample, controller); rows of one (scenario,
-// sample) whose drawn values (the columns between controller and status that both files have)
-// differ, i.e. runs not on the same draws; a (scenario, sample) that some controller of the
-// scenario has no row for (unpaired rows); and fewer than two controllers in every scenario.
+// a sample that is not a whole number ≥ 0, an empty scenario or controller, an unknown status, a
+// metric cell that is not a finite number; a second row for one (scenario, sample, controller);
+// rows of one (scenario, sample) whose drawn values (the columns between controller and status that
+// both files have) differ, i.e. runs not on the same draws; a (scenario, sample) that some
+// controller of the scenario has no row for (unpaired rows); and fewer than two controllers in
+// every scenario.
 PairedRuns ReadPairedRuns(const std::vector<std::filesystem::path>& inputs,
                           std::span<const ComparedMetric> metrics);
 

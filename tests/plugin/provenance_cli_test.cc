@@ -82,17 +82,19 @@ class ProvenanceCli : public ::testing::Test {
            std::to_string(value) + "\"/>\n  </custom>\n</mujoco>\n";
   }
   static std::string CampaignWith(const std::string& description) {
-    return nlohmann::json({{"description", description},
-                           {"scenarios", {"scenarios/exp2.json"}},
-                           {"controllers", {"pid", "smc"}},
-                           {"samples", 2},
-                           {"seed", 3},
-                           {"set", {{"/duration", 0.5}, {"/reference/table", {{{"t", 0}, {"q", {100, 130, 100}}}}}}}})
+    return nlohmann::json(
+               {{"description", description},
+                {"scenarios", {"scenarios/exp2.json"}},
+                {"controllers", {"pid", "smc"}},
+                {"samples", 2},
+                {"seed", 3},
+                {"set",
+                 {{"/duration", 0.5}, {"/reference/table", {{{"t", 0}, {"q", {100, 130, 100}}}}}}}})
         .dump(2);
   }
   Outcome Sweep() const {
-    return Eodbench("sweep --plugin " + Library().string() + " --campaign " +
-                    Campaign().string() + " --out " + Out().string() + " --jobs 1");
+    return Eodbench("sweep --plugin " + Library().string() + " --campaign " + Campaign().string() +
+                    " --out " + Out().string() + " --jobs 1");
   }
 
   // Changes one input with `edit`, expects the sweep to be refused naming `what`, with every
@@ -130,8 +132,8 @@ TEST_F(ProvenanceCli, ResultsNameTheBuildThePluginAndEveryFileTheModelReads) {
     EXPECT_EQ(provenance["plugins"][0]["laws"][0]["name"], "smc");
     std::map<std::string, std::string> digests;  // path -> sha256
     for (const nlohmann::json& f : provenance["files"]) digests[f["path"]] = f["sha256"];
-    for (const fs::path& input : {Campaign(), root_ / "scenarios/exp2.json",
-                                  root_ / "models/eod3.xml", Extra()}) {
+    for (const fs::path& input :
+         {Campaign(), root_ / "scenarios/exp2.json", root_ / "models/eod3.xml", Extra()}) {
       EXPECT_EQ(digests[input.string()], Sha256Sum(input)) << input;
     }
   }
@@ -163,9 +165,9 @@ TEST_F(ProvenanceCli, ARunsJsonNamesTheScenarioTheModelItsIncludeAndTheParams) {
   Write(scenario, short_run.dump(2));
   const fs::path params = root_ / "pid.json";
   Write(params, R"({"kp": 300})");
-  const Outcome ran = Eodbench("run --scenario " + scenario.string() +
-                               " --controller pid --params " + params.string() + " --out " +
-                               Out().string());
+  const Outcome ran =
+      Eodbench("run --scenario " + scenario.string() + " --controller pid --params " +
+               params.string() + " --out " + Out().string());
   ASSERT_EQ(ran.code, 0) << ran.output;
   const nlohmann::json report = nlohmann::json::parse(Read(Out() / "short-pid.json"));
   std::map<std::string, std::string> roles;  // path -> role
@@ -173,11 +175,11 @@ TEST_F(ProvenanceCli, ARunsJsonNamesTheScenarioTheModelItsIncludeAndTheParams) {
     EXPECT_EQ(f["sha256"], Sha256Sum(f["path"].get<std::string>())) << f["path"];
     roles[f["path"]] = f["role"];
   }
-  EXPECT_EQ(roles, (std::map<std::string, std::string>{
-                       {scenario.string(), "scenario"},
-                       {(root_ / "models/eod3.xml").string(), "model"},
-                       {Extra().string(), "model file"},
-                       {params.string(), "params"}}));
+  EXPECT_EQ(roles,
+            (std::map<std::string, std::string>{{scenario.string(), "scenario"},
+                                                {(root_ / "models/eod3.xml").string(), "model"},
+                                                {Extra().string(), "model file"},
+                                                {params.string(), "params"}}));
   EXPECT_TRUE(report["provenance"]["plugins"].empty());  // none was loaded
 }
 
