@@ -50,6 +50,8 @@ packages=(
   python3-matplotlib
 )
 if [ "$cache" -eq 1 ]; then packages+=(ccache); fi
+# The tests check the paired statistics against scipy's (tests/bench/campaign/paired_scipy_test.py).
+if [ "$tests" -eq 1 ] || [ "$benchmarks" -eq 1 ]; then packages+=(python3-scipy); fi
 logs="$build_dir/setup-logs"
 bash scripts/ensure-packages.sh --name setup --log "$logs/apt.log" "${packages[@]}"
 
