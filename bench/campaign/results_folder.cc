@@ -130,7 +130,8 @@ void WriteMeta(const fs::path& out, const Campaign& campaign) {
   nlohmann::json identity = nlohmann::json::object();
   for (const auto& [what, digest] : campaign.identity) identity[what] = digest;
   nlohmann::json scenarios = nlohmann::json::object();
-  for (size_t s = 0; s < campaign.scenarios.size(); ++s) {
+  // A Campaign made by hand (the tests') may have no hashes: none are recorded then.
+  for (size_t s = 0; s < campaign.scenarios.size() && s < campaign.scenario_hashes.size(); ++s) {
     scenarios[campaign.scenarios[s].name] = campaign.scenario_hashes[s];
   }
   const nlohmann::json meta = {
