@@ -7,6 +7,7 @@ add_library(catalog
   catalog/tuning_box.cc
   catalog/run_guard.cc
   io/names.cc
+  io/utf8.cc
   io/format.cc
   io/sha256.cc
 )

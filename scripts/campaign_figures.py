@@ -12,8 +12,15 @@ import argparse
 import csv
 import math
 import os
+import sys
 
-import matplotlib
+# Exit code 4 means "matplotlib is not installed": eodbench then draws no figures and says so
+# (exit 0); any other failure (a full disk, say) makes the sweep fail with exit 2.
+try:
+    import matplotlib
+except ImportError:
+    sys.stderr.write("campaign_figures.py: matplotlib is not installed\n")
+    sys.exit(4)
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402

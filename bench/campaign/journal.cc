@@ -189,6 +189,9 @@ void Journal::Append(const std::string& row) {
   }
 }
 
-void Journal::Sync() { ::fsync(fd_); }
+// A full disk can show only here, when the data reaches it: a failure, not a lost row.
+void Journal::Sync() {
+  if (::fsync(fd_) != 0) throw OutputError(path_.string(), "", "cannot write: " + Errno());
+}
 
 }  // namespace eodbench

@@ -86,11 +86,13 @@ class Journal {
   Journal(const Journal&) = delete;
   Journal& operator=(const Journal&) = delete;
 
-  // @throws std::runtime_error on a failed write.
+  // @throws OutputError naming the journal on a failed write (a full disk: exit 2).
   void Append(const std::string& row);
+  // Flushes the journal to disk; OutputError naming it if that fails.
   void Sync();
 
  private:
+  std::filesystem::path path_;
   int fd_ = -1;
   std::mutex mutex_;
 };

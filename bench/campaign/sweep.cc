@@ -22,6 +22,7 @@
 #include "bench/io/format.h"
 #include "bench/io/input_error.h"
 #include "bench/io/json_reader.h"
+#include "bench/io/output_set.h"
 #include "bench/io/streamed_file.h"
 #include "bench/io/temporaries.h"
 #include "bench/runner/controller_setup.h"
@@ -45,17 +46,28 @@ constexpr const char* kShardComplete = "complete.json";
 constexpr std::chrono::milliseconds kClaimWait(60000);
 
 // runs.csv, summary.json, summary.md and the figures (if `figures` draws them), from every
-// run's row in `index`; whether the figures were drawn.
+// run's row in `index`; whether the figures were drawn. The three data files are one set
+// (output_set.h): runs.csv is streamed into a staging folder, the summaries are put beside it,
+// and all three are renamed into place together, so a full disk leaves the old set (or none:
+// the journal stays, and the next sweep finishes the folder) and exit 2, never half a set.
 bool Finalize(const fs::path& out, const Campaign& campaign, const RowIndex& index,
               const FigureStep& figures) {
-  StreamedFile runs(out / "runs.csv");
-  runs.Write(RunRowHeader(campaign) + "\n");
-  for (long long r = 0; r < campaign.Runs(); ++r) runs.Write(index.Text(r) + "\n");
-  runs.Commit();
+  OutputSet set;
+  set.AddFile(out / "runs.csv", "--out");
+  const size_t json = set.AddFile(out / "summary.json", "--out");
+  const size_t markdown = set.AddFile(out / "summary.md", "--out");
+  const fs::path staging = set.StagingFolder(out);
+  {
+    StreamedFile runs(staging / "runs.csv");
+    runs.Write(RunRowHeader(campaign) + "\n");
+    for (long long r = 0; r < campaign.Runs(); ++r) runs.Write(index.Text(r) + "\n");
+    runs.Commit();
+  }
   const CampaignSummary summary =
       Summarize(campaign, [&](long long run) { return ParseRunRow(campaign, index.Text(run)); });
-  WriteFileAtomically(out / "summary.json", SummaryJson(campaign, summary).dump(2) + "\n");
-  WriteFileAtomically(out / "summary.md", SummaryMarkdown(campaign, summary));
+  set.Put(json, SummaryJson(campaign, summary).dump(2) + "\n");
+  set.Put(markdown, SummaryMarkdown(campaign, summary));
+  set.Commit();
   return figures ? figures(out, campaign) : false;
 }
 
@@ -145,6 +157,22 @@ RunRow IsolatedFailureRow(const Campaign& campaign, long long run, const Isolate
                       outcome.text);
 }
 
+// Refuses, before DIR is touched, a campaign whose bookkeeping alone would not fit the memory
+// budget (bench/runner/memory_budget.h): the sweep keeps two row indexes (journal.h's
+// RowLocation per run) and two lists of run numbers, whatever the shard.
+static_assert(kSweepBytesPerRun >= 2 * sizeof(RowLocation) + 2 * sizeof(long long));
+void CheckCampaignFits(const Campaign& campaign) {
+  const std::uint64_t runs = static_cast<std::uint64_t>(campaign.Runs());
+  if (runs <= kMemoryBudgetBytes / kSweepBytesPerRun) return;
+  throw InputError(campaign.file, "samples",
+                   std::to_string(runs) + " runs (samples x scenarios x controllers) need " +
+                       std::to_string(runs * kSweepBytesPerRun >> 20) +
+                       " MiB of bookkeeping, over the budget of " +
+                       std::to_string(kMemoryBudgetBytes >> 20) + " MiB (at most " +
+                       std::to_string(kMemoryBudgetBytes / kSweepBytesPerRun) +
+                       " runs): use fewer samples or split the campaign");
+}
+
 }  // namespace
 
 Shard ParseShard(const std::string& text) {
@@ -206,6 +234,7 @@ RunRow RunCampaignRow(const Campaign& campaign, long long run, std::string* trac
 SweepReport RunSweep(const SweepOptions& options) {
   const auto start = Clock::now();
   const Campaign campaign = ReadCampaign(options.campaign);
+  CheckCampaignFits(campaign);
   ClaimFolder(options.out, campaign);
   std::error_code ec;
   fs::create_directories(options.out, ec);
@@ -322,6 +351,7 @@ SweepReport MergeShards(const fs::path& out, const FigureStep& figures) {
     throw InputError((out / kCampaignMetaFile).string(), "hash",
                      "the campaign file has changed since this folder was made");
   }
+  CheckCampaignFits(campaign);
   FolderLock lock(out);
   RemoveOrphans(out);
   // The shards: DIR/shards/K-of-N, every K of one N.
@@ -335,6 +365,10 @@ SweepReport MergeShards(const fs::path& out, const FigureStep& figures) {
         std::from_chars(name.data(), name.data() + of, k).ec != std::errc() ||
         std::from_chars(name.data() + of + 4, name.data() + name.size(), n).ec != std::errc()) {
       throw InputError((out / "shards" / name).string(), "", "expected a shard folder K-of-N");
+    }
+    if (n < 1 || n > 100000 || k < 0 || k >= n) {  // what ParseShard accepts
+      throw InputError((out / "shards" / name).string(), "",
+                       "expected a shard folder K-of-N with 0 <= K < N <= 100000");
     }
     if (count >= 0 && n != count) {
       throw InputError((out / "shards" / name).string(), "",

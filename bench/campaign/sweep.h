@@ -1,6 +1,7 @@
 #ifndef EODBENCH_BENCH_CAMPAIGN_SWEEP_H_
 #define EODBENCH_BENCH_CAMPAIGN_SWEEP_H_
 
+#include <cstdint>
 #include <filesystem>
 #include <functional>
 #include <optional>
@@ -35,6 +36,12 @@ struct Shard {
   int index = 0;  // K, 0-based
   int count = 1;  // N
 };
+
+// The memory a sweep or a merge holds per run of its campaign, whatever it runs: two row
+// indexes (RowLocation, journal.h) and two lists of run numbers. A campaign whose runs need more
+// than kMemoryBudgetBytes (bench/runner/memory_budget.h) of it is refused up front (InputError
+// naming the campaign's samples, exit 2) before its folder is claimed.
+inline constexpr std::uint64_t kSweepBytesPerRun = 64;
 
 // "K/N" with 0 <= K < N <= 100000; InputError naming --shard otherwise.
 Shard ParseShard(const std::string& text);

@@ -12,6 +12,7 @@
 #include "bench/cli/list_laws.h"
 #include "bench/io/files.h"
 #include "bench/io/input_error.h"
+#include "bench/io/utf8.h"
 #include "bench/plant/mujoco_model.h"
 #include "bench/runner/isolation.h"
 
@@ -32,6 +33,7 @@ int Main(int argc, char** argv) {
   eodbench::InstallLawFailureHandlers();
   // Plugins first, so that every verb (and --help) sees their laws like the built-ins.
   try {
+    eodbench::CheckArgumentsAreUtf8(argc, argv);
     eodbench::LoadPlugins(eodbench::PluginPathLibraries());
     eodbench::LoadPlugins(eodbench::PluginsToLoad(argc, argv));
   } catch (const eodbench::InputError& e) {

@@ -14,6 +14,7 @@
 #include "bench/io/data_files.h"
 #include "bench/io/files.h"
 #include "bench/io/format.h"
+#include "bench/io/input_error.h"
 #include "bench/io/subprocess.h"
 #include "bench/io/temporaries.h"
 
@@ -23,8 +24,10 @@ namespace {
 namespace fs = std::filesystem;
 
 // The sweep's FigureStep: scripts/campaign_figures.py on DIR/runs.csv, into a fresh temporary
-// folder that becomes DIR/figures when the script succeeds. Without the script, or when it
-// fails (no matplotlib, say), one line on stderr and no figures.
+// folder that becomes DIR/figures when the script succeeds. Without the script or without
+// matplotlib (the script's exit code 4), one line on stderr and no figures. Any other failure
+// (a full disk, a crash) is OutputError naming the figures (exit 2); the data files are
+// complete by then.
 bool DrawFigures(const fs::path& out, const Campaign& campaign) {
   const std::optional<fs::path> script = FindDataFile("scripts/campaign_figures.py");
   if (!script) {
@@ -33,9 +36,11 @@ bool DrawFigures(const fs::path& out, const Campaign& campaign) {
                  "EODBENCH_DATA_DIR): no figures\n");
     return false;
   }
+  const std::string figures = (out / "figures").string();
+  const std::string complete = "; runs.csv and the summary are complete";
   const fs::path staging = CreateStagingFolder(out);
   if (staging.empty())
-    throw std::runtime_error(out.string() + ": cannot create a folder: " + Errno());
+    throw OutputError(figures, "", "cannot create a staging folder: " + Errno() + complete);
   const std::string staging_name = staging.string();
   RegisteredTemporary guard(staging_name.c_str(), RegisteredTemporary::Kind::kFolder);
   // Debian's python3 has python3-matplotlib; EODBENCH_PYTHON names another.
@@ -48,14 +53,19 @@ bool DrawFigures(const fs::path& out, const Campaign& campaign) {
                   staging_name, "--title", fs::path(campaign.file).filename().string(), "--score",
                   std::string(MetricKey(campaign.score))});
   if (!result.ok()) {
-    std::fprintf(stderr,
-                 "eodbench sweep: the figure script failed (python3 with matplotlib: "
-                 "apt-get install python3-matplotlib): no figures\n");
     fs::remove_all(staging, ec);
-    return false;
+    if (!result.started || result.exit_code == 4) {
+      std::fprintf(stderr,
+                   "eodbench sweep: no python3 with matplotlib (apt-get install "
+                   "python3-matplotlib): no figures\n");
+      return false;
+    }
+    throw OutputError(figures, "", "the figure script failed (" + result.failure + ")" + complete);
   }
   fs::remove_all(out / "figures", ec);
-  fs::rename(staging, out / "figures");
+  fs::rename(staging, out / "figures", ec);
+  if (ec)
+    throw OutputError(figures, "", "cannot put the figures in place: " + ec.message() + complete);
   guard.Release();
   return true;
 }

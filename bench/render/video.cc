@@ -20,6 +20,7 @@
 
 #include "bench/io/files.h"
 #include "bench/io/format.h"
+#include "bench/io/input_error.h"
 
 extern char** environ;
 
@@ -162,7 +163,7 @@ void VideoStream::Start(const std::filesystem::path& ffmpeg, double fps) {
   pattern.replace_filename("." + out_.stem().string() + ".partial-XXXXXX" + extension);
   std::string name = pattern.string();
   const int fd = ::mkostemps(name.data(), static_cast<int>(extension.size()), O_CLOEXEC);
-  if (fd < 0) throw std::runtime_error(out_.string() + ": cannot create a temporary: " + Errno());
+  if (fd < 0) throw OutputError(out_.string(), "--video", "cannot create a temporary: " + Errno());
   ::fchmod(fd, 0644);  // as the video would have been made; mkstemps gives 0600
   ::close(fd);
   temporary_ = name;
@@ -280,7 +281,7 @@ void VideoStream::Push(Image image) {
     // ffmpeg stopped reading: its exit status says why better than EPIPE does.
     const std::string failure = Failure(EndInput()) + ": " + error.what();
     Release();
-    throw std::runtime_error(failure);
+    throw OutputError(out_.string(), "--video", failure);  // a full or read-only disk, say
   }
 }
 
@@ -323,7 +324,8 @@ void VideoStream::Finish() {
     }
   }
   Release();
-  if (!failure.empty()) throw std::runtime_error(failure);
+  // ffmpeg could not write the video (a full or read-only disk) or it could not be put in place.
+  if (!failure.empty()) throw OutputError(out_.string(), "--video", failure);
 }
 
 }  // namespace eodbench
