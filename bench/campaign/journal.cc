@@ -151,7 +151,7 @@ void ScanRunsCsv(const fs::path& path, const Campaign& campaign, RowIndex& index
   }
 }
 
-Journal::Journal(const fs::path& path, off_t valid_length) {
+Journal::Journal(const fs::path& path, off_t valid_length) : path_(path) {
   RefuseLink(path);
   // O_NOFOLLOW: a link planted since is not followed either. O_NONBLOCK: a FIFO's open does
   // not wait for a reader (it fails with ENXIO without one; with one, fstat refuses it).
@@ -171,7 +171,7 @@ Journal::Journal(const fs::path& path, off_t valid_length) {
     NotAJournal(path, st.st_mode);
   }
   if (::ftruncate(fd_, valid_length) != 0) {
-    throw std::runtime_error(path.string() + ": cannot cut its torn last line: " + Errno());
+    throw OutputError(path.string(), "", "cannot cut its torn last line: " + Errno());
   }
 }
 
@@ -184,7 +184,7 @@ void Journal::Append(const std::string& row) {
   while (done < line.size()) {
     const ssize_t n = ::write(fd_, line.data() + done, line.size() - done);
     if (n < 0 && errno == EINTR) continue;
-    if (n < 0) throw std::runtime_error("cannot append to the journal: " + Errno());
+    if (n < 0) throw OutputError(path_.string(), "", "cannot append a row: " + Errno());
     done += static_cast<size_t>(n);
   }
 }

@@ -10,6 +10,7 @@
 #include <utility>
 
 #include "bench/io/files.h"
+#include "bench/io/input_error.h"
 
 namespace eodbench {
 
@@ -17,7 +18,7 @@ StreamedFile::StreamedFile(std::filesystem::path path) : path_(std::move(path)) 
   const std::filesystem::path folder =
       path_.has_parent_path() ? path_.parent_path() : std::filesystem::path(".");
   fd_ = CreateTemporaryFile(folder, &temporary_);
-  if (fd_ < 0) throw std::runtime_error(path_.string() + ": cannot create: " + Errno());
+  if (fd_ < 0) throw OutputError(path_.string(), "", "cannot create: " + Errno());
   guard_.Register(temporary_.c_str(), RegisteredTemporary::Kind::kFile);
   ::fchmod(fd_, NewFileMode());
 }
@@ -34,7 +35,7 @@ void StreamedFile::Write(std::string_view text) {
   while (done < text.size()) {
     const ssize_t n = ::write(fd_, text.data() + done, text.size() - done);
     if (n < 0 && errno == EINTR) continue;
-    if (n < 0) throw std::runtime_error(path_.string() + ": cannot write: " + Errno());
+    if (n < 0) throw OutputError(path_.string(), "", "cannot write: " + Errno());
     done += static_cast<size_t>(n);
   }
 }
@@ -46,7 +47,7 @@ void StreamedFile::Commit() {
   if (!ok || !closed || ::rename(temporary_.c_str(), path_.c_str()) != 0) {
     const std::string reason = Errno();
     ::unlink(temporary_.c_str());
-    throw std::runtime_error(path_.string() + ": cannot write: " + reason);
+    throw OutputError(path_.string(), "", "cannot write: " + reason);
   }
 }
 

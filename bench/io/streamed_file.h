@@ -14,15 +14,15 @@ namespace eodbench {
 // into place by Commit(). For outputs too big to hold in memory (a campaign's runs.csv).
 class StreamedFile {
  public:
-  // @throws std::runtime_error if the temporary cannot be created.
+  // @throws OutputError (exit 2) naming the file if the temporary cannot be created.
   explicit StreamedFile(std::filesystem::path path);
   ~StreamedFile();  // without Commit(), the temporary goes and the file is left as it was
   StreamedFile(const StreamedFile&) = delete;
   StreamedFile& operator=(const StreamedFile&) = delete;
 
-  // @throws std::runtime_error naming the file on a failed write.
+  // @throws OutputError (exit 2) naming the file on a failed write.
   void Write(std::string_view text);
-  // fsync, close and rename into place. @throws std::runtime_error naming the file.
+  // fsync, close and rename into place. @throws OutputError (exit 2) naming the file.
   void Commit();
 
  private:

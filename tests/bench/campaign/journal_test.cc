@@ -5,6 +5,7 @@
 
 #include <fcntl.h>
 #include <gtest/gtest.h>
+#include <sys/mount.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -253,6 +254,36 @@ TEST_F(JournalTest, ARowAlreadyIndexedIsNotReplacedByALaterFile) {
   ScanRunsCsv(Write("runs.csv", RunRowHeader(campaign_) + "\n" + rows), campaign_, index_);
   EXPECT_EQ(index_.Text(0), Row(0, "journal"));
   EXPECT_EQ(index_.Text(1), Row(1, "csv"));
+}
+
+// A full disk on an append is OutputError naming the journal (exit 2), not an internal error:
+// on a small tmpfs filled to the last byte.
+TEST_F(JournalTest, AnAppendToAFullDiskIsAnOutputErrorNamingTheJournal) {
+  const fs::path disk = folder() / "disk";
+  fs::create_directories(disk);
+  if (::mount("tmpfs", disk.c_str(), "tmpfs", 0, "size=16k") != 0) {
+    GTEST_SKIP() << "cannot mount a tmpfs (needs root)";
+  }
+  const fs::path path = disk / "journal.tsv";
+  std::string message;
+  {
+    Journal journal(path, 0);
+    {
+      const int fd = ::open((disk / "filler").c_str(), O_WRONLY | O_CREAT, 0644);
+      const std::string block(4096, 'x');
+      while (::write(fd, block.data(), block.size()) > 0) {
+      }
+      ::close(fd);
+    }
+    try {
+      for (int k = 0; k < 64; ++k) journal.Append(Row(k, "full"));
+    } catch (const OutputError& e) {
+      message = e.what();
+    }
+  }
+  ::umount2(disk.c_str(), MNT_DETACH);
+  EXPECT_NE(message.find(path.string()), std::string::npos) << message;
+  EXPECT_NE(message.find("No space left on device"), std::string::npos) << message;
 }
 
 }  // namespace
