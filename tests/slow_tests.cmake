@@ -10,6 +10,7 @@ set(eodbench_slow_tests
   FiguresScript.WithoutTablesOnlyTheBarChartsAreMissing
   FiguresScript.TheGainsFigureShowsTheProjectionBoundsFromTheTables
   SweepCli.MergedShardsEqualTheOneMachineRun
+  ExitCodes.AFullDiskAtTheFiguresIsExit2WithTheDataComplete
   CompareCli.ReproducesASweepsSummary
   SweepCli.WritesEveryOutputAndTheSameBytesForAnyJobs
   SweepCli.ResumesAfterSigkillAtAnyMomentAndEndsByteIdentical

@@ -166,5 +166,41 @@ TEST_F(ExitCodes, AFullDiskAtAShardsRowsIsExit2) {
   EXPECT_FALSE(fs::exists(disk / "out/shards/0-of-1/complete.json"));
 }
 
+// A full disk while runs are appended to the journal (forty short runs into 8 KiB): exit 2
+// naming the journal; it used to be an internal error.
+TEST_F(ExitCodes, AFullDiskAtAJournalAppendIsExit2NamingTheJournal) {
+  const fs::path disk = Tmpfs("disk", 8);
+  if (disk.empty()) GTEST_SKIP() << "cannot mount a tmpfs (needs root)";
+  const fs::path campaign = testing::WriteText(
+      dir_ / "forty.json",
+      R"({"scenarios": [")" + testing::RepoScenario("exp2") + R"("], "controllers": ["pid"],
+      "samples": 40, "seed": 3,
+      "set": {"/duration": 0.1, "/reference/table": [{"t": 0, "q": [100, 130, 100]}]},
+      "vary": {"/payload_mass": {"uniform": [0, 5]}}})");
+  const fs::path out = disk / "out";
+  const Outcome r =
+      Eodbench("sweep --jobs 2 --campaign " + campaign.string() + " --out " + out.string());
+  ExpectExit2Naming(r, (out / "journal.tsv").string() + ": cannot append a row");
+  EXPECT_NE(r.output.find("No space left on device"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(out / "runs.csv"));
+}
+
+// render --video into a read-only file system: refused before anything runs (a stand-in
+// ffmpeg on PATH, since the check is made only when ffmpeg is there).
+TEST_F(ExitCodes, RenderVideoOnAReadOnlyFileSystemIsExit2) {
+  const fs::path disk = Tmpfs("ro", 64);
+  if (disk.empty()) GTEST_SKIP() << "cannot mount a tmpfs (needs root)";
+  ASSERT_EQ(::mount("tmpfs", disk.c_str(), "tmpfs", MS_REMOUNT | MS_RDONLY, "size=64k"), 0);
+  const fs::path bin = dir_ / "bin";
+  fs::create_directories(bin);
+  testing::WriteText(bin / "ffmpeg", "#!/bin/sh\nexit 0\n");
+  fs::permissions(bin / "ffmpeg", fs::perms::owner_all);
+  const Outcome r = Eodbench("render --controller pid --scenario " + testing::RepoScenario("exp2") +
+                                 " --video " + (disk / "v.mp4").string(),
+                             "PATH=" + bin.string() + ":/usr/bin:/bin");
+  ExpectExit2Naming(r, "--video");
+  EXPECT_NE(r.output.find("Read-only file system"), std::string::npos) << r.output;
+}
+
 }  // namespace
 }  // namespace eodbench
