@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <exception>
 #include <iostream>
+#include <nlohmann/json.hpp>
 
 #include "bench/catalog/control_laws.h"
 #include "bench/catalog/plugins.h"
@@ -34,6 +35,7 @@ int Main(int argc, char** argv) {
   // Plugins first, so that every verb (and --help) sees their laws like the built-ins.
   try {
     eodbench::CheckArgumentsAreUtf8(argc, argv);
+    eodbench::CheckEnvironmentIsUtf8();
     eodbench::LoadPlugins(eodbench::PluginPathLibraries());
     eodbench::LoadPlugins(eodbench::PluginsToLoad(argc, argv));
   } catch (const eodbench::InputError& e) {
@@ -101,6 +103,15 @@ int Main(int argc, char** argv) {
     return Fail(std::string("eodbench: error: ") + e.what(), 2);
   } catch (const eodbench::CheckFailed& e) {
     return Fail(e.what(), 1);
+  } catch (const nlohmann::json::type_error& e) {
+    // 316: a string that is not UTF-8 on its way into a JSON output. Every JSON input is
+    // checked UTF-8 and arguments are checked at the door (bench/io/utf8.h), so what is left is
+    // a path made from the current folder's name: the user's, not a bug.
+    if (e.id != 316) return Fail(std::string("eodbench: internal error: ") + e.what(), 3);
+    return Fail(std::string("eodbench: error: a path to be recorded in a JSON output is not valid "
+                            "UTF-8 (the current folder's name?): ") +
+                    e.what(),
+                2);
   } catch (const std::exception& e) {
     return Fail(std::string("eodbench: internal error: ") + e.what(), 3);
   }

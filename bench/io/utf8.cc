@@ -1,5 +1,6 @@
 #include "bench/io/utf8.h"
 
+#include <cstdlib>
 #include <string>
 
 #include "bench/io/input_error.h"
@@ -55,6 +56,16 @@ void CheckArgumentsAreUtf8(int argc, const char* const* argv) {
     throw InputError(option, "",
                      "expected valid UTF-8 (outputs record paths as JSON text), got " +
                          QuotedName(argument) + ": rename the file or folder");
+  }
+}
+
+void CheckEnvironmentIsUtf8() {
+  for (const char* name : {"EODBENCH_PLUGIN_PATH", "EODBENCH_DATA_DIR"}) {
+    const char* value = std::getenv(name);
+    if (value == nullptr || IsValidUtf8(value)) continue;
+    throw InputError(name, "",
+                     "expected valid UTF-8 (outputs record paths as JSON text), got " +
+                         QuotedName(value) + ": rename the file or folder");
   }
 }
 

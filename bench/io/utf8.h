@@ -17,6 +17,10 @@ bool IsValidUtf8(std::string_view text);
 // if an argument in argv[1..argc) is not valid UTF-8.
 void CheckArgumentsAreUtf8(int argc, const char* const* argv);
 
+// InputError naming the variable if one of the environment variables whose value becomes a
+// path (EODBENCH_PLUGIN_PATH, EODBENCH_DATA_DIR) is set and not valid UTF-8.
+void CheckEnvironmentIsUtf8();
+
 }  // namespace eodbench
 
 #endif  // EODBENCH_BENCH_IO_UTF8_H_

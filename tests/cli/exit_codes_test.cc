@@ -103,6 +103,20 @@ TEST_F(ExitCodes, ANonUtf8OutputNameIsExit2NamingTheOption) {
   EXPECT_FALSE(fs::exists(name));
 }
 
+// A plugin library whose path is not UTF-8, given in EODBENCH_PLUGIN_PATH: its path goes into
+// the run's provenance JSON (it was exit 3, nlohmann's type_error 316).
+TEST_F(ExitCodes, ANonUtf8PluginPathIsExit2NamingTheVariable) {
+  const fs::path library = dir_ / "lib\xff.so";
+  fs::copy_file(fs::path(build_paths::EodbenchBinary()).parent_path().parent_path() /
+                    "tests/libmy_controller.so",
+                library);
+  const Outcome r = Eodbench("run --controller pid --scenario " + testing::RepoScenario("exp2") +
+                                 " --out " + (dir_ / "out").string(),
+                             "EODBENCH_PLUGIN_PATH='" + library.string() + "'");
+  ExpectExit2Naming(r, "EODBENCH_PLUGIN_PATH: expected valid UTF-8");
+  EXPECT_FALSE(fs::exists(dir_ / "out"));
+}
+
 TEST_F(ExitCodes, RenderOutOnAFileOrWithAnOverlongNameIsExit2) {
   const fs::path file = testing::WriteText(dir_ / "file", "x\n");
   const std::string render = "render --controller pid --scenario " + testing::RepoScenario("exp2") +
