@@ -235,6 +235,13 @@ SweepReport RunSweep(const SweepOptions& options) {
   const auto start = Clock::now();
   const Campaign campaign = ReadCampaign(options.campaign);
   CheckCampaignFits(campaign);
+  // Everything the bookkeeping holds, allocated before DIR is touched: a memory limit below
+  // the budget fails here (std::bad_alloc, exit 2) and leaves no folder claimed.
+  const std::vector<long long> share = ShareOf(campaign, options.shard);
+  RowIndex index(campaign.Runs());
+  RowIndex finished(campaign.Runs());
+  std::vector<long long> todo;
+  todo.reserve(share.size());
   ClaimFolder(options.out, campaign);
   std::error_code ec;
   fs::create_directories(options.out, ec);
@@ -256,11 +263,9 @@ SweepReport RunSweep(const SweepOptions& options) {
   }
   RemoveOrphans(work);
   if (options.traces) fs::create_directories(options.out / "traces");
-  const std::vector<long long> share = ShareOf(campaign, options.shard);
   SweepReport report;
   report.runs = static_cast<long long>(share.size());
 
-  RowIndex index(campaign.Runs());
   if (options.shard && fs::exists(work / kShardComplete, ec)) {
     report.resumed = report.runs;
     report.seconds = std::chrono::duration<double>(Clock::now() - start).count();
@@ -269,7 +274,6 @@ SweepReport RunSweep(const SweepOptions& options) {
   // A campaign already complete: its runs.csv holds every row (the journal is gone).
   if (!options.shard) ScanRunsCsv(options.out / "runs.csv", campaign, index);
   const off_t valid = ScanJournal(work / kJournalFile, campaign, index);
-  std::vector<long long> todo;
   for (long long r : share) {
     if (!index.Has(r)) todo.push_back(r);
   }
@@ -310,7 +314,6 @@ SweepReport RunSweep(const SweepOptions& options) {
     report.computed = static_cast<long long>(todo.size());
   }
   // Everything is in runs.csv or the journal now; read it back in run order.
-  RowIndex finished(campaign.Runs());
   if (!options.shard) ScanRunsCsv(options.out / "runs.csv", campaign, finished);
   ScanJournal(work / kJournalFile, campaign, finished);
   for (long long r : share) {

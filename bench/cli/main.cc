@@ -1,10 +1,14 @@
 // eodbench: one binary, one verb per job. Exit codes: 0 ok, 1 a check failed, 2 bad input (or an
 // output that could not be written), 3 an internal error (a bug: please report it).
 #include <CLI/CLI.hpp>
+#include <cerrno>
 #include <cstdio>
 #include <exception>
+#include <filesystem>
 #include <iostream>
+#include <new>
 #include <nlohmann/json.hpp>
+#include <system_error>
 
 #include "bench/catalog/control_laws.h"
 #include "bench/catalog/plugins.h"
@@ -23,6 +27,35 @@ namespace {
 int Fail(const std::string& line, int code) {
   std::cerr << line << "\n" << std::flush;
   return code;
+}
+
+// Whether `error` is the machine's or the user's doing rather than a bug: a full disk or
+// quota, a read-only or unwritable place, a name too long, something other than what was
+// expected at a path (a folder, a file, a loop of links). std::filesystem's calls on output
+// paths (creating a campaign's folders, say) report these as filesystem_error.
+bool IsUserCondition(const std::error_code& error) {
+  if (error.category() != std::generic_category() && error.category() != std::system_category()) {
+    return false;
+  }
+  switch (error.value()) {
+    case ENOSPC:
+    case EDQUOT:
+    case EROFS:
+    case ENAMETOOLONG:
+    case EACCES:
+    case EPERM:
+    case EISDIR:
+    case ENOTDIR:
+    case EEXIST:
+    case ELOOP:
+    case EMLINK:
+    case ENOTEMPTY:
+    case EXDEV:
+    case EIO:
+      return true;
+    default:
+      return false;
+  }
 }
 
 }  // namespace
@@ -103,6 +136,18 @@ int Main(int argc, char** argv) {
     return Fail(std::string("eodbench: error: ") + e.what(), 2);
   } catch (const eodbench::CheckFailed& e) {
     return Fail(e.what(), 1);
+  } catch (const std::filesystem::filesystem_error& e) {
+    if (!IsUserCondition(e.code())) {
+      return Fail(std::string("eodbench: internal error: ") + e.what(), 3);
+    }
+    return Fail("eodbench: error: " + e.path1().string() + ": " + e.code().message(), 2);
+  } catch (const std::bad_alloc&) {
+    // The campaign's size is checked up front (sweep.h, kSweepBytesPerRun) and every run's
+    // (memory_budget.h); this is a memory limit below what those allow (ulimit -v, a cgroup).
+    return Fail(
+        "eodbench: error: out of memory: this command needs more than the process may "
+        "have (ulimit -v, a container's limit); give it more, or make the job smaller",
+        2);
   } catch (const nlohmann::json::type_error& e) {
     // 316: a string that is not UTF-8 on its way into a JSON output. Every JSON input is
     // checked UTF-8 and arguments are checked at the door (bench/io/utf8.h), so what is left is

@@ -216,5 +216,35 @@ TEST_F(ExitCodes, RenderVideoOnAReadOnlyFileSystemIsExit2) {
   EXPECT_NE(r.output.find("Read-only file system"), std::string::npos) << r.output;
 }
 
+// A file system out of inodes when a shard's folder is made (std::filesystem's
+// create_directories): exit 2 naming the folder and the OS reason; it was exit 3.
+TEST_F(ExitCodes, NoRoomForAShardsFolderIsExit2NamingIt) {
+  const fs::path at = dir_ / "inodes";
+  fs::create_directories(at);
+  if (::mount("tmpfs", at.c_str(), "tmpfs", 0, "size=64k,nr_inodes=4") != 0) {
+    GTEST_SKIP() << "cannot mount a tmpfs (needs root)";
+  }
+  mounts_.push_back(at);
+  const Outcome r = Eodbench(Sweep(at / "out", " --shard 0/1"));
+  ExpectExit2Naming(r, (at / "out/shards/0-of-1").string() + ": No space left on device");
+}
+
+// A memory limit (ulimit -v) below what a campaign within the budget needs: exit 2 saying so,
+// before the folder is claimed (it was std::bad_alloc, exit 3, with the folder claimed).
+TEST_F(ExitCodes, OutOfMemoryIsExit2AndLeavesNoFolder) {
+  const fs::path campaign = testing::WriteText(
+      dir_ / "large.json", R"({"scenarios": [")" + testing::RepoScenario("exp1") + R"("],
+      "controllers": ["pid", "rcsmc", "abftsmc", "ctpd"], "samples": 10000000, "seed": 3,
+      "vary": {"/payload_mass": {"uniform": [0, 5]}}})");
+  const fs::path out = dir_ / "out";
+  const Outcome r =
+      testing::Shell("ulimit -v 1500000; " + std::string(build_paths::EodbenchBinary()) +
+                     " sweep --jobs 1 --campaign " + campaign.string() + " --out " + out.string() +
+                     " 2>&1 < /dev/null");
+  if (r.output.find("Sanitizer") != std::string::npos) GTEST_SKIP() << "a sanitizer's build";
+  ExpectExit2Naming(r, "out of memory");
+  EXPECT_FALSE(fs::exists(out));
+}
+
 }  // namespace
 }  // namespace eodbench
