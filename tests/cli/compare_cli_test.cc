@@ -112,7 +112,7 @@ TEST_F(CompareCli, ReproducesASweepsSummary) {
   const fs::path out = dir_ / "sweep";
   const testing::Outcome sweep =
       Eodbench("sweep --campaign " + campaign + " --out " + out.string() + " --jobs 2",
-               "EODBENCH_PYTHON=/bin/false");
+               "EODBENCH_PYTHON=/nonexistent/python3");  // no python: no figures, exit 0
   ASSERT_EQ(sweep.code, 0) << sweep.output;
   const testing::Outcome r =
       Eodbench("compare " + out.string() + " --seed 11 --json " + Json().string());
