@@ -50,8 +50,8 @@ Shard ParseShard(const std::string& text);
 // is in, while the sweep still holds DIR, before the journal goes: a sweep killed while it runs
 // draws them again when resumed. Returns whether it drew them; a temporary it leaves in DIR is
 // one of bench/io/temporaries.h's, removed by the next sweep. A step that fails throws
-// OutputError naming DIR/figures (exit 2): runs.csv and the summaries are in place by then. The library starts no process:
-// the CLI's step runs the figure script (bench/cli/sweep_command.cc).
+// OutputError naming DIR/figures (exit 2): runs.csv and the summaries are in place by then. The
+// library starts no process: the CLI's step runs the figure script (bench/cli/sweep_command.cc).
 using FigureStep = std::function<bool(const std::filesystem::path& out, const Campaign& campaign)>;
 
 struct SweepOptions {
