@@ -1,6 +1,7 @@
 #ifndef EODBENCH_BENCH_CAMPAIGN_SWEEP_H_
 #define EODBENCH_BENCH_CAMPAIGN_SWEEP_H_
 
+#include <cstdint>
 #include <filesystem>
 #include <functional>
 #include <optional>
@@ -36,14 +37,21 @@ struct Shard {
   int count = 1;  // N
 };
 
+// The memory a sweep or a merge holds per run of its campaign, whatever it runs: two row
+// indexes (RowLocation, journal.h) and two lists of run numbers. A campaign whose runs need more
+// than kMemoryBudgetBytes (bench/runner/memory_budget.h) of it is refused up front (InputError
+// naming the campaign's samples, exit 2) before its folder is claimed.
+inline constexpr std::uint64_t kSweepBytesPerRun = 64;
+
 // "K/N" with 0 <= K < N <= 100000; InputError naming --shard otherwise.
 Shard ParseShard(const std::string& text);
 
 // Draws DIR/figures from DIR/runs.csv (and campaign.file's name, campaign.score) once every row
 // is in, while the sweep still holds DIR, before the journal goes: a sweep killed while it runs
 // draws them again when resumed. Returns whether it drew them; a temporary it leaves in DIR is
-// one of bench/io/temporaries.h's, removed by the next sweep. The library starts no process:
-// the CLI's step runs the figure script (bench/cli/sweep_command.cc).
+// one of bench/io/temporaries.h's, removed by the next sweep. A step that fails throws
+// OutputError naming DIR/figures (exit 2): runs.csv and the summaries are in place by then. The
+// library starts no process: the CLI's step runs the figure script (bench/cli/sweep_command.cc).
 using FigureStep = std::function<bool(const std::filesystem::path& out, const Campaign& campaign)>;
 
 struct SweepOptions {

@@ -1,9 +1,14 @@
 // eodbench: one binary, one verb per job. Exit codes: 0 ok, 1 a check failed, 2 bad input (or an
 // output that could not be written), 3 an internal error (a bug: please report it).
 #include <CLI/CLI.hpp>
+#include <cerrno>
 #include <cstdio>
 #include <exception>
+#include <filesystem>
 #include <iostream>
+#include <new>
+#include <nlohmann/json.hpp>
+#include <system_error>
 
 #include "bench/catalog/control_laws.h"
 #include "bench/catalog/plugins.h"
@@ -12,6 +17,7 @@
 #include "bench/cli/list_laws.h"
 #include "bench/io/files.h"
 #include "bench/io/input_error.h"
+#include "bench/io/utf8.h"
 #include "bench/plant/mujoco_model.h"
 #include "bench/runner/isolation.h"
 
@@ -23,6 +29,35 @@ int Fail(const std::string& line, int code) {
   return code;
 }
 
+// Whether `error` is the machine's or the user's doing rather than a bug: a full disk or
+// quota, a read-only or unwritable place, a name too long, something other than what was
+// expected at a path (a folder, a file, a loop of links). std::filesystem's calls on output
+// paths (creating a campaign's folders, say) report these as filesystem_error.
+bool IsUserCondition(const std::error_code& error) {
+  if (error.category() != std::generic_category() && error.category() != std::system_category()) {
+    return false;
+  }
+  switch (error.value()) {
+    case ENOSPC:
+    case EDQUOT:
+    case EROFS:
+    case ENAMETOOLONG:
+    case EACCES:
+    case EPERM:
+    case EISDIR:
+    case ENOTDIR:
+    case EEXIST:
+    case ELOOP:
+    case EMLINK:
+    case ENOTEMPTY:
+    case EXDEV:
+    case EIO:
+      return true;
+    default:
+      return false;
+  }
+}
+
 }  // namespace
 
 int Main(int argc, char** argv) {
@@ -32,6 +67,8 @@ int Main(int argc, char** argv) {
   eodbench::InstallLawFailureHandlers();
   // Plugins first, so that every verb (and --help) sees their laws like the built-ins.
   try {
+    eodbench::CheckArgumentsAreUtf8(argc, argv);
+    eodbench::CheckEnvironmentIsUtf8();
     eodbench::LoadPlugins(eodbench::PluginPathLibraries());
     eodbench::LoadPlugins(eodbench::PluginsToLoad(argc, argv));
   } catch (const eodbench::InputError& e) {
@@ -99,6 +136,27 @@ int Main(int argc, char** argv) {
     return Fail(std::string("eodbench: error: ") + e.what(), 2);
   } catch (const eodbench::CheckFailed& e) {
     return Fail(e.what(), 1);
+  } catch (const std::filesystem::filesystem_error& e) {
+    if (!IsUserCondition(e.code())) {
+      return Fail(std::string("eodbench: internal error: ") + e.what(), 3);
+    }
+    return Fail("eodbench: error: " + e.path1().string() + ": " + e.code().message(), 2);
+  } catch (const std::bad_alloc&) {
+    // The campaign's size is checked up front (sweep.h, kSweepBytesPerRun) and every run's
+    // (memory_budget.h); this is a memory limit below what those allow (ulimit -v, a cgroup).
+    return Fail(
+        "eodbench: error: out of memory: this command needs more than the process may "
+        "have (ulimit -v, a container's limit); give it more, or make the job smaller",
+        2);
+  } catch (const nlohmann::json::type_error& e) {
+    // 316: a string that is not UTF-8 on its way into a JSON output. Every JSON input is
+    // checked UTF-8 and arguments are checked at the door (bench/io/utf8.h), so what is left is
+    // a path made from the current folder's name: the user's, not a bug.
+    if (e.id != 316) return Fail(std::string("eodbench: internal error: ") + e.what(), 3);
+    return Fail(std::string("eodbench: error: a path to be recorded in a JSON output is not valid "
+                            "UTF-8 (the current folder's name?): ") +
+                    e.what(),
+                2);
   } catch (const std::exception& e) {
     return Fail(std::string("eodbench: internal error: ") + e.what(), 3);
   }
