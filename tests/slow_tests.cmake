@@ -10,6 +10,8 @@ set(eodbench_slow_tests
   FiguresScript.WithoutTablesOnlyTheBarChartsAreMissing
   FiguresScript.TheGainsFigureShowsTheProjectionBoundsFromTheTables
   SweepCli.MergedShardsEqualTheOneMachineRun
+  SmallFindings.InterruptedTablesLeavesNoEmptyTracesFolder
+  SmallFindings.ResumeWithTracesSaysWhichRunsHaveNoneAndFiguresAreWorldReadable
   CompareCli.ReproducesASweepsSummary
   SweepCli.WritesEveryOutputAndTheSameBytesForAnyJobs
   SweepCli.ResumesAfterSigkillAtAnyMomentAndEndsByteIdentical

@@ -145,6 +145,12 @@ RunRow IsolatedFailureRow(const Campaign& campaign, long long run, const Isolate
                       outcome.text);
 }
 
+// A run's file in DIR/traces/: SCENARIO-LABEL-sampleK.csv.
+std::string TraceName(const Campaign& campaign, const RunRow& row) {
+  return campaign.scenarios[row.scenario].name + "-" + campaign.controllers[row.controller].label +
+         "-sample" + std::to_string(row.sample) + ".csv";
+}
+
 }  // namespace
 
 Shard ParseShard(const std::string& text) {
@@ -245,6 +251,15 @@ SweepReport RunSweep(const SweepOptions& options) {
     if (!index.Has(r)) todo.push_back(r);
   }
   report.resumed = report.runs - static_cast<long long>(todo.size());
+  // Runs finished by an earlier sweep without --traces have no trace: they are not run again
+  // for it, and the caller says how many lack one.
+  if (options.traces) {
+    for (long long r : share) {
+      if (index.Has(r) &&
+          !fs::exists(options.out / "traces" / TraceName(campaign, RowOfRun(campaign, r)), ec))
+        ++report.untraced;
+    }
+  }
   {
     Journal journal(work / kJournalFile, valid);
     Progress progress(options.progress, report.runs, report.resumed);
@@ -254,12 +269,8 @@ SweepReport RunSweep(const SweepOptions& options) {
     const auto line_of = [&](size_t k) {
       std::string trace;
       const RunRow row = RunCampaignRow(campaign, todo[k], options.traces ? &trace : nullptr);
-      if (options.traces) {
-        const std::string name = campaign.scenarios[row.scenario].name + "-" +
-                                 campaign.controllers[row.controller].label + "-sample" +
-                                 std::to_string(row.sample) + ".csv";
-        WriteFileAtomically(options.out / "traces" / name, trace);
-      }
+      if (options.traces)
+        WriteFileAtomically(options.out / "traces" / TraceName(campaign, row), trace);
       return FormatRunRow(campaign, row);
     };
     if (options.isolate) {
@@ -331,10 +342,14 @@ SweepReport MergeShards(const fs::path& out, const FigureStep& figures) {
     const std::string name = entry.path().filename().string();
     const size_t of = name.find("-of-");
     int k = -1, n = -1;
-    if (of == std::string::npos ||
-        std::from_chars(name.data(), name.data() + of, k).ec != std::errc() ||
-        std::from_chars(name.data() + of + 4, name.data() + name.size(), n).ec != std::errc()) {
-      throw InputError((out / "shards" / name).string(), "", "expected a shard folder K-of-N");
+    if (of != std::string::npos) {
+      std::from_chars(name.data(), name.data() + of, k);
+      std::from_chars(name.data() + of + 4, name.data() + name.size(), n);
+    }
+    // Only the exact name a sweep --shard K/N gives its folder: not "0-of-2.bak", not "7-of-2".
+    if (k < 0 || n < 1 || k >= n || name != std::to_string(k) + "-of-" + std::to_string(n)) {
+      throw InputError((out / "shards" / name).string(), "",
+                       "expected only shard folders K-of-N, 0 <= K < N, in shards/");
     }
     if (count >= 0 && n != count) {
       throw InputError((out / "shards" / name).string(), "",

@@ -63,6 +63,7 @@ struct SweepReport {
   long long runs = 0;      // in this sweep's share (the campaign, or the shard)
   long long resumed = 0;   // found finished in the journal
   long long computed = 0;  // run now
+  long long untraced = 0;  // with --traces: runs found finished whose trace is missing
   double seconds = 0.0;    // wall time
   int jobs = 1;
   bool isolated = false;  // whether the runs ran in worker processes

@@ -1,5 +1,6 @@
 // eodbench sweep / merge: robustness campaigns (campaigns/README.md), on one machine or as
 // shards of a Slurm job array (scripts/slurm/).
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -54,6 +55,8 @@ bool DrawFigures(const fs::path& out, const Campaign& campaign) {
     fs::remove_all(staging, ec);
     return false;
   }
+  // The staging folder is 0700; figures/ gets the mode of any new folder, like its siblings.
+  ::chmod(staging_name.c_str(), NewFolderMode());
   fs::remove_all(out / "figures", ec);
   fs::rename(staging, out / "figures");
   guard.Release();
@@ -105,7 +108,14 @@ void AddSweepCommand(CLI::App& app) {
     // has the cost).
     options.isolate = IsolateFlag().value_or(!LoadedPlugins().empty());
     options.figures = DrawFigures;
-    Print(RunSweep(options), options.out.string(), false);
+    const SweepReport report = RunSweep(options);
+    if (report.untraced > 0) {
+      std::fprintf(stderr,
+                   "eodbench sweep: %lld of the runs finished before have no trace (swept "
+                   "without --traces); only the runs done now have one in %s\n",
+                   report.untraced, (options.out / "traces").string().c_str());
+    }
+    Print(report, options.out.string(), false);
   });
 
   auto out = std::make_shared<std::filesystem::path>();

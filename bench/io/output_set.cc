@@ -201,6 +201,13 @@ struct OutputSet::Staging {
   RegisteredTemporary guard;
 };
 
+// A folder this set created, registered so that an interrupt removes it too if it is still
+// empty (a staging folder in it is removed first).
+struct OutputSet::CreatedFolder {
+  std::string path;
+  RegisteredTemporary guard;
+};
+
 OutputSet::OutputSet() = default;
 
 OutputSet::~OutputSet() {
@@ -218,7 +225,8 @@ void OutputSet::Abandon() {
     staging->guard.Release();
   }
   for (auto it = created_folders_.rbegin(); it != created_folders_.rend(); ++it) {
-    ::rmdir(it->c_str());  // only if still empty
+    ::rmdir((*it)->path.c_str());  // only if still empty
+    (*it)->guard.Release();
   }
 }
 
@@ -341,7 +349,10 @@ void OutputSet::CreateFolders(const fs::path& folder) {
   }
   for (auto it = missing.rbegin(); it != missing.rend(); ++it) {
     if (::mkdir(it->c_str(), 0777) == 0) {
-      created_folders_.push_back(*it);
+      auto created = std::make_unique<CreatedFolder>();
+      created->path = it->string();
+      created->guard.Register(created->path.c_str(), RegisteredTemporary::Kind::kEmptyFolder);
+      created_folders_.push_back(std::move(created));
     } else if (errno != EEXIST) {
       throw OutputError(Shown(*it), "", "cannot create the folder: " + Reason(errno));
     }
@@ -487,6 +498,7 @@ void OutputSet::Commit() {
     }
     staging_.clear();
   }
+  for (auto& created : created_folders_) created->guard.Release();
   committed_ = true;
 }
 

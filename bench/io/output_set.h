@@ -111,7 +111,8 @@ class OutputSet {
   std::vector<std::string> input_names_;
   std::vector<std::unique_ptr<Output>> outputs_;
   std::vector<std::unique_ptr<Staging>> staging_;
-  std::vector<std::filesystem::path> created_folders_;  // by this set, parents first
+  struct CreatedFolder;
+  std::vector<std::unique_ptr<CreatedFolder>> created_folders_;  // by this set, parents first
   bool committed_ = false;
 };
 

@@ -26,6 +26,7 @@ namespace {
 // than the threads of the widest `tables --jobs` plus a few staging folders.
 std::array<std::atomic<const char*>, 1024> g_files{};
 std::array<std::atomic<const char*>, 64> g_folders{};
+std::array<std::atomic<const char*>, 64> g_created_folders{};  // parents before children
 
 constexpr int kInterrupts[] = {SIGINT, SIGTERM, SIGHUP, SIGPIPE};
 
@@ -65,6 +66,15 @@ extern "C" void RemoveTemporariesAndReraise(int signal_number) {
       ::rmdir(path);
     }
   }
+  // Children first (a reused slot can break that order: more passes); rmdir leaves a folder
+  // that is not empty.
+  for (int pass = 0; pass < 8; ++pass) {
+    bool removed = false;
+    for (auto it = g_created_folders.rbegin(); it != g_created_folders.rend(); ++it) {
+      if (const char* path = it->load()) removed = ::rmdir(path) == 0 || removed;
+    }
+    if (!removed) break;
+  }
   errno = saved_errno;
   // Die of the signal, as the caller expects (exit status 128 + n in a shell).
   std::signal(signal_number, SIG_DFL);
@@ -102,6 +112,8 @@ void RegisteredTemporary::Register(const char* path, Kind kind) {
   };
   if (kind == Kind::kFolder) {
     claim(g_folders);
+  } else if (kind == Kind::kEmptyFolder) {
+    claim(g_created_folders);
   } else {
     claim(g_files);
   }
@@ -175,6 +187,11 @@ int RemoveOrphanTemporaries(const std::filesystem::path& folder) {
     if (std::filesystem::remove_all(orphan, remove_ec) > 0 && !remove_ec) ++removed;
   }
   return removed;
+}
+
+mode_t NewFolderMode() {
+  static const mode_t mode = 0777 & ~ReadUmask();
+  return mode;
 }
 
 mode_t NewFileMode() {

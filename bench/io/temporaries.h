@@ -25,7 +25,8 @@ inline constexpr const char* kTemporaryPrefix = ".eodbench-tmp-";
 // path's storage must outlive the guard.
 class RegisteredTemporary {
  public:
-  enum class Kind { kFile, kFolder };
+  // kEmptyFolder: a folder made for outputs, removed (after the others) only if empty.
+  enum class Kind { kFile, kFolder, kEmptyFolder };
   RegisteredTemporary() = default;
   RegisteredTemporary(const char* path, Kind kind) { Register(path, kind); }
   ~RegisteredTemporary() { Release(); }
@@ -59,6 +60,10 @@ int RemoveOrphanTemporaries(const std::filesystem::path& folder);
 
 // 0666 & ~umask: the mode of a new output file, as open(2) would give it.
 mode_t NewFileMode();
+
+// 0777 & ~umask: the mode of a new folder, as mkdir(2) would give it (a staging folder is
+// created 0700 and given this mode before it takes its final name).
+mode_t NewFolderMode();
 
 // Blocks SIGINT, SIGTERM, SIGHUP and SIGPIPE in this thread for the guard's lifetime: a
 // signal that arrives meanwhile is delivered when the guard ends.

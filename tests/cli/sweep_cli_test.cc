@@ -347,6 +347,27 @@ TEST_F(SweepCli, MergeRefusesAMissingPartialOrForeignShardAndWritesNothing) {
   EXPECT_FALSE(fs::exists(out / "runs.csv"));
 }
 
+// Anything in shards/ that is not the folder of one shard of the split is refused by name,
+// before any shard is read: a copy left beside it, or a shard past the split's end.
+TEST_F(SweepCli, MergeRefusesAStrayEntryInShards) {
+  const fs::path out = dir_ / "stray_shard";
+  ASSERT_EQ(
+      Eodbench("sweep --campaign " + SmallCampaign() + " --out " + out.string() + " --shard 0/2")
+          .code,
+      0);
+  for (const char* stray : {"0-of-2.bak", "7-of-2", "-1-of-2", "00-of-2"}) {
+    fs::create_directory(out / "shards" / stray);
+    const testing::Outcome r = Eodbench("merge --out " + out.string());
+    EXPECT_EQ(r.code, 2) << stray << ": " << r.output;
+    EXPECT_NE(r.output.find((out / "shards" / stray).string() +
+                            ": expected only shard folders K-of-N, 0 <= K < N"),
+              std::string::npos)
+        << r.output;
+    EXPECT_FALSE(fs::exists(out / "runs.csv"));
+    fs::remove(out / "shards" / stray);
+  }
+}
+
 // Bad campaign input: exit 2, one line naming the file and the field, nothing written.
 struct BadCampaign {
   std::string name;
