@@ -74,13 +74,39 @@ ControlLaw Adapted(ControlLaw law) {
   return law;
 }
 
+// What stands at a path that is not a regular file, for the message that refuses it.
+std::string Found(std::filesystem::file_status status) {
+  switch (status.type()) {
+    case std::filesystem::file_type::directory:
+      return "a folder";
+    case std::filesystem::file_type::fifo:
+      return "a FIFO";
+    case std::filesystem::file_type::socket:
+      return "a socket";
+    case std::filesystem::file_type::block:
+      return "a block device";
+    case std::filesystem::file_type::character:
+      return "a character device";
+    case std::filesystem::file_type::not_found:
+      return "no such file";
+    default:
+      return "something that is not a regular file";
+  }
+}
+
 }  // namespace
 
 std::vector<std::string> LoadPlugin(const std::filesystem::path& library) {
   const std::string file = library.string();
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(library, ec)) {
-    throw InputError(file, "--plugin", "expected a shared library (.so), found no such file");
+  const std::filesystem::file_status status = std::filesystem::status(library, ec);
+  if (!std::filesystem::is_regular_file(status)) {
+    throw InputError(file, "--plugin", "expected a shared library (.so), found " + Found(status));
+  }
+  // One library named twice (EODBENCH_PLUGIN_PATH and --plugin, or two spellings of one
+  // path) is loaded once: the same file, by device and inode, is ignored the second time.
+  for (const LoadedPlugin& p : Loaded()) {
+    if (std::filesystem::equivalent(p.library, library, ec)) return p.laws;
   }
   // What a result names as this plugin (bench/runner/provenance.h), and what a campaign
   // folder is bound to: the bytes about to be loaded.

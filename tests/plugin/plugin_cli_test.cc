@@ -1,6 +1,7 @@
 // A law from outside the tree, loaded with --plugin, works like a built-in in every verb and
 // gives the numbers of the same law compiled in; broken plugins are refused by name.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <filesystem>
 #include <fstream>
@@ -122,6 +123,34 @@ TEST_F(PluginCli, ConformPassesAndThePluginPathVariableLoadsItToo) {
                "EODBENCH_PLUGIN_PATH=" + kPlugin);
   EXPECT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("exp2-smc: ok"), std::string::npos) << r.output;
+}
+
+// One library named through EODBENCH_PLUGIN_PATH and --plugin (here with two spellings of
+// its path) is loaded once, not refused as a second law of the same name.
+TEST_F(PluginCli, ThePluginNamedTwiceIsLoadedOnce) {
+  const fs::path library(kPlugin);
+  const std::string other_spelling = (library.parent_path() / "." / library.filename()).string();
+  const testing::Outcome r =
+      Eodbench("--plugin " + other_spelling + " run --scenario " + testing::RepoScenario("exp2") +
+                   " --controller smc --out " + dir_.string(),
+               "EODBENCH_PLUGIN_PATH=" + kPlugin);
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("exp2-smc: ok"), std::string::npos) << r.output;
+}
+
+// A folder or a FIFO given as a plugin is named for what it is, not "no such file"; the FIFO is
+// not opened (that would block).
+TEST_F(PluginCli, AFolderOrAFifoIsNamedForWhatItIs) {
+  ASSERT_EQ(::mkfifo((dir_ / "fifo.so").c_str(), 0600), 0);
+  for (const auto& [path, found] : {std::pair{dir_, std::string("found a folder")},
+                                    std::pair{dir_ / "fifo.so", std::string("found a FIFO")}}) {
+    const testing::Outcome r = Eodbench("--plugin " + path.string() + " list");
+    EXPECT_EQ(r.code, 2) << r.output;
+    EXPECT_NE(
+        r.output.find(path.string() + ": --plugin: expected a shared library (.so), " + found),
+        std::string::npos)
+        << r.output;
+  }
 }
 
 struct BadPlugin {
