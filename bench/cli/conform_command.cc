@@ -44,18 +44,15 @@ void AddConformCommand(CLI::App& app) {
     const ModelPtr model = LoadModel(*model_file);
     const NominalModel nominal(ControllerView(*model));
     const ControllerContext context{&nominal, args->period};
+    // Every name is checked before the table's header is printed, so that a refused name
+    // leaves nothing on stdout.
+    for (const std::string& name : names) ClosedLoopEntryOrThrow(name, "--controller");
     int failures = 0;
     std::cout << "conform: " << names.size() << (names.size() == 1 ? " law" : " laws") << ", "
               << ConformanceChecks().size() << " checks each\n\n| law | check | result | detail |\n"
               << "|---|---|---|---|\n";
     for (const std::string& name : names) {
       const LawEntry& entry = CatalogEntryOrThrow(name, "--controller");
-      if (entry.needs_schedule) {
-        throw InputError("--controller", name,
-                         "plays a voltage schedule; conform checks closed-loop "
-                         "laws (" +
-                             JoinNames(ClosedLoopLawNames()) + ")");
-      }
       for (const ConformanceResult& r : CheckConformance(entry.law, context)) {
         failures += r.passed ? 0 : 1;
         std::cout << "| " << name << " | " << r.check << " | " << (r.passed ? "pass" : "FAIL")

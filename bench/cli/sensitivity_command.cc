@@ -53,7 +53,7 @@ StudyOptions MakeOptions(const SensitivityArgs& args) {
     options.controllers = ClosedLoopLawNames();
   }
   for (size_t i = 0; i < options.controllers.size(); ++i) {
-    CatalogEntryOrThrow(options.controllers[i], "--controllers");
+    ClosedLoopEntryOrThrow(options.controllers[i], "--controllers");
     for (size_t k = 0; k < i; ++k) {
       if (options.controllers[k] == options.controllers[i]) {
         throw InputError(
@@ -76,6 +76,7 @@ StudyOptions MakeOptions(const SensitivityArgs& args) {
       options.effects.push_back(PriorLevels(e));
     }
   }
+  std::vector<Effect> leveled;  // the effects a --level has been given for
   for (const std::string& level : args.levels) {
     const size_t eq = level.find('=');
     const size_t colon = level.find(':', eq == std::string::npos ? 0 : eq);
@@ -90,6 +91,15 @@ StudyOptions MakeOptions(const SensitivityArgs& args) {
     const double high = ParseLevelNumber(std::string_view(level).substr(colon + 1), field, level);
     CheckLevel(e, low, kCommandLine, field + " (low)");
     CheckLevel(e, high, kCommandLine, field + " (high)");
+    if (!(low < high)) {
+      throw InputError(kCommandLine, "--level",
+                       "got '" + level + "'; expected KEY=LOW:HIGH with LOW < HIGH");
+    }
+    if (std::find(leveled.begin(), leveled.end(), e) != leveled.end()) {
+      throw InputError(kCommandLine, "--level",
+                       "'" + key + "' is given twice; expected one --level per effect");
+    }
+    leveled.push_back(e);
     auto it = std::find_if(options.effects.begin(), options.effects.end(),
                            [&](const EffectLevels& l) { return l.effect == e; });
     if (it == options.effects.end()) {

@@ -1,15 +1,18 @@
 // eodbench tune: the documented tuning procedure (controllers/README.md, "Tuning").
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 
 #include "bench/cli/commands.h"
 #include "bench/io/data_files.h"
+#include "bench/io/format.h"
 #include "bench/io/input_error.h"
 #include "bench/io/json_reader.h"
 #include "bench/io/output_set.h"
 #include "bench/runner/controller_setup.h"
 #include "bench/runner/memory_budget.h"
 #include "bench/tuning/box_overrides.h"
+#include "bench/tuning/protocol.h"
 #include "bench/tuning/tuner.h"
 
 namespace eodbench {
@@ -26,8 +29,10 @@ std::pair<std::string, std::string> SplitAssignment(const std::string& item,
   return {item.substr(0, eq), item.substr(eq + 1)};
 }
 
-nlohmann::json NumberText(const std::string& text, const std::string& flag,
-                          const std::string& item) {
+// `text` as a finite number, else an InputError that gives it as typed and, for a parameter
+// of the law, its range (a NaN would become JSON null, and "got null" says nothing).
+nlohmann::json NumberText(const std::string& text, const std::string& flag, const std::string& item,
+                          const Parameter* parameter) {
   size_t used = 0;
   double x = 0;
   try {
@@ -35,9 +40,12 @@ nlohmann::json NumberText(const std::string& text, const std::string& flag,
   } catch (const std::exception&) {
     used = 0;
   }
-  if (used != text.size() || text.empty()) {
+  if (used != text.size() || text.empty() || !std::isfinite(x)) {
+    const std::string range =
+        parameter != nullptr ? " in " + FormatRange(parameter->min, parameter->max, parameter->unit)
+                             : " (finite)";
     throw InputError("command line", flag,
-                     "expected a number in '" + item + "', got '" + text + "'");
+                     "expected a number" + range + " in '" + item + "', got '" + text + "'");
   }
   return x;
 }
@@ -57,12 +65,13 @@ TuningBox SearchBox(const LawEntry& entry, const ParameterList& parameters,
     if (colon == std::string::npos) {
       throw InputError("command line", "--bound", "expected NAME=LOWER:UPPER, got '" + item + "'");
     }
-    cli[name]["lower"] = NumberText(range.substr(0, colon), "--bound", item);
-    cli[name]["upper"] = NumberText(range.substr(colon + 1), "--bound", item);
+    const Parameter* p = FindParameter(parameters, name);
+    cli[name]["lower"] = NumberText(range.substr(0, colon), "--bound", item, p);
+    cli[name]["upper"] = NumberText(range.substr(colon + 1), "--bound", item, p);
   }
   for (const std::string& item : starts) {
     const auto [name, value] = SplitAssignment(item, "--start", "NAME=VALUE");
-    cli[name]["start"] = NumberText(value, "--start", item);
+    cli[name]["start"] = NumberText(value, "--start", item, FindParameter(parameters, name));
   }
   if (!cli.empty())
     box = OverrideTuningBox(box, cli, "command line (--bound, --start)", parameters);
@@ -115,6 +124,14 @@ void AddTuneCommand(CLI::App& app) {
     const PreparedScenario prepared = PrepareScenario(args->scenario, args->model);
     const Scenario& scenario = prepared.scenario;
     const LawEntry& entry = CatalogEntryOrThrow(args->controller, "--controller");
+    // A law without a box (replay plays a schedule) is refused for that, with the laws that
+    // can be tuned, not for a missing schedule it would not use.
+    if (entry.needs_schedule || entry.tuning.empty()) {
+      throw InputError("command line", "--controller",
+                       "'" + entry.law.name +
+                           "' has no tuning box: nothing to tune; expected one of " +
+                           JoinNames(TunableLawNames()));
+    }
     const RunPlan start =
         MakeRunPlan(prepared, {.law = entry.law.name, .params_file = args->params});
     args->options.box = SearchBox(entry, start.parameters, args->box, args->bounds, args->starts);

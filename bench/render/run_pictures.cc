@@ -1,5 +1,6 @@
 #include "bench/render/run_pictures.h"
 
+#include <charconv>
 #include <cstdio>
 #include <optional>
 #include <regex>
@@ -25,9 +26,13 @@ void RemoveFramesFrom(const std::filesystem::path& out, size_t first_stale) {
   for (const auto& entry : std::filesystem::directory_iterator(out)) {
     std::smatch match;
     const std::string name = entry.path().filename().string();
-    if (std::regex_match(name, match, frame_name) && std::stoull(match[1].str()) >= first_stale) {
-      std::filesystem::remove(entry.path());
-    }
+    if (!std::regex_match(name, match, frame_name)) continue;
+    // A number too large for size_t (frame_99999999999999999999.png) is past every frame too.
+    const std::string digits = match[1].str();
+    size_t index = 0;
+    const bool fits =
+        std::from_chars(digits.data(), digits.data() + digits.size(), index).ec == std::errc();
+    if (!fits || index >= first_stale) std::filesystem::remove(entry.path());
   }
 }
 

@@ -60,6 +60,16 @@ const LawEntry& CatalogEntryOrThrow(const std::string& name, const std::string& 
                    "unknown controller '" + name + "'; expected one of " + CatalogNames());
 }
 
+const LawEntry& ClosedLoopEntryOrThrow(const std::string& name, const std::string& flag) {
+  const LawEntry* entry = FindInCatalog(name);
+  if (entry != nullptr && !entry->needs_schedule) return *entry;
+  throw InputError(
+      flag, "",
+      (entry == nullptr ? "unknown controller '" + name + "'"
+                        : "'" + name + "' plays a voltage schedule, not a closed-loop law") +
+          "; expected one of " + JoinNames(ClosedLoopLawNames()));
+}
+
 ParameterList ResolveParameters(const LawEntry& entry, const Scenario& scenario,
                                 const std::optional<std::filesystem::path>& params_file) {
   CheckScenarioOverrides(scenario);

@@ -35,6 +35,11 @@ void CheckScenarioOverrides(const Scenario& scenario);
 // `name`'s catalog entry; InputError naming `flag` and listing the valid names if there is none.
 const LawEntry& CatalogEntryOrThrow(const std::string& name, const std::string& flag);
 
+// `name`'s entry for a verb that runs only closed-loop laws (not one that plays a voltage
+// schedule): InputError naming `flag` and listing the closed-loop laws, with the reason for a
+// schedule law.
+const LawEntry& ClosedLoopEntryOrThrow(const std::string& name, const std::string& flag);
+
 }  // namespace eodbench
 
 #endif  // EODBENCH_BENCH_RUNNER_CONTROLLER_SETUP_H_

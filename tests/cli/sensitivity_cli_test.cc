@@ -87,6 +87,13 @@ TEST_F(SensitivityCli, LevelOutsideTheLegalRangeIsRefused) {
   ExpectRefused(Tiny("out", "--level backlash_deg=1:2"), {"--level", "not among --effects"});
 }
 
+TEST_F(SensitivityCli, LevelWithLowAboveHighOrGivenTwiceIsRefused) {
+  ExpectRefused(Tiny("out", "--level deadband_v=5:1"),
+                {"command line: --level: got 'deadband_v=5:1'", "LOW < HIGH"});
+  ExpectRefused(Tiny("out", "--level deadband_v=1:2 --level deadband_v=0.5:3"),
+                {"command line: --level: 'deadband_v' is given twice", "one --level per effect"});
+}
+
 TEST_F(SensitivityCli, BadScenarioIsRefusedEvenWhereTheStudyWouldStripIt) {
   std::ofstream(dir_ / "step.json")
       << ScenarioWith("\"name\": \"step\", \"plant\": {\"backlash_deg\": 20}");

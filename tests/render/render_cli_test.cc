@@ -63,6 +63,18 @@ TEST_F(RenderCli, FramesOfTheRequestedSizeAndCount) {
   EXPECT_EQ(last.height, 150);
 }
 
+// A frame file numbered past anything size_t holds is past this run's last frame too: it is
+// removed like any stale frame, not a crash in the number's parsing.
+TEST_F(RenderCli, AFrameNumberTooLargeForSizeTIsAStaleFrame) {
+  fs::create_directories(dir_ / "out");
+  const fs::path huge = testing::WriteText(dir_ / "out" / "frame_99999999999999999999.png", "x");
+  const Outcome r = Eodbench("render --scenario " + scenario_ + " --controller replay --fps 2 " +
+                             "--width 64 --height 48 --out " + (dir_ / "out").string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_FALSE(fs::exists(huge));
+  EXPECT_TRUE(fs::exists(dir_ / "out" / "frame_00002.png"));
+}
+
 TEST_F(RenderCli, TraceIsByteForByteTheRunCommands) {
   const Outcome run = Eodbench("run --scenario " + scenario_ + " --controller replay --trace " +
                                (dir_ / "run.csv").string());
