@@ -52,7 +52,9 @@ std::string WhatChanged(const nlohmann::json& meta, const Campaign& campaign) {
              Short(digest) + " now)";
     }
   }
-  for (const auto& [what, digest] : theirs->items()) {
+  for (const auto& item : theirs->items()) {
+    // Not a structured binding: clang 14 (the fuzz build) does not capture one in a lambda.
+    const std::string& what = item.key();
     const bool ours = std::any_of(campaign.identity.begin(), campaign.identity.end(),
                                   [&](const auto& entry) { return entry.first == what; });
     if (!ours) return file + " with other inputs: " + what + " was read then and is not now";
