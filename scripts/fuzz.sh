@@ -37,7 +37,7 @@ if [ -z "$deadline" ] && [ $# -gt 0 ]; then
   shift
 fi
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(scenario params csv thresholds paper)
+[ ${#targets[@]} -gt 0 ] || targets=(scenario params csv thresholds paper campaign journal rows)
 if [ "$min_seconds" -gt "$max_seconds" ]; then
   echo "fuzz: --min $min_seconds is more than --max $max_seconds" >&2
   exit 2

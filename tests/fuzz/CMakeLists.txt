@@ -7,7 +7,7 @@ endif()
 
 set(eodbench_fuzz_flags -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all
                         -fno-omit-frame-pointer)
-foreach(reader scenario params csv thresholds paper)
+foreach(reader scenario params csv thresholds paper campaign journal rows)
   set(target ${reader}_fuzzer)
   add_executable(${target} ${reader}_fuzzer.cc)
   target_compile_options(${target} PRIVATE ${eodbench_fuzz_flags})
