@@ -45,7 +45,7 @@ nlohmann::json NumberText(const std::string& text, const std::string& flag, cons
         parameter != nullptr ? " in " + FormatRange(parameter->min, parameter->max, parameter->unit)
                              : " (finite)";
     throw InputError("command line", flag,
-                     "expected a number" + range + " in '" + item + "', got '" + text + "'");
+                     "expected a number" + range + ", got '" + text + "' in '" + item + "'");
   }
   return x;
 }

@@ -160,7 +160,7 @@ TEST_F(GateCli, BadParamsAndBoxesExitTwoWritingNothing) {
            Case{tables + "pid=" + unknown.string(), "kq"},
            Case{tables + "pid=" + (dir_ / "nothing.json").string(), "nothing.json"},
            Case{tune + "--bound kp=5", "--bound: expected NAME=LOWER:UPPER"},
-           Case{tune + "--bound kp=a:5", "expected a number in 'kp=a:5'"},
+           Case{tune + "--bound kp=a:5", "got 'a' in 'kp=a:5'"},
            Case{tune + "--bound kp=50:20", "'kp': expected finite lower < upper, got [50, 20]"},
            Case{tune + "--start kp=5", "'kp': expected a start in [10, 3000], got 5"},
            Case{tune + "--start kq=5", "expected one of the law's parameters"},

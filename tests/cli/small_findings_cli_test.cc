@@ -104,11 +104,11 @@ TEST_F(SmallFindings, TuneRefusesANonFiniteBoundAsTyped) {
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find("command line: --bound: expected a number in ["), std::string::npos)
       << r.output;
-  EXPECT_NE(r.output.find("in 'kp=nan:10', got 'nan'"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find(", got 'nan' in 'kp=nan:10'"), std::string::npos) << r.output;
   EXPECT_EQ(r.output.find("null"), std::string::npos) << r.output;
   r = Eodbench("tune --controller pid --budget 2 --start kp=inf");
   EXPECT_EQ(r.code, 2) << r.output;
-  EXPECT_NE(r.output.find("in 'kp=inf', got 'inf'"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find(", got 'inf' in 'kp=inf'"), std::string::npos) << r.output;
 }
 
 // replay (a law that plays a voltage schedule) is refused where it cannot be used with a list
