@@ -11,6 +11,8 @@ set(eodbench_slow_tests
   FiguresScript.TheGainsFigureShowsTheProjectionBoundsFromTheTables
   SweepCli.MergedShardsEqualTheOneMachineRun
   ExitCodes.AFullDiskAtTheFiguresIsExit2WithTheDataComplete
+  SmallFindings.InterruptedTablesLeavesNoEmptyTracesFolder
+  SmallFindings.ResumeWithTracesSaysWhichRunsHaveNoneAndFiguresAreWorldReadable
   CompareCli.ReproducesASweepsSummary
   SweepCli.WritesEveryOutputAndTheSameBytesForAnyJobs
   SweepCli.ResumesAfterSigkillAtAnyMomentAndEndsByteIdentical
