@@ -219,6 +219,12 @@ void Render(const RenderOptions& options) {
     }
   }
 
+  // Frames are drawn into a staging folder and moved into --out together once the last one is
+  // written: an interrupted render leaves the folder's earlier frames as they were.
+  std::optional<fs::path> frames_staging;
+  size_t frames_written = 0;
+  if (options.out && !sequence_mode) frames_staging = outputs.StagingFolder(*options.out);
+
   ModelPtr render_model = CopyModel(model);
   SetPayloadMass(*render_model, scenario.payload_mass);  // visible in exp3, hidden otherwise
   ArmRenderer renderer(*render_model, settings);
@@ -246,7 +252,8 @@ void Render(const RenderOptions& options) {
       }
       const size_t frames =
           WriteRunFrames(renderer, result.trace, {scenario.name, controller.name}, options.fps,
-                         {.folder = options.out, .video = video ? &*video : nullptr});
+                         {.folder = frames_staging, .video = video ? &*video : nullptr});
+      frames_written = frames;
       if (video) video->Finish();
       const double seconds =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -263,6 +270,7 @@ void Render(const RenderOptions& options) {
     }
   }
   if (panels.size() > 1) outputs.Put(sequence_out.back(), EncodePng(SideBySide(panels, kSheetGap)));
+  if (frames_staging) MoveFramesInto(*frames_staging, *options.out, frames_written);
   outputs.Commit();
   if (sequence_mode) {
     for (const RunPlan& controller : built) {

@@ -38,6 +38,14 @@ void RemoveFramesFrom(const std::filesystem::path& out, size_t first_stale) {
 
 }  // namespace
 
+void MoveFramesInto(const std::filesystem::path& staging, const std::filesystem::path& folder,
+                    size_t count) {
+  for (size_t i = 0; i < count; ++i) {
+    std::filesystem::rename(staging / FrameFileName(i), folder / FrameFileName(i));
+  }
+  RemoveFramesFrom(folder, count);
+}
+
 size_t WriteRunFrames(ArmRenderer& renderer, const Trace& trace, const RunLabels& labels,
                       double fps, const FrameOutputs& outputs) {
   if (trace.rows() == 0) throw std::invalid_argument("WriteRunFrames: empty trace");

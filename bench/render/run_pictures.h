@@ -26,6 +26,13 @@ struct FrameOutputs {
   VideoStream* video = nullptr;  // also streamed here, in order (not owned)
 };
 
+// Moves frame_00000.png ... frame_(count - 1).png from `staging` into `folder`, a rename each,
+// then removes from `folder` the frames of an earlier, longer render: what render --out does
+// once every frame has been drawn into a staging folder, so that an interrupted render leaves
+// `folder` as it was instead of a set with holes.
+void MoveFramesInto(const std::filesystem::path& staging, const std::filesystem::path& folder,
+                    size_t count);
+
 // The frames of a recorded run at FrameTimes(trace end, fps), each the row nearest that
 // instant: the arm at q with a ghost at qd and a caption (scenario, controller, t). In the
 // folder they are frame_00000.png ...; frame files there numbered past this run's last (from

@@ -4,14 +4,17 @@
 #include <sys/stat.h>
 
 #include <algorithm>
+#include <chrono>
 #include <csignal>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <set>
 #include <sstream>
 #include <string>
+#include <thread>
 
 #include "bench/render/frame_schedule.h"
 #include "bench/render/image.h"
@@ -268,6 +271,47 @@ TEST_F(RenderCli, CtrlCDuringAVideoLeavesNoPartialFile) {
   EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGINT) << "wait status " << status;
   EXPECT_TRUE(testing::Names(dir_ / "videos").empty())
       << "left: " << *testing::Names(dir_ / "videos").begin();
+}
+
+// Frames are drawn into a staging folder and moved into --out only once all are written: a
+// render interrupted half-way leaves the earlier render's frames exactly as they were (no set
+// with holes, no mix of two renders), and no staging folder behind.
+TEST_F(RenderCli, CtrlCDuringFramesLeavesTheEarlierFramesAsTheyWere) {
+  const fs::path out = dir_ / "out";
+  const Outcome first =
+      Eodbench("render --scenario " + scenario_ +
+               " --controller replay --fps 3 --width 64 --height 48 --out " + out.string());
+  ASSERT_EQ(first.code, 0) << first.output;
+  std::map<std::string, std::string> before;
+  for (const std::string& name : testing::Names(out)) before[name] = Read(out / name);
+  ASSERT_EQ(before.size(), 4u);  // 0, 1/3, 2/3 and 1 s
+
+  testing::Process render({build_paths::EodbenchBinary(), "render", "--scenario", scenario_,
+                           "--controller", "replay", "--fps", "240", "--width", "640", "--height",
+                           "480", "--out", out.string()});
+  // Wait until the new render has drawn a few frames (into its staging folder; a render that
+  // wrote into --out directly would show them there).
+  bool drawing = false;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (!drawing && std::chrono::steady_clock::now() < deadline) {
+    size_t frames = 0;
+    for (const std::string& name : testing::Names(out)) {
+      if (fs::is_directory(out / name)) {
+        frames += testing::Names(out / name).size();
+      } else if (name.rfind("frame_", 0) == 0) {
+        ++frames;
+      }
+    }
+    drawing = frames >= before.size() + 3;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  ASSERT_TRUE(drawing) << "the render never staged a frame";
+  const int status = render.Interrupt();
+  ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGINT)
+      << "the render ended before the signal (wait status " << status << ")";
+  std::map<std::string, std::string> after;
+  for (const std::string& name : testing::Names(out)) after[name] = Read(out / name);
+  EXPECT_EQ(after, before);
 }
 
 // render follows the output rule of every command (bench/io/output_set.h), --video included:
