@@ -172,16 +172,9 @@ constexpr bool InEnumOrder() {
 }
 static_assert(InEnumOrder(), "one row per Metric, in enum order");
 
-// Each row has the accessor of its scope, and only that one; only joint metrics are joint keys.
-constexpr bool AccessorsMatchScopes() {
-  for (const MetricInfo& info : kMetrics) {
-    const bool joint = info.scope == MetricScope::kJoint;
-    if ((info.value != nullptr) != joint || (info.tool_value != nullptr) == joint) return false;
-    if (info.joint_key && !joint) return false;
-  }
-  return true;
-}
-static_assert(AccessorsMatchScopes(), "a joint accessor for joint metrics, a tool one for tool");
+// That each row has the accessor of its scope, and only that one, is checked by
+// MetricTable.EachRowHasTheAccessorOfItsScope (tests/bench/metric_table_test.cc), not by a
+// static_assert: GCC's sanitizer build does not take function-pointer comparisons as constant.
 
 }  // namespace
 

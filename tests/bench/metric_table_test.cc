@@ -82,6 +82,17 @@ JointMetrics HandFilled() {
   return m;
 }
 
+// Each row has the accessor of its scope and only that one; only joint metrics are joint keys.
+TEST(MetricTable, EachRowHasTheAccessorOfItsScope) {
+  for (const MetricInfo& info : Metrics()) {
+    SCOPED_TRACE(std::string(info.key));
+    const bool joint = info.scope == MetricScope::kJoint;
+    EXPECT_EQ(info.value != nullptr, joint);
+    EXPECT_EQ(info.tool_value != nullptr, !joint);
+    if (!joint) EXPECT_FALSE(info.joint_key);
+  }
+}
+
 TEST(MetricTable, EachAccessorReadsTheFieldItNames) {
   const JointMetrics m = HandFilled();
   const std::map<Metric, double> expected = {
