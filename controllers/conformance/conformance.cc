@@ -450,9 +450,11 @@ void Feed(Controller& controller, const std::vector<Sample>& samples) {
 constexpr int kThrowingSamples = 1000;
 
 // The time limit of a child that calls Update `calls` times: far more than a law within its
-// period needs, even on a loaded machine or under a sanitizer.
+// period needs, even on a loaded machine or under a sanitizer. The fixed 3 s is for the fork and
+// the child's first page faults: at 1 s, a law that does nothing was once killed on a 2-core
+// machine with a load of 14.
 double ChildLimit(int calls, const ControllerContext& context) {
-  return 1.0 + 2.0 * calls * context.control_period;
+  return 3.0 + 2.0 * calls * context.control_period;
 }
 
 std::string Throwing(const ControlLaw& law, const ControllerContext& context) {
