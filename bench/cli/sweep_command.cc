@@ -9,6 +9,7 @@
 #include <optional>
 #include <stdexcept>
 
+#include "bench/campaign/results_folder.h"
 #include "bench/campaign/sweep.h"
 #include "bench/catalog/plugins.h"
 #include "bench/cli/commands.h"
@@ -16,6 +17,7 @@
 #include "bench/io/files.h"
 #include "bench/io/format.h"
 #include "bench/io/input_error.h"
+#include "bench/io/output_set.h"
 #include "bench/io/subprocess.h"
 #include "bench/io/temporaries.h"
 
@@ -88,12 +90,29 @@ void Print(const SweepReport& r, const std::string& out, bool merged) {
             << "\n";
 }
 
+// sweep --check: what a sweep refuses before it runs anything, without running or writing
+// anything: the campaign (its scenarios, its controllers among the loaded laws, its fields) and
+// the --out folder (a new or empty folder that can be created, or this campaign's, with the
+// same identity). scripts/slurm/submit.sh runs it on the submitting host before any sbatch.
+void CheckSweep(const SweepOptions& options) {
+  const Campaign campaign = ReadCampaign(options.campaign);
+  ClaimFolder(options.out, campaign);
+  OutputSet().AddFolder(options.out, "--out");
+  std::error_code ec;
+  const bool resumed = std::filesystem::exists(options.out / kCampaignMetaFile, ec);
+  std::cout << "sweep --check: " << options.campaign.string() << ": " << campaign.Runs()
+            << " runs; --out " << options.out.string() << ": "
+            << (resumed ? "this campaign's folder (a sweep resumes it)" : "a new or empty folder")
+            << "\n";
+}
+
 }  // namespace
 
 void AddSweepCommand(CLI::App& app) {
   struct Args {
     SweepOptions options;
     std::string shard;
+    bool check = false;
   };
   auto args = std::make_shared<Args>();
   CLI::App* sweep = app.add_subcommand(
@@ -110,9 +129,13 @@ void AddSweepCommand(CLI::App& app) {
   sweep->add_flag("--traces", args->options.traces, "Also write every run's trace CSV");
   sweep->add_option("--shard", args->shard,
                     "K/N: run only shard K of N into DIR/shards/ (then eodbench merge)");
+  sweep->add_flag("--check", args->check,
+                  "Run nothing: check the campaign and the --out folder as a sweep would, "
+                  "print the number of runs and exit");
   sweep->callback([args] {
     SweepOptions options = args->options;
     if (!args->shard.empty()) options.shard = ParseShard(args->shard);
+    if (args->check) return CheckSweep(options);
     options.progress = ::isatty(STDERR_FILENO) != 0;
     // Other people's code runs in worker processes unless told otherwise (campaigns/README.md
     // has the cost).
