@@ -92,6 +92,12 @@ install(FILES reports/paper.json reports/thresholds.json DESTINATION ${EODBENCH_
 install(PROGRAMS scripts/campaign_figures.py scripts/figures.py scripts/settling_readings.py
         DESTINATION ${EODBENCH_DATA_SUBDIR}/scripts)
 install(FILES scripts/eodbench_laws.py DESTINATION ${EODBENCH_DATA_SUBDIR}/scripts)
+# The Slurm scripts, and bin/eodbench-slurm: submit.sh with this install's binary as its default.
+install(PROGRAMS scripts/slurm/submit.sh scripts/slurm/sweep.sbatch scripts/slurm/merge.sbatch
+        DESTINATION ${EODBENCH_DATA_SUBDIR}/slurm)
+file(RELATIVE_PATH EODBENCH_SLURM_FROM_BIN /${CMAKE_INSTALL_BINDIR} /${EODBENCH_DATA_SUBDIR}/slurm)
+configure_file(scripts/slurm/eodbench-slurm.in ${CMAKE_CURRENT_BINARY_DIR}/eodbench-slurm @ONLY)
+install(PROGRAMS ${CMAKE_CURRENT_BINARY_DIR}/eodbench-slurm DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(EXPORT eodbenchTargets NAMESPACE eodbench::
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/eodbench)
 include(CMakePackageConfigHelpers)

@@ -168,11 +168,13 @@ if(EODBENCH_BUILD_BENCHMARKS)
   endforeach()
 endif()
 
-# scripts/slurm/submit.sh against a stand-in sbatch: bad input, and what it submits.
+# scripts/slurm/submit.sh against a stand-in sbatch: bad input, the pre-flight, what it submits
+# (plugins with their SHA-256), the jobs' scripts without an environment, and the install's.
 add_test(NAME slurm.submit_script
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/submit_test.sh $<TARGET_FILE:eodbench>
+                 $<TARGET_FILE:my_controller_plugin> ${PROJECT_BINARY_DIR}
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-set_tests_properties(slurm.submit_script PROPERTIES LABELS slurm TIMEOUT 120)
+set_tests_properties(slurm.submit_script PROPERTIES LABELS "slurm;slow" TIMEOUT 120)
 
 # A campaign through a real one-node Slurm cluster started by the test (tests/slurm/): the
 # scripts in scripts/slurm/, a killed and requeued task, the merge against a local sweep.
@@ -180,6 +182,7 @@ set_tests_properties(slurm.submit_script PROPERTIES LABELS slurm TIMEOUT 120)
 # times the cluster and keeps both cores busy.
 add_test(NAME slurm.array_campaign
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_array_test.sh $<TARGET_FILE:eodbench>
+                 $<TARGET_FILE:my_controller_plugin>
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(slurm.array_campaign PROPERTIES
                      LABELS "slurm;slow" SKIP_RETURN_CODE 77 TIMEOUT 1500 RUN_SERIAL TRUE)

@@ -1,22 +1,37 @@
 #!/usr/bin/env bash
 # Submits a campaign to Slurm as a job array of N shards and a merge job that runs once every
 # shard has succeeded (README.md, "Running on a cluster (Slurm)").
-#   scripts/slurm/submit.sh [options] CAMPAIGN OUTDIR N
-# Array task K runs `eodbench sweep --campaign CAMPAIGN --out OUTDIR --shard K/N --jobs C`
-# (sweep.sbatch, C = the task's CPUs); the merge job runs `eodbench merge --out OUTDIR`
-# (merge.sbatch). A task killed, requeued or submitted again resumes its shard.
+#   scripts/slurm/submit.sh [options] CAMPAIGN OUTDIR N     (from a checkout)
+#   eodbench-slurm [options] CAMPAIGN OUTDIR N              (installed: bin/eodbench-slurm)
+# Array task K runs `eodbench [--plugin LIB]... sweep --campaign CAMPAIGN --out OUTDIR --shard K/N
+# --jobs C` (sweep.sbatch, C = the task's CPUs); the merge job runs `eodbench [--plugin LIB]...
+# merge --out OUTDIR` (merge.sbatch). Everything the jobs need is on their command lines: the
+# absolute paths, each plugin with the SHA-256 it had here (checked on the node before it runs),
+# and EODBENCH_DATA_DIR and EODBENCH_PYTHON if set here, so SBATCH_EXPORT=NONE works.
+# Before any sbatch call, a pre-flight runs sweep.sbatch --check on this host: the binary the
+# jobs will run loads the plugins and the campaign and checks OUTDIR (`eodbench sweep --check`);
+# if it refuses, nothing is submitted and this exits 2 with its message.
+# A task killed, requeued or submitted again resumes its shard.
 # Slurm marks the merge job's afterok dependency failed for good once any task has failed, even
 # if the task is rerun: after a failure, cancel that merge job and submit another (--tasks with
 # --after, or --merge-only; README.md says how).
 # Exit codes: 0 submitted, 1 sbatch refused, 2 bad input (one line saying what).
+# bin/eodbench-slurm runs this with a first argument `--installed BIN`: the default --eodbench
+# is then the installed binary BIN, and the messages say eodbench-slurm.
 set -euo pipefail
 
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 repo=$(cd "$here/../.." && pwd)
+prog=scripts/slurm/submit.sh
+default_eodbench=$repo/build/bench/eodbench
+if [ "${1:-}" = --installed ] && [ $# -ge 2 ]; then
+  prog=eodbench-slurm default_eodbench=$2
+  shift 2
+fi
 
 usage() {
   cat <<EOF
-usage: scripts/slurm/submit.sh [options] CAMPAIGN OUTDIR N
+usage: $prog [options] CAMPAIGN OUTDIR N
   CAMPAIGN               campaign JSON (campaigns/README.md)
   OUTDIR                 results folder, on a file system every node sees
   N                      number of shards = array tasks, 1 ... 100000
@@ -30,7 +45,13 @@ options (each with the environment variable that sets it when the flag is not gi
   --tasks LIST           which shards to (re)submit, e.g. 3,7-9; default 0-(N-1)
   --after JOB            the merge job also waits for job JOB (e.g. the first array) to end
   --merge-only           submit only the merge job (after --after's job, if given)
-  --eodbench PATH        EODBENCH_BIN               default: $repo/build/bench/eodbench
+  --eodbench PATH        EODBENCH_BIN               default: $default_eodbench
+  --plugin LIB           EODBENCH_PLUGIN_PATH       a controller plugin every job loads, its
+                                                    SHA-256 checked on the node; repeatable
+                                                    (the variable's, a:b, come first)
+  --sbatch-arg ARG       an option for every sbatch call, e.g. --mem=4G, --qos=high,
+                         --constraint=avx2, --export=NONE; repeatable; given after this
+                         script's own, so it wins over them (sbatch takes the last)
   --setup FILE           EODBENCH_SLURM_SETUP       sourced by every job first (module load ...)
   --logs DIR             EODBENCH_SLURM_LOGS        default: OUTDIR.logs
   --dry-run              print the sbatch commands instead of running them
@@ -38,7 +59,7 @@ EOF
 }
 
 fail() {
-  echo "submit.sh: $*" >&2
+  echo "$prog: $*" >&2
   exit 2
 }
 
@@ -48,9 +69,12 @@ cpus=${EODBENCH_SLURM_CPUS:-4}
 merge_time=${EODBENCH_SLURM_MERGE_TIME:-00:30:00}
 account=${EODBENCH_SLURM_ACCOUNT:-}
 max_running=${EODBENCH_SLURM_MAX_RUNNING:-}
-eodbench=${EODBENCH_BIN:-$repo/build/bench/eodbench}
+eodbench=${EODBENCH_BIN:-$default_eodbench}
 setup=${EODBENCH_SLURM_SETUP:-}
 logs=${EODBENCH_SLURM_LOGS:-}
+plugins=()
+IFS=: read -r -a plugins <<<"${EODBENCH_PLUGIN_PATH:-}"
+sbatch_args=()
 tasks=""
 after=""
 merge_only=0
@@ -62,7 +86,7 @@ while [ $# -gt 0 ]; do
     --dry-run) dry_run=1; shift ;;
     --merge-only) merge_only=1; shift ;;
     --partition | --time | --cpus-per-task | --merge-time | --account | --max-running | --tasks | \
-      --after | --eodbench | --setup | --logs)
+      --after | --eodbench | --setup | --logs | --plugin | --sbatch-arg)
       [ $# -ge 2 ] || fail "$1 needs a value"
       case $1 in
         --partition) partition=$2 ;;
@@ -76,6 +100,8 @@ while [ $# -gt 0 ]; do
         --eodbench) eodbench=$2 ;;
         --setup) setup=$2 ;;
         --logs) logs=$2 ;;
+        --plugin) plugins+=("$2") ;;
+        --sbatch-arg) sbatch_args+=("$2") ;;
       esac
       shift 2 ;;
     --*=*) set -- "${1%%=*}" "${1#*=}" "${@:2}" ;;
@@ -101,6 +127,20 @@ is_count "$cpus" && [ "$cpus" -le 256 ] ||
 [ -x "$eodbench" ] && [ -f "$eodbench" ] ||
   fail "--eodbench: $eodbench: not an executable file (build it, or give its path)"
 [ -z "$setup" ] || [ -f "$setup" ] || fail "--setup: $setup: no such file"
+for library in "${plugins[@]}"; do
+  [ -z "$library" ] || [ -f "$library" ] || fail "--plugin: $library: no such file"
+done
+# What sbatch must take from this script alone: the array, the dependency, the logs, the job id.
+for arg in "${sbatch_args[@]}"; do
+  case $arg in
+    --array* | -a* | --dependency* | -d* | --output* | -o* | --open-mode* | --parsable* | \
+      --wrap*)
+      fail "--sbatch-arg: $arg: that option is this script's to set (--tasks, --max-running," \
+        "--after and --logs choose it)" ;;
+    -?*) ;;
+    *) fail "--sbatch-arg: expected an sbatch option such as --mem=4G, got '$arg'" ;;
+  esac
+done
 [ "$dry_run" = 1 ] || command -v sbatch >/dev/null 2>&1 ||
   fail "sbatch not found on PATH: run this on a Slurm login node"
 
@@ -131,27 +171,42 @@ eodbench=$(realpath "$eodbench")
 [ -z "$setup" ] || setup=$(realpath "$setup")
 out=$(realpath -m "$out")
 logs=$(realpath -m "${logs:-$out.logs}")
-# The sweep refuses a folder that is neither new, empty nor a campaign's: say so now rather than
-# in N failed tasks.
-if [ -e "$out" ] && { [ ! -d "$out" ] ||
-  { [ ! -f "$out/campaign.json" ] && [ -n "$(ls -A "$out" 2>/dev/null)" ]; }; }; then
-  fail "OUTDIR: $out: not a new or empty folder, nor a campaign's results folder"
-fi
 [ "$logs" != "$out" ] && [[ $logs != "$out"/* ]] ||
   fail "--logs: $logs must be outside OUTDIR (the sweep keeps OUTDIR to itself)"
+
+# The jobs' options (sweep.sbatch's and merge.sbatch's): what they would otherwise take from this
+# shell's environment, the setup file, and each plugin with its SHA-256 now.
+job_options=()
+for variable in EODBENCH_DATA_DIR EODBENCH_PYTHON; do
+  [ -z "${!variable:-}" ] || job_options+=(--env "$variable=${!variable}")
+done
+[ -z "$setup" ] || job_options+=(--setup "$setup")
+for library in "${plugins[@]}"; do
+  [ -n "$library" ] || continue
+  library=$(realpath "$library")
+  job_options+=(--plugin "$library" "$(sha256sum <"$library" | cut -d ' ' -f 1)")
+done
+
+# The pre-flight: the array task's script in check mode, here, with the jobs' options.
+# It refusing (a campaign that does not load, a plugin missing or not loadable, a law the
+# campaign needs that no plugin gives, an OUTDIR that is another campaign's) is the end: nothing
+# is submitted, and its message is this script's.
+checked=$(bash "$here/sweep.sbatch" --check "${job_options[@]}" "$eodbench" "$campaign" "$out" \
+  "$shards" 2>&1) || fail "pre-flight on this host, nothing submitted: ${checked:-no message}"
 
 common=()
 [ -z "$partition" ] || common+=(--partition="$partition")
 [ -z "$account" ] || common+=(--account="$account")
 name=$(basename "$campaign" .json)
 array_spec="$tasks${max_running:+%$max_running}"
+# --sbatch-arg options last: sbatch takes the last of an option given twice.
 sweep_command=(sbatch --parsable "${common[@]}" --job-name="eodbench-$name" --array="$array_spec"
   --requeue --open-mode=append --ntasks=1 --cpus-per-task="$cpus" --time="$time_limit"
-  --output="$logs/sweep-%A_%a.log" "$here/sweep.sbatch" "$eodbench" "$campaign" "$out" "$shards"
-  "$setup")
+  --output="$logs/sweep-%A_%a.log" "${sbatch_args[@]}" "$here/sweep.sbatch" "${job_options[@]}"
+  "$eodbench" "$campaign" "$out" "$shards")
 merge_command=(sbatch --parsable "${common[@]}" --job-name="eodbench-$name-merge" --ntasks=1
-  --cpus-per-task=1 --time="$merge_time" --output="$logs/merge-%j.log" "$here/merge.sbatch"
-  "$eodbench" "$out" "$setup")
+  --cpus-per-task=1 --time="$merge_time" --output="$logs/merge-%j.log" "${sbatch_args[@]}"
+  "$here/merge.sbatch" "${job_options[@]}" "$eodbench" "$out")
 
 # The merge command, after the array job $1 (none with --merge-only) and --after's job.
 merge_after() {
@@ -160,6 +215,7 @@ merge_after() {
   merge=("${merge_command[@]:0:2}" ${dependency:+"--dependency=$dependency"} "${merge_command[@]:2}")
 }
 if [ "$dry_run" = 1 ]; then
+  sed 's/^/# pre-flight: /' <<<"$checked"
   if [ "$merge_only" = 1 ]; then
     merge_after ""
   else
@@ -176,24 +232,25 @@ mkdir -p "$logs"
 if [ "$merge_only" = 1 ]; then
   array_id=""
 else
-  array_id=$("${sweep_command[@]}") || { echo "submit.sh: sbatch refused the array job" >&2; exit 1; }
+  array_id=$("${sweep_command[@]}") || { echo "$prog: sbatch refused the array job" >&2; exit 1; }
   array_id=${array_id%%;*}  # --parsable prints "id" or "id;cluster"
 fi
 merge_after "$array_id"
 merge_id=$("${merge[@]}") || {
-  echo "submit.sh: sbatch refused the merge job${array_id:+; the array job $array_id is queued}" >&2
+  echo "$prog: sbatch refused the merge job${array_id:+; the array job $array_id is queued}" >&2
   exit 1
 }
 merge_id=${merge_id%%;*}
 
 options_again=$(printf ' %q' "$campaign" "$out" "$shards")
+sed 's/^/pre-flight: /' <<<"$checked"
 if [ -n "$array_id" ]; then
   echo "array job $array_id: shards $tasks of $shards of $name into $out"
   echo "merge job $merge_id: runs when every task of $array_id has succeeded${after:+ and job $after has ended}"
   echo "logs:  $logs/sweep-${array_id}_K.log (one per shard), $logs/merge-$merge_id.log"
   echo "watch: squeue -r -j $array_id,$merge_id"
   echo "       sacct -X -D -j $array_id,$merge_id --format=JobID,JobName%24,State,ExitCode,Submit,Start,Elapsed"
-  echo "if task K fails: scancel $merge_id; scripts/slurm/submit.sh --tasks K --after $array_id [same options]$options_again"
+  echo "if task K fails: scancel $merge_id; $prog --tasks K --after $array_id [same options]$options_again"
 else
   echo "merge job $merge_id: merges $out${after:+ when job $after has ended}"
   echo "logs:  $logs/merge-$merge_id.log"

@@ -8,8 +8,13 @@
 #      requeue), task 1 submitted again (submit.sh --tasks 1 --after), with a new merge job;
 #      the first merge job must be stuck (DependencyNeverSatisfied), as README.md says.
 #      Each must resume (compute fewer runs than its share; task 0 with restart count 1), and
-#      the merge must still equal the reference.
-#   tests/slurm/slurm_array_test.sh EODBENCH_BINARY
+#      the merge must still equal the reference;
+#   4. a campaign with the example plugin's law (tests/slurm/slurm_plugin_campaign.json) through
+#      submit.sh --plugin with SBATCH_EXPORT=NONE, so that the jobs get nothing from the
+#      submitting shell (a setup file records each job's environment to show it): the merge must
+#      complete and equal a local sweep with the plugin byte for byte.
+#   tests/slurm/slurm_array_test.sh EODBENCH_BINARY PLUGIN
+# PLUGIN is the example plugin (examples/my_controller) as the build made it.
 # Exit 0 passed, 1 failed, 77 skipped (not root, or Slurm's packages are not installed; with
 # EODBENCH_REQUIRE_SLURM=1, as in CI, that is a failure instead).
 # Every wait is bounded; every daemon is stopped on exit, pass or fail.
@@ -17,9 +22,11 @@ set -euo pipefail
 
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 repo=$(cd "$here/../.." && pwd)
-[ $# -eq 1 ] || { echo "usage: $0 EODBENCH_BINARY" >&2; exit 2; }
+[ $# -eq 2 ] || { echo "usage: $0 EODBENCH_BINARY PLUGIN" >&2; exit 2; }
 eodbench=$(realpath "$1")
+plugin=$(realpath "$2")
 campaign=$here/slurm_campaign.json
+plugin_campaign=$here/slurm_plugin_campaign.json
 shards=4
 share=40  # runs per shard: 40 samples x 2 scenarios x 2 controllers / 4
 
@@ -234,4 +241,37 @@ echo "  task 0 requeued (restart 1): $said_line"
 check_resumed "$logs/sweep-${second_array}_1.log" "${journaled[1]}"
 echo "  task 1 submitted again: $said_line"
 same_outputs "$scratch/local" "$scratch/killed"
+
+echo "4. a campaign with the example plugin's law in 2 shards, SBATCH_EXPORT=NONE"
+timeout 300 "$eodbench" --plugin "$plugin" sweep --campaign "$plugin_campaign" \
+  --out "$scratch/plugin-local" --jobs 2 >/dev/null || fail "the local sweep with the plugin failed"
+# Sourced by every job (and by submit.sh's pre-flight, outside a job): its environment, to show
+# what reached it.
+printf '[ -z "$SLURM_JOB_ID" ] || env >"%s/env-$SLURM_JOB_ID.txt"\n' "$scratch" \
+  >"$scratch/record_env.sh"
+t_submit=$(now)
+said=$(SBATCH_EXPORT=NONE EODBENCH_SLURM_TEST_MARKER=at-submission \
+  bash "$repo/scripts/slurm/submit.sh" --plugin "$plugin" --setup "$scratch/record_env.sh" \
+  --cpus-per-task 1 --time 00:10:00 --merge-time 00:10:00 --eodbench "$eodbench" \
+  "$plugin_campaign" "$scratch/plugin" 2) || fail "submit.sh --plugin failed: $said"
+echo "$said" | sed 's/^/  submit.sh: /'
+array_id=$(sed -n 's/^array job \([0-9]*\):.*/\1/p' <<<"$said")
+merge_id=$(sed -n 's/^merge job \([0-9]*\):.*/\1/p' <<<"$said")
+[ -n "$array_id" ] && [ -n "$merge_id" ] || fail "no job ids in submit.sh's output"
+wait_for 300 "the plugin campaign's array and merge job to complete" finished "$array_id" "$merge_id"
+echo "  submit to merged: $(seconds "$t_submit" "$(now)") s"
+logs=$scratch/plugin.logs
+for log in "$logs/sweep-${array_id}_0.log" "$logs/sweep-${array_id}_1.log" \
+  "$logs/merge-$merge_id.log"; do
+  grep -q '^eodbench-slurm: .* plugins 1 (SHA-256 checked) start ' "$log" ||
+    fail "$log does not say that the job checked its plugin"
+done
+environments=("$scratch"/env-*.txt)
+[ "${#environments[@]}" = 3 ] || fail "expected 3 jobs' environments, found ${#environments[@]}"
+for file in "${environments[@]}"; do
+  ! grep -q '^EODBENCH_SLURM_TEST_MARKER=' "$file" ||
+    fail "$file: the submitting shell's environment reached the job (SBATCH_EXPORT=NONE)"
+done
+grep -q ',smc-soft,' "$scratch/plugin/runs.csv" || fail "runs.csv has no run of smc-soft"
+same_outputs "$scratch/plugin-local" "$scratch/plugin"
 echo "PASSED"
