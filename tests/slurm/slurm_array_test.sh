@@ -243,8 +243,10 @@ echo "  task 1 submitted again: $said_line"
 same_outputs "$scratch/local" "$scratch/killed"
 
 echo "4. a campaign with the example plugin's law in 2 shards, SBATCH_EXPORT=NONE"
+t0=$(now)
 timeout 300 "$eodbench" --plugin "$plugin" sweep --campaign "$plugin_campaign" \
   --out "$scratch/plugin-local" --jobs 2 >/dev/null || fail "the local sweep with the plugin failed"
+echo "  local sweep --jobs 2 with the plugin: $(seconds "$t0" "$(now)") s"
 # Sourced by every job (and by submit.sh's pre-flight, outside a job): its environment, to show
 # what reached it.
 printf '[ -z "$SLURM_JOB_ID" ] || env >"%s/env-$SLURM_JOB_ID.txt"\n' "$scratch" \
