@@ -55,6 +55,9 @@ options (each with the environment variable that sets it when the flag is not gi
   --setup FILE           EODBENCH_SLURM_SETUP       sourced by every job first (module load ...)
   --logs DIR             EODBENCH_SLURM_LOGS        default: OUTDIR.logs
   --dry-run              print the sbatch commands instead of running them
+Before any sbatch call (and with --dry-run), the jobs' binary loads the plugins and the campaign
+and checks OUTDIR here (sweep.sbatch --check: eodbench sweep --check); if it refuses, nothing is
+submitted (exit 2, its message).
 EOF
 }
 
