@@ -180,9 +180,9 @@ logs=$(realpath -m "${logs:-$out.logs}")
 # The jobs' options (sweep.sbatch's and merge.sbatch's): what they would otherwise take from this
 # shell's environment, the setup file, and each plugin with its SHA-256 now.
 job_options=()
-for variable in EODBENCH_DATA_DIR EODBENCH_PYTHON; do
-  [ -z "${!variable:-}" ] || job_options+=(--env "$variable=${!variable}")
-done
+[ -z "${EODBENCH_DATA_DIR:-}" ] ||
+  job_options+=(--env "EODBENCH_DATA_DIR=$(realpath -m "$EODBENCH_DATA_DIR")")
+[ -z "${EODBENCH_PYTHON:-}" ] || job_options+=(--env "EODBENCH_PYTHON=$EODBENCH_PYTHON")
 [ -z "$setup" ] || job_options+=(--setup "$setup")
 for library in "${plugins[@]}"; do
   [ -n "$library" ] || continue
