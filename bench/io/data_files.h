@@ -26,6 +26,24 @@ std::filesystem::path HereOrDataFile(const std::filesystem::path& relative);
 // The same for a folder (tables' "scenarios", identify's "scenarios/real-arm").
 std::filesystem::path HereOrDataFolder(const std::filesystem::path& relative);
 
+// Where a file named inside another one (a campaign's scenarios and parameter files) is found,
+// and everywhere that was tried: `path` is empty if none had it.
+struct NamedFile {
+  std::optional<std::filesystem::path> path;
+  std::vector<std::filesystem::path> tried;  // in the order tried
+};
+
+// `name` as the file in `folder` (the naming file's) names it: `folder / name` if that exists
+// (whatever it is: reading it then says what is wrong with it), else in the first data
+// directory that has it as a regular file. In a data directory a name that climbs out with
+// ".." is read as from its campaigns/ folder, where the shipped campaigns are:
+// "scenarios/exp2.json" is <data>/scenarios/exp2.json and "../scenarios/exp2.json" is
+// <data>/campaigns/../scenarios/exp2.json, so a copy of a shipped campaign finds what the
+// original does. An absolute name, or one that climbs out of the data directory even from
+// campaigns/, is looked for only as it is.
+NamedFile FindBesideOrDataFile(const std::filesystem::path& folder,
+                               const std::filesystem::path& name);
+
 }  // namespace eodbench
 
 #endif  // EODBENCH_BENCH_IO_DATA_FILES_H_
