@@ -7,6 +7,7 @@
 
 #include "bench/campaign/sampler.h"
 #include "bench/catalog/plugins.h"
+#include "bench/io/data_files.h"
 #include "bench/io/files.h"
 #include "bench/io/format.h"
 #include "bench/io/input_error.h"
@@ -106,6 +107,23 @@ std::vector<nlohmann::json> Extremes(const Distribution& d) {
       return d.choices;
   }
   return {};
+}
+
+// The file a campaign names in `field` (a scenario, a parameter file): beside the campaign, else
+// in eodbench's data folder (FindBesideOrDataFile). InputError naming every place tried if
+// neither has it.
+fs::path FindNamedFile(const fs::path& folder, const std::string& name, const std::string& file,
+                       const std::string& field, const std::string& what) {
+  const NamedFile found = FindBesideOrDataFile(folder, name);
+  if (found.path) return *found.path;
+  std::string tried = found.tried.front().string() + " (beside the campaign)";
+  if (found.tried.size() > 1) {
+    tried += " nor in eodbench's data folder at ";
+    for (size_t k = 1; k < found.tried.size(); ++k) {
+      tried += (k > 1 ? ", " : "") + found.tried[k].string();
+    }
+  }
+  throw InputError(file, field, "no " + what + " " + QuotedName(name) + ": not at " + tried);
 }
 
 std::vector<CampaignController> ReadControllers(const nlohmann::json& value,
@@ -271,7 +289,7 @@ Campaign ReadCampaign(const fs::path& path) {
       throw InputError(file, field, "expected a scenario file name, got " + Describe(scenarios[k]));
     }
     CampaignScenario s;
-    s.path = folder / scenarios[k].get<std::string>();
+    s.path = FindNamedFile(folder, scenarios[k].get<std::string>(), file, field, "scenario file");
     s.name = s.path.stem().string();
     if (!names.insert(s.name).second) {
       throw InputError(file, field,

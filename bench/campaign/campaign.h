@@ -48,7 +48,7 @@ struct CampaignController {
 
 struct CampaignScenario {
   std::string name;            // the file's stem, unique in the campaign
-  std::filesystem::path path;  // as resolved against the campaign's folder
+  std::filesystem::path path;  // where it was found (FindBesideOrDataFile)
   nlohmann::json source;       // the file as read
 };
 
@@ -115,7 +115,9 @@ inline constexpr long long kMaxSamples = 10'000'000;
 // ends of its distribution's range and the result validated as a scenario, so a pointer into
 // nothing, a value a scenario refuses or a normal distribution that needs a clip is an
 // InputError naming the campaign file and the field ("vary./payload_mass: ...") before
-// anything runs.
+// anything runs. The scenarios are found beside it, else in eodbench's data folder
+// (FindBesideOrDataFile); one found in neither is an InputError naming the field and every
+// place tried.
 Campaign ReadCampaign(const std::filesystem::path& path);
 
 }  // namespace eodbench
