@@ -100,6 +100,8 @@ target_include_directories(plugin_tests PRIVATE ${PROJECT_SOURCE_DIR}
                            ${PROJECT_SOURCE_DIR}/examples/my_controller/src)
 target_compile_definitions(plugin_tests PRIVATE
   EODBENCH_EXAMPLE_PLUGIN="$<TARGET_FILE:my_controller_plugin>" ${bad_plugin_definitions})
+# A campaign's parameter file for a plugin's law (campaigns/README.md).
+target_sources(plugin_tests PRIVATE plugin/campaign_params_cli_test.cc)
 add_dependencies(plugin_tests my_controller_plugin eodbench)
 gtest_discover_tests(plugin_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
 

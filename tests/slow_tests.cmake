@@ -32,6 +32,7 @@ set(eodbench_slow_tests
   ModelLookup.DefaultInputsAreFoundFromAnyFolder
   ProvenanceCli.AFolderIsRefusedWhenAnythingItsRunsReadHasChanged
   ProvenanceCli.CompareRefusesToPairRunsOfDifferentScenariosUnderOneName
+  CampaignParamsCli.APluginsParameterFileReachesTheRunsAndAnEditIsRefused
   HostileInput.AMillionRowReferenceTableIsReadInLinearTime
   "EveryFault/ContainedLaw.RunExitsTwoWithOneLineNamingTheLaw/Hangs  # GetParam() = Hangs"
   "EveryFault/ContainedLaw.SweepRecordsItsRowsCompletesAndAResumeKeepsThem/Throws  # GetParam() = Throws"

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <memory>
+#include <optional>
 #include <set>
 #include <stdexcept>
 
@@ -126,18 +127,41 @@ fs::path FindNamedFile(const fs::path& folder, const std::string& name, const st
   throw InputError(file, field, "no " + what + " " + QuotedName(name) + ": not at " + tried);
 }
 
-std::vector<CampaignController> ReadControllers(const nlohmann::json& value,
+// A controller's "params_file": the parameters of `law` that file holds, read and checked now
+// (names, shapes, ranges), so that a typo, another law's file or a missing file stops the
+// campaign with the entry and the file named.
+nlohmann::json ReadParamsFile(const fs::path& path, const std::string& law, const std::string& file,
+                              const std::string& field) {
+  const nlohmann::json parameters =
+      Translate<InputError>({file, field, ""}, [&] { return ReadJsonFile(path); });
+  const LawEntry* entry = FindInCatalog(law);
+  if (entry->needs_schedule) {
+    throw InputError(file, field,
+                     "the " + law +
+                         " controller has no parameters (it plays a voltage "
+                         "schedule); remove the \"params_file\"");
+  }
+  ParameterList checked = entry->law.defaults();
+  Translate<InputError>({file, field, ""}, [&] {
+    ApplyOverrides(checked, parameters, path.string() + " (parameters of '" + law + "')", "");
+  });
+  return parameters;
+}
+
+std::vector<CampaignController> ReadControllers(const nlohmann::json& value, const fs::path& folder,
                                                 const std::string& file) {
   if (!value.is_array() || value.empty()) {
     throw InputError(file, "controllers",
-                     "expected a non-empty array of names or {\"name\": "
-                     "law, \"label\": text, \"params\": {...}}");
+                     "expected a non-empty array of names or {\"name\": law, \"label\": text, "
+                     "\"params\": {...}} or {\"name\": law, \"label\": text, \"params_file\": "
+                     "file}");
   }
   std::vector<CampaignController> controllers;
   std::set<std::string> labels;
   for (size_t k = 0; k < value.size(); ++k) {
     const std::string field = "controllers[" + std::to_string(k) + "]";
     CampaignController c;
+    std::optional<std::string> params_file;  // as written in the entry
     if (value[k].is_string()) {
       c.law = value[k].get<std::string>();
       c.label = c.law;
@@ -149,11 +173,30 @@ std::vector<CampaignController> ReadControllers(const nlohmann::json& value,
         if (!p->is_object()) r.Fail("params", "expected an object of parameter overrides");
         c.parameters = *p;
       }
+      if (const nlohmann::json* f = r.Optional("params_file")) {
+        if (r.Has("params")) {
+          r.Fail("params_file",
+                 "give the parameters in \"params\" or in a \"params_file\", not both (to "
+                 "change a file's values, copy it and edit the copy)");
+        }
+        if (!f->is_string() || f->get<std::string>().empty()) {
+          r.Fail("params_file",
+                 "expected the path of a parameter file (what --params reads and `eodbench "
+                 "tune --out` writes), got " +
+                     Describe(*f));
+        }
+        params_file = f->get<std::string>();
+      }
       r.Finish();
     }
     if (FindInCatalog(c.law) == nullptr) {
       throw InputError(file, field,
                        "unknown controller '" + c.law + "'; expected one of " + CatalogNames());
+    }
+    if (params_file) {
+      const std::string where = field + ".params_file";
+      c.params_file = FindNamedFile(folder, *params_file, file, where, "parameter file");
+      c.parameters = ReadParamsFile(c.params_file, c.law, file, where);
     }
     if (!IsSafeName(c.label)) {
       throw InputError(file, field,
@@ -218,6 +261,13 @@ std::string_view FailureCriterionName(FailureCriterion::Kind kind) {
 }
 
 ControllerRequest CampaignRequest(const Campaign& campaign, const CampaignController& controller) {
+  if (!controller.params_file.empty()) {
+    // A flat file, as --params reads: its errors name the file and the parameter.
+    return {.law = controller.law,
+            .overrides = &controller.parameters,
+            .overrides_file = controller.params_file.string(),
+            .overrides_field = ""};
+  }
   return {.law = controller.law,
           .overrides = &controller.parameters,
           .overrides_file = campaign.file,
@@ -248,6 +298,9 @@ std::vector<std::pair<std::string, std::string>> CampaignIdentity(const Campaign
     const Scenario parsed = ParseScenario(s.source, s.path.string(), s.path.parent_path());
     for (FileDigest& d : ScenarioDigests(s.path, parsed.model)) inputs->push_back(std::move(d));
   }
+  for (const CampaignController& c : campaign.controllers) {
+    if (!c.params_file.empty()) inputs->push_back(InputDigest("params", c.params_file));
+  }
   *inputs = Unique(std::move(*inputs));
   for (const FileDigest& d : *inputs) {
     if (d.role == "model" || d.role == "model file") {
@@ -263,6 +316,13 @@ std::vector<std::pair<std::string, std::string>> CampaignIdentity(const Campaign
                               plugin.sha256);
       }
     }
+  }
+  // Each parameter file as ReadControllers read it, once: what the runs use is what is hashed.
+  for (const CampaignController& c : campaign.controllers) {
+    if (c.params_file.empty()) continue;
+    identity.emplace_back(
+        "params file " + ShownPath(c.params_file) + " (controller '" + c.label + "')",
+        Sha256Hex(c.parameters.dump()));
   }
   return identity;
 }
@@ -305,7 +365,7 @@ Campaign ReadCampaign(const fs::path& path) {
     s.source = Translate<InputError>({file, field, ""}, [&] { return ReadJsonFile(s.path); });
     campaign.scenarios.push_back(std::move(s));
   }
-  campaign.controllers = ReadControllers(r.Required("controllers"), file);
+  campaign.controllers = ReadControllers(r.Required("controllers"), folder, file);
   campaign.samples = r.Integer("samples", 1, kMaxSamples);
   campaign.seed = static_cast<std::uint64_t>(r.Integer("seed", 0, 9007199254740991LL));
   if (const nlohmann::json* set = r.Optional("set")) {

@@ -39,11 +39,13 @@ struct VariedField {
 };
 
 // One controller of a campaign: a law of the catalog under a label (unique in the campaign),
-// with optional parameter overrides on top of what `eodbench run` would use.
+// with optional parameter overrides on top of what `eodbench run` would use, given in the entry
+// ("params") or in a parameter file ("params_file", the format `--params` reads).
 struct CampaignController {
   std::string label;                                     // the name in runs.csv and the summary
   std::string law;                                       // a catalog name, e.g. "pid"
   nlohmann::json parameters = nlohmann::json::object();  // overrides, as --params
+  std::filesystem::path params_file{};  // where `parameters` were read from; empty: the entry
 };
 
 struct CampaignScenario {
@@ -87,8 +89,9 @@ struct Campaign {
   // What the campaign's runs read, as (what, SHA-256 hex) in a fixed order: eodbench's
   // version, the campaign file and each base scenario (their JSON re-serialised with sorted
   // keys), every file each scenario's model reads (the MJCF, its <include>s, meshes,
-  // textures), and the plugin library of each law it runs. A results folder keeps it
-  // (campaign.json) and is refused, naming what changed, by a campaign whose identity differs.
+  // textures), the plugin library of each law it runs, and each controller's parameter file
+  // (its JSON re-serialised). A results folder keeps it (campaign.json) and is refused, naming
+  // what changed, by a campaign whose identity differs.
   std::vector<std::pair<std::string, std::string>> identity;
   std::string hash;                // SHA-256 of `identity`, one "what<TAB>digest" line each
   std::vector<FileDigest> inputs;  // the campaign, scenario and model files, for provenance
@@ -103,7 +106,8 @@ struct Campaign {
 };
 
 // How a run of `controller` is built (MakeRunPlan): its law, with the campaign entry's
-// "params" applied last. Points into `campaign`, which must outlive it.
+// "params" (or its parameter file's) applied last. Points into `campaign`, which must outlive
+// it.
 ControllerRequest CampaignRequest(const Campaign& campaign, const CampaignController& controller);
 
 // Documented bounds.
@@ -111,13 +115,13 @@ inline constexpr long long kMaxSamples = 10'000'000;
 
 // Reads and validates a campaign file: the schema (unknown keys are errors), the scenarios
 // (each parsed as `eodbench run` would), the controllers (catalog names, parameter overrides
-// checked), and every varied field: each pointer is applied to each base scenario at the
-// ends of its distribution's range and the result validated as a scenario, so a pointer into
-// nothing, a value a scenario refuses or a normal distribution that needs a clip is an
-// InputError naming the campaign file and the field ("vary./payload_mass: ...") before
-// anything runs. The scenarios are found beside it, else in eodbench's data folder
-// (FindBesideOrDataFile); one found in neither is an InputError naming the field and every
-// place tried.
+// and parameter files checked), and every varied field: each pointer is applied to each base
+// scenario at the ends of its distribution's range and the result validated as a scenario, so
+// a pointer into nothing, a value a scenario refuses or a normal distribution that needs a clip
+// is an InputError naming the campaign file and the field ("vary./payload_mass: ...") before
+// anything runs. The files it names (scenarios, parameter files) are found beside it, else in
+// eodbench's data folder (FindBesideOrDataFile); one found in neither is an InputError naming
+// the field and every place tried.
 Campaign ReadCampaign(const std::filesystem::path& path);
 
 }  // namespace eodbench

@@ -156,6 +156,9 @@ TEST_F(CampaignSchema, TheShippedCampaignsValidate) {
     with["criterion"] = criterion;
     EXPECT_TRUE(Valid(with)) << criterion;
   }
+  // A controller's parameters from a file.
+  with["controllers"][1] = {{"name", "rcsmc"}, {"label", "rcsmc-file"}, {"params_file", "r.json"}};
+  EXPECT_TRUE(Valid(with));
 }
 
 TEST_F(CampaignSchema, RejectsTheMistakesTheReaderRejects) {
@@ -173,7 +176,9 @@ TEST_F(CampaignSchema, RejectsTheMistakesTheReaderRejects) {
       {"/criterion", 2.2},
       {"/criterion", {{"tool_limit_cycle_mm", 0}}},
       {"/criterion", {{"limit_cycle_mm", 2}}},
-      {"/vary/~1payload_mass", {{"uniform", {0}}}}};
+      {"/vary/~1payload_mass", {{"uniform", {0}}}},
+      {"/controllers/1/params_file", "r.json"},  // beside its "params": one or the other
+      {"/controllers/0", {{"name", "pid"}, {"params_file", 3}}}};
   for (const auto& [pointer, value] : mistakes) {
     nlohmann::json bad = good;
     bad[nlohmann::json::json_pointer(pointer)] = value;

@@ -1,6 +1,7 @@
-// bench/campaign/campaign.h: the files a campaign names. Scenarios are found beside the campaign,
-// else in eodbench's data folder (campaigns/README.md, "Files a campaign names"); a copy of an
-// installed campaign loads as the original does.
+// bench/campaign/campaign.h: the files a campaign names. Scenarios and parameter files are found
+// beside the campaign, else in eodbench's data folder (campaigns/README.md, "Files a campaign
+// names"); a controller's "params_file" is read, checked against its law and covered by the
+// campaign's identity; a copy of an installed campaign loads as the original does.
 #include <gtest/gtest.h>
 #include <stdlib.h>
 
@@ -10,8 +11,13 @@
 #include <string>
 
 #include "bench/campaign/campaign.h"
+#include "bench/campaign/results_folder.h"
 #include "bench/io/input_error.h"
 #include "bench/io/json_reader.h"
+#include "bench/io/sha256.h"
+#include "bench/runner/prepared_scenario.h"
+#include "bench/runner/provenance.h"
+#include "bench/runner/run_plan.h"
 #include "tests/bench/scratch_folder.h"
 #include "tests/build_paths.h"
 
@@ -65,6 +71,10 @@ class CampaignFilesTest : public testing::ScratchFolder {
         {"seed", 1},
         {"set", {{"/duration", 0.5}, {"/reference/table", {{{"t", 0}, {"q", {100, 130, 100}}}}}}}};
     return Write("mine/c.json", campaign.dump(2));
+  }
+  fs::path CampaignWithFile(const std::string& law, const std::string& params_file) const {
+    return CampaignWith(
+        {"pid", {{"name", law}, {"label", law + "-file"}, {"params_file", params_file}}});
   }
   // The message of ReadCampaign's InputError for `campaign`.
   static std::string Refusal(const fs::path& campaign) {
@@ -126,6 +136,114 @@ TEST_F(CampaignFilesTest, ACopyOfAnInstalledCampaignLoadsAsTheOriginal) {
     } else {
       EXPECT_EQ(a.identity[k], b.identity[k]);
     }
+  }
+}
+
+TEST_F(CampaignFilesTest, AParameterFileIsWhatTheRunsUseAndPartOfTheIdentity) {
+  const fs::path params = Write("mine/pid.json", R"({"$description": "soft", "kp": 123})");
+  const fs::path file = CampaignWithFile("pid", "pid.json");
+  const Campaign campaign = ReadCampaign(file);
+  const CampaignController& c = campaign.controllers[1];
+  EXPECT_EQ(c.label, "pid-file");
+  EXPECT_EQ(c.params_file, params);
+  EXPECT_EQ(c.parameters, ReadJsonFile(params));
+  const CampaignScenario& exp2 = campaign.scenarios[0];
+  const PreparedScenario prepared =
+      PrepareScenario(ParseScenario(exp2.source, exp2.path.string(), exp2.path.parent_path()));
+  const RunPlan defaults =
+      MakeRunPlan(prepared, CampaignRequest(campaign, campaign.controllers[0]));
+  const RunPlan from_file = MakeRunPlan(prepared, CampaignRequest(campaign, c));
+  for (const RunPlan* plan : {&defaults, &from_file}) {
+    for (const Parameter& p : plan->parameters) {
+      if (p.name != "kp") continue;
+      if (plan == &from_file) {
+        EXPECT_EQ(p.value, std::vector<double>{123.0});
+      } else {
+        EXPECT_NE(p.value, std::vector<double>{123.0});
+      }
+    }
+  }
+  const std::string what = "params file " + ShownPath(params) + " (controller 'pid-file')";
+  bool found = false;
+  for (const auto& [entry, digest] : campaign.identity) {
+    if (entry != what) continue;
+    found = true;
+    EXPECT_EQ(digest, Sha256Hex(ReadJsonFile(params).dump()));
+  }
+  EXPECT_TRUE(found) << what;
+
+  // Reformatted, the same campaign; a value changed, another, and a folder of the first refuses
+  // it naming the file and the controller.
+  Write("mine/pid.json", "{\n  \"kp\": 123,\n  \"$description\": \"soft\"\n}\n");
+  EXPECT_EQ(ReadCampaign(file).hash, campaign.hash);
+  Write("mine/pid.json", R"({"$description": "soft", "kp": 124})");
+  const Campaign edited = ReadCampaign(file);
+  EXPECT_NE(edited.hash, campaign.hash);
+  const fs::path out = folder() / "out";
+  fs::create_directories(out);
+  WriteMeta(out, campaign);
+  const std::string refused = MessageOf<InputError>([&] { ClaimFolder(out, edited); });
+  EXPECT_NE(refused.find("this folder holds the results of another build of c.json: " + what +
+                         " changed ("),
+            std::string::npos)
+      << refused;
+  EXPECT_NE(refused.find("use another --out, or restore what changed"), std::string::npos)
+      << refused;
+}
+
+TEST_F(CampaignFilesTest, AParameterFileIsLookedUpAsScenariosAre) {
+  // Not beside the campaign: the data folder's (here the checkout's parameter sets).
+  const Campaign campaign =
+      ReadCampaign(CampaignWithFile("pid", "scenarios/params/pid-paper.json"));
+  EXPECT_EQ(campaign.controllers[1].params_file, Data() / "scenarios/params/pid-paper.json");
+  EXPECT_EQ(campaign.controllers[1].parameters,
+            ReadJsonFile(Source() / "scenarios/params/pid-paper.json"));
+}
+
+// Every refusal names the campaign file, the entry's field and the parameter file.
+TEST_F(CampaignFilesTest, ABadParameterFileIsRefusedNamingTheCampaignTheFieldAndTheFile) {
+  const std::string field = ": controllers[1].params_file: ";
+  struct Case {
+    std::string law;
+    std::string text;  // of mine/p.json
+    std::string says;  // after "<campaign>: controllers[1].params_file: <mine/p.json>"
+  };
+  const fs::path p = Mine() / "p.json";
+  const Case cases[] = {
+      {"pid", "{\"kp\": ", ": "},  // malformed
+      {"pid", "[1, 2]", " (parameters of 'pid'): top level: expected an object"},
+      {"pid", "{\"kq\": 1}",
+       " (parameters of 'pid'): kq: unknown parameter; known parameters are: "},
+      {"rcsmc", "{\"kp\": 1}", " (parameters of 'rcsmc'): kp: unknown parameter"},  // pid's file
+      {"pid", "{\"kp\": -1}", " (parameters of 'pid'): kp: "},                      // out of range
+      {"pid", "{\"kp\": [1, 2]}", " (parameters of 'pid'): kp: expected"},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.text);
+    Write("mine/p.json", c.text);
+    const fs::path file = CampaignWithFile(c.law, "p.json");
+    const std::string message = Refusal(file);
+    EXPECT_TRUE(message.starts_with(file.string() + field + p.string() + c.says)) << message;
+  }
+  // Missing: both places tried.
+  const fs::path file = CampaignWithFile("pid", "none.json");
+  EXPECT_TRUE(Refusal(file).starts_with(
+      file.string() + field + "no parameter file 'none.json': not at " +
+      (Mine() / "none.json").string() + " (beside the campaign) nor in eodbench's data folder at " +
+      (Data() / "none.json").string()))
+      << Refusal(file);
+  // Not a path, both "params" and "params_file", a law without parameters.
+  Write("mine/p.json", "{\"kp\": 1}");
+  for (const auto& [entry, says] : std::vector<std::pair<nlohmann::json, std::string>>{
+           {{{"name", "pid"}, {"params_file", 3}}, "expected the path of a parameter file"},
+           {{{"name", "pid"}, {"params_file", "p.json"}, {"params", {{"kp", 1}}}},
+            "give the parameters in \"params\" or in a \"params_file\", not both"},
+           {{{"name", "replay"}, {"params_file", "p.json"}}, "the replay controller has no "}}) {
+    SCOPED_TRACE(entry.dump());
+    const fs::path bad = CampaignWith({"pid", entry});
+    const std::string message = Refusal(bad);
+    EXPECT_TRUE(message.starts_with(bad.string() + field)) << message;
+    EXPECT_NE(message.find(says), std::string::npos) << message;
   }
 }
 
