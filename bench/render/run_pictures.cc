@@ -91,9 +91,17 @@ Image RunSequence(ArmRenderer& renderer, const Trace& trace, const RunLabels& la
     sequence.reference_path.push_back(trace.qd[row]);
   }
   sequence.reference_pose = trace.qd[rows.back()];
-  return renderer.RenderSequence(
-      sequence, RunCaption(labels, list + " s",
-                           "green: end effector path; blue: its reference (dots at the instants)"));
+  Caption caption = RunCaption(
+      labels, list + " s",
+      rows.size() == 1 ? "green ghost: the reference pose"
+                       : "green: end effector path; blue: its reference (dots at the instants)");
+  caption.lines.emplace_back("tool off ref.", ToolOffsetText(renderer, trace, rows.back()));
+  return renderer.RenderSequence(sequence, caption);
+}
+
+std::string ToolOffsetText(ArmRenderer& renderer, const Trace& trace, size_t row) {
+  const Vec3 offset = renderer.EndEffector(trace.q[row]) - renderer.EndEffector(trace.qd[row]);
+  return FormatFixed(1000.0 * offset.norm(), 1) + " mm at " + Fixed(trace.t[row]) + " s";
 }
 
 }  // namespace eodbench

@@ -44,9 +44,15 @@ size_t WriteRunFrames(ArmRenderer& renderer, const Trace& trace, const RunLabels
 
 // Fig. 19: the arm at the rows nearest `times` (s, increasing, non-empty) in one image, the
 // end effector's path between the first and last of them, its reference path (dashed) with a
-// dot at each instant, and a ghost at the last instant's reference.
+// dot at each instant, and a ghost at the last instant's reference. The caption also says how
+// far the end effector is from where its reference puts it at the last instant
+// (ToolOffsetText), which is what tells sequences of controllers that move alike apart.
 Image RunSequence(ArmRenderer& renderer, const Trace& trace, const RunLabels& labels,
                   std::span<const double> times);
+
+// "<d> mm at <t> s": the distance between the end effector at row `row`'s q and at its qd (mm,
+// one decimal), and the row's time (s, two decimals).
+std::string ToolOffsetText(ArmRenderer& renderer, const Trace& trace, size_t row);
 
 }  // namespace eodbench
 

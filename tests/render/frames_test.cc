@@ -3,10 +3,12 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <set>
 #include <string>
 
+#include "bench/io/format.h"
 #include "bench/render/arm_renderer.h"
 #include "bench/render/frame_schedule.h"
 #include "bench/render/image.h"
@@ -47,6 +49,27 @@ TEST(FrameTimes, NearestRowAndFileNames) {
   EXPECT_EQ(NearestRow(trace, 9.0), 3u);
   EXPECT_EQ(FrameFileName(0), "frame_00000.png");
   EXPECT_EQ(FrameFileName(1234), "frame_01234.png");
+}
+
+// A sequence's caption says how far the tool is from where its reference puts it: a yaw error
+// of dq1 moves it along a chord 2 r sin(dq1 / 2) of its circle about the base (r its distance
+// from the vertical axis), which the text gives in mm.
+TEST(RunSequence, TheToolOffsetIsTheChordOfAYawError) {
+  const Scenario scenario = testing::ShortScenario(1.0);
+  const ModelPtr model = LoadModel(scenario.model);
+  ArmRenderer renderer(*model, testing::Sized(64, 48));
+  Trace trace;
+  const Vec3 reference(1.48, 2.0, 1.92);  // rad: about exp3's third step's target
+  trace.t = {0.0, 0.25};
+  trace.qd = {reference, reference};
+  Vec3 off = reference;
+  off[0] += 3.0 * M_PI / 180.0;
+  trace.q = {reference, off};
+  EXPECT_EQ(ToolOffsetText(renderer, trace, 0), "0.0 mm at 0.00 s");
+  const Vec3 tool = renderer.EndEffector(reference);
+  const double chord_mm = 2000.0 * std::hypot(tool[0], tool[1]) * std::sin(1.5 * M_PI / 180.0);
+  EXPECT_GT(chord_mm, 10.0);  // a visible distance: the arm reaches out
+  EXPECT_EQ(ToolOffsetText(renderer, trace, 1), FormatFixed(chord_mm, 1) + " mm at 0.25 s");
 }
 
 TEST(RunFrames, ValidPngsOfTheRequestedSizeAndCountAndNotBlank) {
