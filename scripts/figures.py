@@ -2,11 +2,21 @@
 """The paper's figures, redrawn from eodbench's run traces and tables (matplotlib).
 
 For every experiment found in --traces (files <exp>-<controller>.csv, as written by
-`eodbench run --trace`), into --out, each as .png and .svg:
+`eodbench run --trace` or `eodbench tables --traces`), into --out, each as .png and .svg:
 
   <exp>-positions   joint angles with their references          (paper Figs. 5, 10, 15)
   <exp>-velocities  joint rates; the reference's where it is smooth (Figs. 6, 11, 16)
   <exp>-errors      tracking errors e = qd - q                     (Figs. 7, 12, 17)
+  <exp>-errors-zoom the same errors, the y axis set by the errors after the transients (from
+                    2 s after each step of 0.5 deg or more; a whole segment that starts on its
+                    reference): the slews leave the axis, what follows them is on a scale of
+                    tenths of a degree; a knock's pulse (from --tables) shaded on its joint
+  <exp>-steady      the steady state: e over the last 2 s of each segment of the reference
+                    (the window of the limit_cycle metric, bench/metrics/README.md: a segment
+                    starts at t = 0 and at every jump of the reference of more than 0.5 deg;
+                    exp1's smooth reference is one segment, so its last 2 s), a row per joint,
+                    a column per segment, the y axis set by those windows alone, so that each
+                    controller's limit cycle and offset are visible
   <exp>-voltages    control voltages, as held between samples      (Figs. 8, 13, 18)
   <exp>-gains       ABFTSMC's adaptive gains alpha, beta, eta, K on a log axis, with the
                     projection bounds each is held to (dashed; from the parameters in
@@ -14,16 +24,26 @@ For every experiment found in --traces (files <exp>-<controller>.csv, as written
   <exp>-bars        RMSE and IAE per joint and controller, with the paper's values beside
                     ours when the tables have them                 (Figs. 9, 14, 20;
                     only with --tables)
+  precision-suite   the precision suite (the tables' section of kind "precision", when one of
+                    its scenarios is among the experiments drawn; only with --tables): per
+                    scenario the steady RMSE and limit cycle per joint (deg) and the tool's
+                    limit cycle (mm), and each knock's peak deviation (deg), a bar per controller
 
-Trace columns (bench/runner/simulation.h, TraceCsv): t,qd1..3,q1..3,u1..3,dq1..3,qm1..3,
-dqm1..3,sample, then the controller's signals (ABFTSMC: alpha_hat1.., beta_hat1..,
-eta_hat1.., k_hat1..). Degrees, deg/s, volts, seconds.
+Every legend sits in a row of its own above the panels, clear of the data.
+
+Trace columns (the base columns of bench/runner/simulation.h's TraceCsv): t,qd1..3,q1..3,u1..3,
+dq1..3,qm1..3,dqm1..3,sample, in degrees, deg/s, volts and seconds, then the controller's
+signals (ABFTSMC: alpha_hat1.., beta_hat1.., eta_hat1.., k_hat1..), which are read through
+signal() alone.
 
 Tables (eodbench tables): {"experiments": {"exp1": {"pid": {"joints": [{"rmse_10s",
-"iae_paper", ...}, ...]}, "abftsmc": {"parameters": {"alpha0", ..., "gain_min_factor", ...},
-...}}}, "paper_of": {"real-arm-exp1": "exp1", ...}, "paper": {"exp1": {"rmse": {"pid": [3
-values]}, "iae": {...}}}}; a missing --tables file
-only drops the bar charts and the gains' bounds (with a note), a malformed one is an error.
+"iae_paper", "steady_rmse", "limit_cycle", "disturbances": [{"start", "end",
+"peak_deviation"}], ...}, ...], "tool": {"tool_limit_cycle"}}, "abftsmc": {"parameters":
+{"alpha0", ..., "gain_min_factor", ...}, ...}}}, "sections": [{"kind": "precision",
+"scenarios": [...]}], "paper_of": {"real-arm-exp1": "exp1", ...}, "paper": {"exp1": {"rmse":
+{"pid": [3 values]}, "iae": {...}}}, "metrics": {"<key>": {"unit"}}}; a missing --tables file
+only drops the bar charts, the knocks' shading and the gains' bounds (with a note), a malformed
+one is an error.
 
 --figures (e.g. gains) and --formats (png or svg) restrict a run to some of the figures and
 formats, for a quick look or a test. Each file is then the one a full run writes, but for an SVG
@@ -130,6 +150,13 @@ def read_trace(path):
     return {name: data[:, k] for k, name in enumerate(header)}
 
 
+def signal(trace, law, name):
+    """The column of controller `law`'s signal `name` (e.g. "alpha_hat1") in `trace`, or None
+    if the trace has none. The one place that knows how a controller's signal columns are
+    named in a trace's header: every figure reads a signal through it."""
+    return trace.get(name)
+
+
 def find_traces(folder):
     """{experiment: {controller: path}} from <exp>-<controller>.csv files."""
     if not os.path.isdir(folder):
@@ -222,6 +249,12 @@ PER_JOINT = "per joint"            # a panel per joint, a line per controller, t
 PER_CONTROLLER = "per controller"  # a panel per controller, a line per joint
 PER_GAIN = "per gain"              # a panel per ABFTSMC gain present, a line per joint
 
+# The windows of the metrics (bench/metrics/README.md), which the zoomed figures are set by.
+SKIP_E0_DEG = 0.5  # a segment starting closer than this to its reference has no transient
+TRANSIENT_S = 2.0  # a step's transient, at most (the steady window of a step that never settles)
+LIMIT_CYCLE_WINDOW_S = 2.0  # the limit cycle is over each segment's last 2 s
+MIN_ZOOM_SPAN_DEG = 0.05  # a zoomed axis spans at least this (about half an encoder count)
+
 
 @dataclasses.dataclass(frozen=True)
 class Figure:
@@ -239,10 +272,16 @@ class Figure:
     zero_line: bool = False
     held: bool = False  # changes only at control samples: drawn as held between them
     ylim: Optional[tuple] = None
+    zoom: bool = False  # y limits from the values after the transients (zoom_limits)
+    pulses: bool = False  # the knocks' torque pulses shaded on the joint they hit
     log: bool = False
     panel_height: float = 2.5  # in
     extra_height: float = 0.0  # in, title and axis labels
-    legend: dict = dataclasses.field(default_factory=lambda: {"loc": "best"})
+    legend_columns: Optional[int] = None  # entries per legend row (default: all in one)
+
+
+def tracking_error(trace, j):
+    return trace[f"qd{j}"] - trace[f"q{j}"]
 
 
 FIGURES = [
@@ -251,17 +290,109 @@ FIGURES = [
     Figure("velocities", "joint velocities", PER_JOINT, lambda tr, j, _: tr[f"dq{j}"],
            "$\\dot q_{j}$ (deg/s)", reference=lambda tr, j: reference_rate(tr, j), needs="dq"),
     Figure("errors", "tracking errors $e = q_d - q$", PER_JOINT,
-           lambda tr, j, _: tr[f"qd{j}"] - tr[f"q{j}"], "$e_{j}$ (deg)", zero_line=True),
+           lambda tr, j, _: tracking_error(tr, j), "$e_{j}$ (deg)", zero_line=True, pulses=True),
+    Figure("errors-zoom", "tracking errors past the transients (zoomed: the slews leave the "
+           "axis)", PER_JOINT,
+           lambda tr, j, _: tracking_error(tr, j), "$e_{j}$ (deg)", zero_line=True, zoom=True,
+           pulses=True),
     # The paper shows each law's own voltages.
     Figure("voltages", "control voltages", PER_CONTROLLER, lambda tr, j, _: tr[f"u{j}"],
            "u (V)", line_label="$u_{j}$", linewidth=0.9, held=True, ylim=(-13, 13),
-           panel_height=2.3, extra_height=0.8, legend={"loc": "upper right", "ncol": 3}),
+           panel_height=2.3, extra_height=0.8),
     # On a log axis the projection bounds, 1/10 and 10 times the initial value, sit
     # symmetrically about it: a gain pinned to one shows as a flat line on the dashes.
-    Figure("gains", "ABFTSMC adaptive gains", PER_GAIN, lambda tr, j, family: tr[f"{family}{j}"],
+    Figure("gains", "ABFTSMC adaptive gains", PER_GAIN,
+           lambda tr, j, family: signal(tr, "abftsmc", f"{family}{j}"),
            "{symbol}", linewidth=1.1, log=True, panel_height=2.2, extra_height=0.8),
 ]
 JOINT_SHADES = ("#1b9e77", "#d95f02", "#7570b3")  # per joint, where lines are joints
+PULSE_SHADE = "#f2c14e"  # a knock's torque pulse
+
+
+def canvas(rows, columns, panel_height, width=8.0, extra_height=0.0, legend_rows=1,
+           width_ratios=None, sharex=False, sharey_rows=False, full_rows=()):
+    """A figure with a row of its own for the legend (legend_row) above a rows x columns grid of
+    panels: (figure, legend axis, 2-D array of axes). A row in `full_rows` is one panel across
+    every column (at [row, 0]; the row's other cells are None)."""
+    legend_height = 0.22 * legend_rows + 0.1
+    figure = plt.figure(figsize=(width, legend_height + panel_height * rows + extra_height),
+                        constrained_layout=True)
+    grid = figure.add_gridspec(rows + 1, columns,
+                               height_ratios=[legend_height] + [panel_height] * rows,
+                               width_ratios=width_ratios)
+    legend_axis = figure.add_subplot(grid[0, :])
+    legend_axis.set_axis_off()
+    axes = np.full((rows, columns), None, dtype=object)
+    for r in range(rows):
+        for c in range(1 if r in full_rows else columns):
+            share_x = axes[0, c] if sharex and r > 0 else None
+            share_y = axes[r, 0] if sharey_rows and c > 0 else None
+            cell = grid[r + 1, :] if r in full_rows else grid[r + 1, c]
+            axes[r, c] = figure.add_subplot(cell, sharex=share_x, sharey=share_y)
+            if sharex and r < rows - 1:
+                axes[r, c].tick_params(labelbottom=False)
+    return figure, legend_axis, axes
+
+
+def legend_row(legend_axis, axes, columns=None):
+    """Every labelled line or bar of `axes`, each label once, as one legend in `legend_axis`
+    (canvas's row above the panels), so that no legend covers data."""
+    handles, labels = [], []
+    for axis in np.ravel(axes):
+        if axis is None:
+            continue
+        for handle, text in zip(*axis.get_legend_handles_labels()):
+            if text not in labels:
+                handles.append(handle)
+                labels.append(text)
+    if handles:
+        legend_axis.legend(handles, labels, loc="center", ncol=columns or len(labels),
+                           frameon=False, fontsize="small", borderaxespad=0.0)
+
+
+def segments(trace, j):
+    """Joint j's segments of the reference as (first row, last row): one from the first row and
+    one from every row where qd_j jumps by more than STEP_JUMP_DEG, as the metrics cut them."""
+    starts = np.r_[0, np.flatnonzero(np.abs(np.diff(trace[f"qd{j}"])) > STEP_JUMP_DEG) + 1]
+    ends = np.r_[starts[1:] - 1, len(trace["t"]) - 1]
+    return list(zip(starts.tolist(), ends.tolist()))
+
+
+def limit_cycle_windows(trace, j):
+    """[(t0, t1)]: the last LIMIT_CYCLE_WINDOW_S of each of joint j's segments (the whole segment
+    if it is shorter), the window of the limit_cycle metric."""
+    t = trace["t"]
+    return [(max(t[b], t[last] - LIMIT_CYCLE_WINDOW_S), t[last]) for b, last in segments(trace, j)]
+
+
+def after_transients(trace, j):
+    """The rows of joint j past its transients: a segment that starts within SKIP_E0_DEG of its
+    reference entirely, any other from TRANSIENT_S after its start."""
+    t, e = trace["t"], tracking_error(trace, j)
+    keep = np.zeros(len(t), dtype=bool)
+    for b, last in segments(trace, j):
+        rows = slice(b, last + 1)
+        keep[rows] = True if abs(e[b]) < SKIP_E0_DEG else t[rows] >= t[b] + TRANSIENT_S
+    return keep
+
+
+def padded_limits(values):
+    """y limits around `values` and 0, padded by a tenth, at least MIN_ZOOM_SPAN_DEG wide."""
+    values = np.asarray(values, dtype=float)
+    values = values[np.isfinite(values)]
+    low, high = (min(values.min(), 0.0), max(values.max(), 0.0)) if values.size else (-1.0, 1.0)
+    if high - low < MIN_ZOOM_SPAN_DEG:
+        middle = (high + low) / 2
+        low, high = middle - MIN_ZOOM_SPAN_DEG / 2, middle + MIN_ZOOM_SPAN_DEG / 2
+    pad = 0.1 * (high - low)
+    return low - pad, high + pad
+
+
+def zoom_limits(figure, lines):
+    """y limits of a zoomed panel: the drawn values past the transients of every line."""
+    values = [figure.value(trace, j, family)[after_transients(trace, j)]
+              for trace, j, family, _ in lines]
+    return padded_limits(np.concatenate(values) if values else [])
 
 
 def panels(figure, traces):
@@ -284,28 +415,32 @@ def panels(figure, traces):
     trace = traces.get("abftsmc")
     if trace is None:
         return []
-    return [(family, joint_lines(trace, family))
-            for family, _ in GAIN_FAMILIES if all(f"{family}{j}" in trace for j in JOINTS)]
+    return [(family, joint_lines(trace, family)) for family, _ in GAIN_FAMILIES
+            if all(signal(trace, "abftsmc", f"{family}{j}") is not None for j in JOINTS)]
 
 
-def plot(figure, experiment, traces, bounds, out, written, formats=FORMATS):
+def plot(figure, experiment, traces, bounds, pulses, out, written, formats=FORMATS):
     """Draws `figure` of `experiment`; returns whether it had anything to draw.
 
     bounds: {gain family: [(low, high) per joint]}, ABFTSMC's projection bounds, or None.
+    pulses: {joint: [(start, end)]}, the knocks' torque pulses, or None.
     """
     rows = panels(figure, traces)
     if not rows:
         return False
-    canvas, axes = plt.subplots(len(rows), 1,
-                                figsize=(8.0, figure.panel_height * len(rows) + figure.extra_height),
-                                sharex=True, constrained_layout=True, squeeze=False)
+    canvas_figure, legend_axis, axes = canvas(len(rows), 1, figure.panel_height,
+                                              extra_height=figure.extra_height, sharex=True)
     title = figure.title
     if figure.layout == PER_GAIN and bounds:
         title += " (dashed: the projection bounds)"
-    canvas.suptitle(f"{experiment}: {title}")
+    canvas_figure.suptitle(f"{experiment}: {title}")
     symbols = dict(GAIN_FAMILIES)
     first = traces[ordered(traces)[0]]
     for (key, lines), axis in zip(rows, axes[:, 0]):
+        if figure.pulses and pulses:
+            for start, end in pulses.get(key, []):
+                axis.axvspan(start, end, color=PULSE_SHADE, alpha=0.5, linewidth=0,
+                             label="knock (torque pulse)")
         if figure.reference is not None:
             keep = thin(len(first["t"]))
             axis.plot(first["t"][keep], figure.reference(first, key)[keep], "k--",
@@ -333,10 +468,55 @@ def plot(figure, experiment, traces, bounds, out, written, formats=FORMATS):
             axis.set_yscale("log")
         if figure.ylim:
             axis.set_ylim(*figure.ylim)
+        if figure.zoom:
+            axis.set_ylim(*zoom_limits(figure, lines))
         axis.grid(True, alpha=0.3)
-    axes[0, 0].legend(fontsize="small", **figure.legend)
+    legend_row(legend_axis, axes, figure.legend_columns)
     axes[-1, 0].set_xlabel("t (s)")
-    save(canvas, out, f"{experiment}-{figure.name}", written, formats)
+    save(canvas_figure, out, f"{experiment}-{figure.name}", written, formats)
+    return True
+
+
+def plot_steady(experiment, traces, out, written, formats=FORMATS):
+    """<exp>-steady: each controller's error over the last 2 s of every segment of the reference,
+    a row per joint (one y axis per row, set by these windows alone), a column per segment."""
+    controllers = ordered(traces)
+    first = traces[controllers[0]]
+    windows = {j: limit_cycle_windows(first, j) for j in JOINTS}
+    columns = max(len(w) for w in windows.values())
+    figure, legend_axis, axes = canvas(len(JOINTS), columns, 2.0,
+                                       width=8.0 if columns == 1 else min(2.9 * columns, 12.0),
+                                       extra_height=0.4, sharey_rows=True)
+    figure.suptitle(f"{experiment}: steady state, $e = q_d - q$ over each segment's last 2 s "
+                    "(the limit cycle's window)")
+    for r, j in enumerate(JOINTS):
+        row_values = []
+        for c in range(columns):
+            axis = axes[r, c]
+            if c >= len(windows[j]):
+                axis.set_visible(False)
+                continue
+            t0, t1 = windows[j][c]
+            for controller in controllers:
+                trace = traces[controller]
+                inside = (trace["t"] >= t0) & (trace["t"] <= t1)
+                if not inside.any():
+                    continue  # a run that ended (diverged) before this window
+                error = tracking_error(trace, j)[inside]
+                row_values.append(error)
+                axis.plot(trace["t"][inside], error, color=colour(controller), linewidth=1.0,
+                          label=label(controller))
+            axis.axhline(0.0, color="k", linewidth=0.6)
+            axis.set_title(f"$q_{j}$, {t0:.1f}–{t1:.1f} s", fontsize="small", loc="left")
+            axis.grid(True, alpha=0.3)
+            if c > 0:
+                axis.tick_params(labelleft=False)
+            if r == len(JOINTS) - 1 or c >= len(windows[JOINTS[r + 1]]):
+                axis.set_xlabel("t (s)")
+        axes[r, 0].set_ylabel(f"$e_{j}$ (deg)")
+        axes[r, 0].set_ylim(*padded_limits(np.concatenate(row_values) if row_values else []))
+    legend_row(legend_axis, axes)
+    save(figure, out, f"{experiment}-steady", written, formats)
     return True
 
 
@@ -437,11 +617,11 @@ def plot_bars(experiment, tables, path, out, written, formats=FORMATS):
     controllers = ordered(tables["experiments"].get(experiment, {}).keys())
     if not controllers:
         return False
-    figure, axes = plt.subplots(1, 2, figsize=(10.0, 4.2), constrained_layout=True)
+    figure, legend_axis, axes = canvas(1, 2, 3.6, width=10.0, extra_height=0.4, legend_rows=2)
     figure.suptitle(f"{experiment}: RMSE and IAE over the first 10 s, per joint "
                     "(solid: ours, hatched: paper)")
     for axis, (metric, paper_metric), unit in zip(
-            axes, BAR_METRICS, ("deg", "deg·s$^{1/2}$")):
+            axes[0], BAR_METRICS, ("deg", "deg·s$^{1/2}$")):
         series = []
         for controller in controllers:
             ours = table_values(tables, path, experiment, controller, metric)
@@ -466,12 +646,159 @@ def plot_bars(experiment, tables, path, out, written, formats=FORMATS):
         axis.set_xticks(x, [f"$q_{j}$" for j in JOINTS])
         axis.set_ylabel(f"{BAR_LABELS[metric]} ({unit})")
         axis.grid(True, axis="y", alpha=0.3)
-    axes[0].legend(loc="best", fontsize="x-small")
+    legend_row(legend_axis, axes, columns=4)
     save(figure, out, f"{experiment}-bars", written, formats)
     return True
 
 
-FIGURE_NAMES = tuple(figure.name for figure in FIGURES) + ("bars",)
+# The precision suite's figure: per scenario, these metrics per joint (bars per joint), then the
+# tool's; the unit of each from the tables' "metrics" when they list it, else this one.
+PRECISION_JOINT_METRICS = (("steady_rmse", "steady RMSE", "deg"),
+                           ("limit_cycle", "limit cycle, p-p", "deg"))
+PRECISION_TOOL_METRIC = ("tool_limit_cycle", "tool limit cycle", "mm")
+PEAK_DEVIATION = ("peak_deviation", "peak deviation", "deg")
+
+
+def unit_of(tables, metric, default):
+    """The unit the tables give `metric` ("metrics": {key: {"unit"}}), else `default`."""
+    listed = tables.get("metrics")
+    entry = listed.get(metric) if isinstance(listed, dict) else None
+    unit = entry.get("unit") if isinstance(entry, dict) else None
+    return unit if isinstance(unit, str) and unit else default
+
+
+def precision_suite(tables, path, experiments):
+    """The precision suite's numbers, read (and checked) before anything is drawn: None if no
+    scenario of the tables' "precision" section is among `experiments`, else {"scenarios":
+    [(scenario, {controller: {"joints": {metric: [3 values]}, "tool": value}})], "knocks":
+    [(scenario, [(joint, start, end, {controller: peak deviation})])]}; a missing value (a
+    metric that has none, e.g. no steady window) is NaN, and draws no bar."""
+    suite = []
+    sections = tables.get("sections")
+    for section in sections if isinstance(sections, list) else []:
+        if isinstance(section, dict) and section.get("kind") == "precision":
+            suite += [s for s in section.get("scenarios", []) if s in experiments and s not in suite]
+    if not suite:
+        return None
+
+    def number(value, where):
+        if value is None:
+            return math.nan
+        if isinstance(value, bool) or not isinstance(value, (int, float)):
+            raise InputError(f"{path}: {where}: expected a number or null, got {value!r}")
+        return float(value)
+
+    scenarios, knocks = [], []
+    for scenario in suite:
+        runs = {}
+        pulses = {}
+        for controller in ordered(tables["experiments"].get(scenario, {}).keys()):
+            where = f"experiments.{scenario}.{controller}"
+            entry = tables["experiments"][scenario][controller]
+            joints = entry.get("joints") if isinstance(entry, dict) else None
+            if not isinstance(joints, list) or len(joints) != len(JOINTS) or \
+                    not all(isinstance(joint, dict) for joint in joints):
+                raise InputError(f"{path}: {where}.joints: expected a list of 3 joint objects")
+            tool = entry.get("tool")
+            tool_value = tool.get(PRECISION_TOOL_METRIC[0]) if isinstance(tool, dict) else None
+            runs[controller] = {
+                "joints": {metric: [number(joint.get(metric), f"{where}.joints[{k}].{metric}")
+                                    for k, joint in enumerate(joints)]
+                           for metric, _, _ in PRECISION_JOINT_METRICS},
+                "tool": number(tool_value, f"{where}.tool.{PRECISION_TOOL_METRIC[0]}")}
+            for k, joint in enumerate(joints):
+                listed = joint.get("disturbances", [])
+                if not isinstance(listed, list):
+                    raise InputError(f"{path}: {where}.joints[{k}].disturbances: expected a list")
+                for n, pulse in enumerate(listed):
+                    at = f"{where}.joints[{k}].disturbances[{n}]"
+                    if not isinstance(pulse, dict):
+                        raise InputError(f"{path}: {at}: expected an object")
+                    key = (k + 1, number(pulse.get("start"), f"{at}.start"),
+                           number(pulse.get("end"), f"{at}.end"))
+                    pulses.setdefault(key, {})[controller] = number(
+                        pulse.get(PEAK_DEVIATION[0]), f"{at}.{PEAK_DEVIATION[0]}")
+        scenarios.append((scenario, runs))
+        if pulses:
+            knocks.append((scenario, [(j, start, end, peaks) for (j, start, end), peaks
+                                      in sorted(pulses.items(), key=lambda item: item[0][1])]))
+    return {"scenarios": scenarios, "knocks": knocks}
+
+
+def knock_pulses(tables, experiment):
+    """{joint: [(start, end)]}: the torque pulses the tables record for `experiment`'s runs (the
+    same for every controller; checked by precision_suite), or None."""
+    pulses = {}
+    for entry in tables["experiments"].get(experiment, {}).values():
+        joints = entry.get("joints") if isinstance(entry, dict) else None
+        for j, joint in zip(JOINTS, joints if isinstance(joints, list) else []):
+            for pulse in joint.get("disturbances", []) if isinstance(joint, dict) else []:
+                if isinstance(pulse, dict) and all(
+                        isinstance(pulse.get(k), (int, float)) for k in ("start", "end")):
+                    span = (float(pulse["start"]), float(pulse["end"]))
+                    if span not in pulses.setdefault(j, []):
+                        pulses[j].append(span)
+    return pulses or None
+
+
+def grouped_bars(axis, groups, values, controllers, gid):
+    """A group of bars per entry of `groups` (tick labels), a bar per controller in each, its
+    values[controller][group] (NaN: no bar); a controller's label once, for the legend row. Each
+    bar is named bar-<gid>-<controller>-<group index> in an SVG."""
+    width = 0.8 / max(len(controllers), 1)
+    x = np.arange(len(groups))
+    for slot, controller in enumerate(controllers):
+        heights = np.asarray(values[controller], dtype=float)
+        drawn = np.isfinite(heights)
+        bars = axis.bar((x - 0.4 + (slot + 0.5) * width)[drawn], heights[drawn], width,
+                        color=colour(controller), label=label(controller))
+        for patch, k in zip(bars.patches, np.flatnonzero(drawn)):
+            patch.set_gid(f"bar-{gid}-{controller}-{k}")
+    axis.set_xticks(x, groups)
+    axis.set_ylim(bottom=0.0)
+    axis.grid(True, axis="y", alpha=0.3)
+
+
+def plot_precision(suite, tables, out, written, formats=FORMATS):
+    """precision-suite: precision_suite's numbers as bars, a row per scenario (steady RMSE and
+    limit cycle per joint, the tool's limit cycle) and a row per knocked scenario (each pulse's
+    peak deviation)."""
+    scenarios, knocks = suite["scenarios"], suite["knocks"]
+    rows = len(scenarios) + len(knocks)
+    figure, legend_axis, axes = canvas(rows, 3, 2.1, width=11.0, extra_height=0.4,
+                                       width_ratios=[3.0, 3.0, 1.3],
+                                       full_rows=range(len(scenarios), rows))
+    figure.suptitle("The precision suite: what separates the controllers after the transients")
+    joint_groups = [f"$q_{j}$" for j in JOINTS]
+    for r, (scenario, runs) in enumerate(scenarios):
+        controllers = list(runs)
+        for c, (metric, name, unit) in enumerate(PRECISION_JOINT_METRICS):
+            axis = axes[r, c]
+            grouped_bars(axis, joint_groups, {k: runs[k]["joints"][metric] for k in controllers},
+                         controllers, f"{scenario}-{metric}")
+            axis.set_ylabel(f"{name} ({unit_of(tables, metric, unit)})")
+            axis.set_title(scenario, fontsize="small", loc="left")
+        metric, name, unit = PRECISION_TOOL_METRIC
+        axis = axes[r, 2]
+        grouped_bars(axis, ["tool"], {k: [runs[k]["tool"]] for k in controllers}, controllers,
+                     f"{scenario}-{metric}")
+        axis.set_ylabel(f"{name} ({unit_of(tables, metric, unit)})")
+    for r, (scenario, pulses) in enumerate(knocks, start=len(scenarios)):
+        axis = axes[r, 0]
+        controllers = ordered({c for _, _, _, peaks in pulses for c in peaks})
+        groups = [f"$q_{j}$, {start:g}–{end:g} s" for j, start, end, _ in pulses]
+        metric, name, unit = PEAK_DEVIATION
+        grouped_bars(axis, groups, {c: [peaks.get(c, math.nan) for _, _, _, peaks in pulses]
+                                    for c in controllers}, controllers, f"{scenario}-{metric}")
+        axis.set_ylabel(f"{name} ({unit_of(tables, metric, unit)})")
+        axis.set_title(f"{scenario}: each knock's largest |e| on the joint it hits, until the "
+                       "next knock", fontsize="small", loc="left")
+    legend_row(legend_axis, axes)
+    save(figure, out, "precision-suite", written, formats)
+    return True
+
+
+FIGURE_NAMES = tuple(figure.name for figure in FIGURES) + ("steady", "bars", "precision-suite")
 
 
 def chosen(listed, known, option):
@@ -521,18 +848,20 @@ def main(argv):
         if arguments.tables:
             if os.path.exists(arguments.tables):
                 tables = read_tables(arguments.tables)
-            elif "bars" in selected:
+            elif "bars" in selected or "precision-suite" in selected:
                 print(f"figures.py: {arguments.tables} does not exist: no bar charts",
                       file=sys.stderr)
         # Everything is read before anything is written.
         loaded = {e: {c: read_trace(p) for c, p in found[e].items()} for e in experiments}
-        bounds = {}
+        bounds, pulses, suite = {}, {}, None
         if tables is not None:
             for e in experiments:
                 for c in tables["experiments"].get(e, {}):
                     for metric, _ in BAR_METRICS:
                         table_values(tables, arguments.tables, e, c, metric)
                 bounds[e] = gain_bounds(tables, arguments.tables, e)
+            suite = precision_suite(tables, arguments.tables, experiments)
+            pulses = {e: knock_pulses(tables, e) for e in experiments}
         for e in experiments:
             if "gains" in selected and "abftsmc" in loaded[e] and bounds.get(e) is None:
                 print(f"figures.py: no experiments.{e}.abftsmc.parameters in --tables: the gains "
@@ -553,10 +882,14 @@ def main(argv):
         traces = loaded[experiment]
         for figure in FIGURES:
             if figure.name in selected:
-                plot(figure, experiment, traces, bounds.get(experiment), arguments.out, written,
-                     formats)
+                plot(figure, experiment, traces, bounds.get(experiment), pulses.get(experiment),
+                     arguments.out, written, formats)
+        if "steady" in selected:
+            plot_steady(experiment, traces, arguments.out, written, formats)
         if tables is not None and "bars" in selected:
             plot_bars(experiment, tables, arguments.tables, arguments.out, written, formats)
+    if suite is not None and "precision-suite" in selected:
+        plot_precision(suite, tables, arguments.out, written, formats)
     for path in written:
         print(path)
     return 0

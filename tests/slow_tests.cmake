@@ -9,6 +9,8 @@ set(eodbench_slow_tests
   FiguresScript.RegeneratingWritesTheSameBytes
   FiguresScript.WithoutTablesOnlyTheBarChartsAreMissing
   FiguresScript.TheGainsFigureShowsTheProjectionBoundsFromTheTables
+  FiguresScript.WithoutGainColumnsThereIsNoGainsFigure
+  FiguresScript.ThePrecisionSuiteHasABarPerValueOfTheTables
   SweepCli.MergedShardsEqualTheOneMachineRun
   ExitCodes.AFullDiskAtTheFiguresIsExit2WithTheDataComplete
   SmallFindings.InterruptedTablesLeavesNoEmptyTracesFolder

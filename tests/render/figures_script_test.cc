@@ -44,7 +44,8 @@ std::set<std::string> Files(const fs::path& dir) {
 std::set<std::string> Expected(const std::string& experiment, bool gains, bool bars,
                                const std::vector<std::string>& extensions = {".png", ".svg"}) {
   std::set<std::string> names;
-  std::vector<std::string> figures = {"positions", "velocities", "errors", "voltages"};
+  std::vector<std::string> figures = {"positions",   "velocities", "errors",
+                                      "errors-zoom", "voltages",   "steady"};
   if (gains) figures.push_back("gains");
   if (bars) figures.push_back("bars");
   for (const std::string& figure : figures) {
@@ -219,6 +220,66 @@ TEST_F(FiguresScript, EveryControllerGetsItsOwnColour) {
                      " /usr/bin/python3 -c \"" + check + "\" 2>&1");
   EXPECT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("distinct"), std::string::npos) << r.output;
+}
+
+// The zoomed figures are set by the steady part of the error, never by the slews: on a made-up
+// trace with two 20 deg steps, each followed by a slew and then a 0.1 deg limit cycle, the
+// windows are each segment's last 2 s (the limit_cycle metric's: from 2 s before its last row)
+// and the zoom spans the cycle.
+TEST_F(FiguresScript, TheSteadyWindowsAndTheZoomLeaveTheSlewsOut) {
+  const std::string check =
+      "import sys; sys.path.insert(0, '" + std::string(build_paths::SourceDir()) +
+      "/scripts'); import figures, numpy as np\n"
+      "t = np.round(np.arange(0, 10.0005, 0.001), 3)\n"
+      "qd = np.where(t < 4, 100.0, 120.0)\n"
+      "since = t - np.where(t < 4, 0, 4)\n"
+      "e = np.where(since < 1.5, 20 * (1 - since / 1.5), 0.1 * np.sin(40 * t))\n"
+      "tr = {'t': t, 'qd1': qd, 'q1': qd - e}\n"
+      "w = figures.limit_cycle_windows(tr, 1)\n"
+      "assert np.allclose(w, [(1.999, 3.999), (8.0, 10.0)]), w\n"
+      "low, high = figures.padded_limits(figures.tracking_error(tr, 1)"
+      "[figures.after_transients(tr, 1)])\n"
+      "assert -0.13 < low < -0.1 and 0.1 < high < 0.13, (low, high)\n"
+      "print('steady part only')\n";
+  const testing::Outcome r = testing::Shell("/usr/bin/python3 -c \"" + check + "\" 2>&1");
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("steady part only"), std::string::npos) << r.output;
+}
+
+// The precision suite's figure: a bar per controller, metric and joint of every scenario of the
+// tables' precision section (none where the value is null), the tool's, and each knock's.
+TEST_F(FiguresScript, ThePrecisionSuiteHasABarPerValueOfTheTables) {
+  const std::string pulse =
+      R"("disturbances": [{"start": 0.1, "end": 0.2, "peak_deviation": 0.3}])";
+  const auto joint = [&](const std::string& steady, bool knocked) {
+    return "{\"rmse_10s\": 1, \"iae_paper\": 2, \"steady_rmse\": " + steady +
+           ", \"limit_cycle\": 0.2" + (knocked ? ", " + pulse : std::string()) + "}";
+  };
+  const std::string run = "{\"joints\": [" + joint("0.1", false) + "," + joint("null", true) + "," +
+                          joint("0.05", false) + "], \"tool\": {\"tool_limit_cycle\": 1.5}}";
+  WriteFileAtomically(dir_ / "precision.json",
+                      "{\"experiments\": {\"short\": {\"pid\": " + run + ", \"abftsmc\": " + run +
+                          "}}, \"sections\": [{\"kind\": \"precision\", \"scenarios\": "
+                          "[\"short\"]}]}");
+  const testing::Outcome r = Figures("--tables " + (dir_ / "precision.json").string() +
+                                     " --figures precision-suite --formats svg");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_EQ(Files(dir_ / "out"), std::set<std::string>{"precision-suite.svg"}) << r.output;
+  const std::string svg = ReadTextFile(dir_ / "out" / "precision-suite.svg");
+  for (const char* controller : {"pid", "abftsmc"}) {
+    const std::string c = controller;
+    EXPECT_EQ(Count(svg, "id=\"bar-short-limit_cycle-" + c + "-"), 3u) << c;
+    EXPECT_EQ(Count(svg, "id=\"bar-short-steady_rmse-" + c + "-"), 2u) << c;  // q2's is null
+    EXPECT_EQ(Count(svg, "id=\"bar-short-steady_rmse-" + c + "-1\""), 0u) << c;
+    EXPECT_EQ(Count(svg, "id=\"bar-short-tool_limit_cycle-" + c + "-0\""), 1u) << c;
+    EXPECT_EQ(Count(svg, "id=\"bar-short-peak_deviation-" + c + "-0\""), 1u) << c;
+  }
+  // Without a precision section there is no such figure.
+  fs::remove_all(dir_ / "out");
+  const testing::Outcome none = Figures("--tables " + (dir_ / "tables.json").string() +
+                                        " --figures precision-suite --formats svg");
+  ASSERT_EQ(none.code, 0) << none.output;
+  EXPECT_TRUE(Files(dir_ / "out").empty());
 }
 
 TEST_F(FiguresScript, ABadTraceIsExitTwoNamingItAndWritesNothing) {
