@@ -83,13 +83,18 @@ def main(argv):
     plt.rcParams.update({"figure.dpi": 100, "font.size": 9, "svg.hashsalt": "eodbench"})
     columns = 3
     rows = (len(profiles) + columns - 1) // columns
-    figure, axes = plt.subplots(rows, columns, figsize=(11.0, 3.2 * rows), constrained_layout=True,
-                                squeeze=False)
+    # A row of its own above the panels for the legend, so that it covers no data.
+    figure = plt.figure(figsize=(11.0, 3.2 * rows + 0.35), constrained_layout=True)
+    grid = figure.add_gridspec(rows + 1, columns, height_ratios=[0.35] + [3.2] * rows)
+    legend_axis = figure.add_subplot(grid[0, :])
+    legend_axis.set_axis_off()
+    axes = [[figure.add_subplot(grid[r + 1, c]) for c in range(columns)] for r in range(rows)]
+    flat = [axis for row in axes for axis in row]
     figure.suptitle("Identification profiles: J = Σ log²(ours/paper) against each parameter, "
                     "the others re-optimised (profile) or frozen at the fit (slice)")
     delta = document_delta(arguments.identification)
     best = fit_objective(arguments.identification)
-    for axis, p in zip(axes.flat, profiles):
+    for axis, p in zip(flat, profiles):
         key = p["key"]
         discrete = key == "latency_samples"
         slice_ = p.get("slice") if isinstance(p.get("slice"), dict) else None
@@ -112,9 +117,11 @@ def main(argv):
         axis.set_ylabel("J (log scale)")
         axis.set_title(f"{key}: {p.get('verdict', '')}", fontsize=9)
         axis.grid(True, alpha=0.3)
-    for axis in list(axes.flat)[len(profiles):]:
+    for axis in flat[len(profiles):]:
         axis.set_visible(False)
-    axes.flat[0].legend(loc="best", fontsize="x-small")
+    handles, labels = flat[0].get_legend_handles_labels()
+    legend_axis.legend(handles, labels, loc="center", ncol=len(labels), frameon=False,
+                       fontsize="small", borderaxespad=0.0)
     os.makedirs(arguments.out, exist_ok=True)
     for extension in ("png", "svg"):
         path = os.path.join(arguments.out, f"identification-profiles.{extension}")
