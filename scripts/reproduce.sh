@@ -17,14 +17,25 @@ $B identify --out reports
 /usr/bin/python3 scripts/identification_figures.py --identification reports/identification.json \
   --out reports/figures
 $B tables --out reports --traces "$traces"
-# The paper's figures for its three experiments, on the ideal plant and on the real-arm profile.
+# The paper's figures for its three experiments, on the ideal plant and on the real-arm profile,
+# and beside them the steady state and the errors zoomed past the slews (scripts/figures.py).
 /usr/bin/python3 scripts/figures.py --traces "$traces" --tables reports/tables.json --out reports/figures \
   --experiments exp1,exp2,exp3,real-arm-exp1,real-arm-exp2,real-arm-exp3
+# The precision suite: each scenario's steady state and zoomed errors, and the suite's bars.
+/usr/bin/python3 scripts/figures.py --traces "$traces" --tables reports/tables.json --out reports/figures \
+  --experiments precision-small-steps,precision-slow-tracking,precision-knocks,precision-grab \
+  --figures errors-zoom,steady,precision-suite
 /usr/bin/python3 scripts/settling_readings.py --traces "$traces" --paper reports/paper.json \
   --out reports/settling-readings.md
-# Fig. 19: the arm at successive instants of exp3's third step (q3 from 80 to 110 deg at t = 10 s).
-$B render --scenario scenarios/exp3.json --controller abftsmc,rcsmc,pid \
-  --sequence 10,10.5,11,11.5,12,13 --out reports/figures
+# Fig. 19, where the arms differ: during exp3's third step (to (85, 115, 110) deg at t = 10 s) every
+# controller slews at the motors' full speed, alike, so the picture is of the instant after the
+# slew where their joint angles differ most (scripts/sequence_instant.py), the camera close on
+# the payload at that step's target (the tool at (0.024, 0.270, 0.407) m by models/eod3.xml's
+# links), looking across the arm's plane; the caption gives the tool's distance from its reference.
+instant=$(/usr/bin/python3 scripts/sequence_instant.py --traces "$traces" --experiment exp3 \
+  --controllers abftsmc,rcsmc,pid --window 10,15)
+$B render --scenario scenarios/exp3.json --controller abftsmc,rcsmc,pid --sequence "$instant" \
+  --camera 175,-5,0.25,0.024,0.27,0.407 --out reports/figures
 # Each real-arm effect alone, at both ends of its plausible range: reports/sensitivity.md and .json.
 $B sensitivity --out reports
 # The real arm's imperfections drawn across their plausible ranges (campaigns/README.md). A

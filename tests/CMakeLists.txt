@@ -190,6 +190,15 @@ add_test(NAME scripts.identification_figures
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(scripts.identification_figures PROPERTIES LABELS slow TIMEOUT 120)
 
+# scripts/campaign_figures.py (boxes or points, paired differences) and scripts/sequence_instant.py
+# (the instant of the exp3 sequence) on made-up inputs.
+foreach(script IN ITEMS campaign_figures sequence_instant)
+  add_test(NAME scripts.${script}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/${script}_test.sh
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(scripts.${script} PROPERTIES LABELS slow TIMEOUT 120)
+endforeach()
+
 # The layers of bench/ (tests/bench/layers_test.py): each file includes its own layer or lower
 # ones only, and only bench/io/subprocess.cc starts processes.
 find_package(Python3 REQUIRED COMPONENTS Interpreter)

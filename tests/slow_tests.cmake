@@ -4,7 +4,8 @@
 # Only discovered GoogleTest tests here (a parameterized one with the "  # GetParam() = ..."
 # that gtest_discover_tests adds to its name): ctest reads this file before the add_test() tests of
 # tests/CMakeLists.txt, which carry their label there (FifthLaw.closed_loop_tests,
-# scripts.identification_figures, slurm.array_campaign).
+# scripts.identification_figures, scripts.campaign_figures, scripts.sequence_instant,
+# slurm.array_campaign).
 set(eodbench_slow_tests
   FiguresScript.RegeneratingWritesTheSameBytes
   FiguresScript.WithoutTablesOnlyTheBarChartsAreMissing
