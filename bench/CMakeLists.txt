@@ -105,6 +105,7 @@ add_subdirectory(render)
 add_executable(eodbench
   cli/main.cc
   cli/list_laws.cc
+  cli/params_option.cc
   cli/run_command.cc
   cli/metrics_command.cc
   cli/tables_command.cc

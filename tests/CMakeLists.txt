@@ -91,7 +91,7 @@ foreach(fault abi missing_symbol duplicate throws empty bad_start path_name line
   list(APPEND bad_plugin_definitions BAD_PLUGIN_${fault}="$<TARGET_FILE:bad_plugin_${fault}>")
 endforeach()
 add_executable(plugin_tests plugin/plugin_cli_test.cc plugin/protocol_cli_test.cc plugin/misbehaving_plugin_test.cc
-               plugin/provenance_cli_test.cc
+               plugin/provenance_cli_test.cc plugin/params_cli_test.cc
                ${PROJECT_SOURCE_DIR}/examples/my_controller/src/sliding_mode.cc)
 target_link_libraries(plugin_tests PRIVATE bench test_build_paths test_main)
 target_precompile_headers(plugin_tests REUSE_FROM test_pch)

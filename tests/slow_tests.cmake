@@ -26,6 +26,8 @@ set(eodbench_slow_tests
   PaperLikePass.RunsTheFittedGainsOnEveryExperiment
   Interrupt.CtrlCLeavesNoHalfWrittenFile
   PluginCli.TablesRunTheTunedParametersOfTune
+  PluginParams.IdentifyRunsThePluginOutOfSampleWithItsFileAndRecordsIt
+  PluginParams.RenderDrawsEachLawWithItsOwnFile
   ProtocolCli.TunesThePluginAndTheBuiltInsWithEqualBudgetsOnEveryProfile
   ProtocolCli.OneAndTwoJobsWriteTheSameSet
   ProtocolCli.TablesRunEachSectionWithItsOwnProfilesSet

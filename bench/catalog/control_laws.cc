@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "bench/catalog/plugins.h"
 #include "bench/io/names.h"
 #include "controllers/abftsmc/abftsmc.h"
 #include "controllers/computed_torque/computed_torque.h"
@@ -126,6 +127,43 @@ std::string JoinNames(std::span<const std::string> names) {
   std::string joined;
   for (const std::string& name : names) joined += (joined.empty() ? "" : ", ") + name;
   return joined;
+}
+
+std::string UnknownControllerText(std::string_view name, std::span<const std::string> expected) {
+  std::vector<std::string> built_in = {expected.begin(), expected.end()};
+  std::vector<std::string> from_plugins;  // "smc (plugin my_controller, libmy_controller.so)"
+  for (const LoadedPlugin& plugin : LoadedPlugins()) {
+    std::vector<std::string> laws;
+    for (const std::string& law : plugin.laws) {
+      const auto it = std::find(built_in.begin(), built_in.end(), law);
+      if (it == built_in.end()) continue;
+      built_in.erase(it);
+      laws.push_back(law);
+    }
+    if (laws.empty()) continue;
+    from_plugins.push_back(JoinNames(laws) + " (plugin " +
+                           (plugin.name.empty() ? "" : plugin.name + ", ") +
+                           plugin.library.filename().string() + ")");
+  }
+  std::string text = "unknown controller '" + std::string(name) + "'; expected one of " +
+                     JoinNames(built_in) + " (built in";
+  if (LoadedPlugins().empty()) {
+    text += "; no plugin is loaded)";
+  } else {
+    text += ")";
+    for (size_t k = 0; k < from_plugins.size(); ++k) {
+      text += (k + 1 == from_plugins.size() ? " or " : ", ") + from_plugins[k];
+    }
+  }
+  return text +
+         "; a plugin's law is there once its library is loaded: --plugin lib.so (repeatable) or "
+         "EODBENCH_PLUGIN_PATH=a.so:b.so";
+}
+
+std::string UnknownControllerText(std::string_view name) {
+  std::vector<std::string> names;
+  for (const LawEntry& entry : Entries()) names.push_back(entry.law.name);
+  return UnknownControllerText(name, names);
 }
 
 std::vector<std::string> ClosedLoopLawNames() {

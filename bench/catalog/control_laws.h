@@ -35,6 +35,16 @@ std::vector<std::string> ClosedLoopLawNames();
 // `names` joined by ", ", for messages.
 std::string JoinNames(std::span<const std::string> names);
 
+// The one message for a controller name that is no law of the catalog (every verb, the scenarios'
+// "controllers" and the campaigns say it alike): the `expected` names, the built-ins' first and
+// then each loaded plugin's with its library, and how a plugin's law is loaded, e.g.
+//   unknown controller 'stsmc'; expected one of pid, rcsmc (built in) or smc (plugin
+//   my_controller, libmy_controller.so); a plugin's law is there once its library is loaded:
+//   --plugin lib.so (repeatable) or EODBENCH_PLUGIN_PATH=a.so:b.so
+std::string UnknownControllerText(std::string_view name, std::span<const std::string> expected);
+// The same, expecting any law of the catalog.
+std::string UnknownControllerText(std::string_view name);
+
 }  // namespace eodbench
 
 #endif  // EODBENCH_BENCH_CATALOG_CONTROL_LAWS_H_

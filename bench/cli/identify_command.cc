@@ -4,6 +4,7 @@
 
 #include "bench/campaign/campaign.h"
 #include "bench/cli/commands.h"
+#include "bench/cli/params_option.h"
 #include "bench/identify/default_arm.h"
 #include "bench/identify/identify.h"
 #include "bench/identify/identify_report.h"
@@ -15,6 +16,7 @@
 #include "bench/io/output_set.h"
 #include "bench/report/paper.h"
 #include "bench/report/tables.h"
+#include "bench/runner/controller_setup.h"
 #include "bench/runner/experiment.h"
 
 namespace eodbench {
@@ -33,6 +35,8 @@ void AddIdentifyCommand(CLI::App& app) {
     PredictionOptions prediction;  // its baseline_* fields
     bool fit_only = false;
     bool write_scenarios = false;
+    std::vector<std::string> controllers;  // run out of sample beside the paper's three
+    std::vector<std::string> params;       // NAME=FILE
   };
   auto args = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand(
@@ -106,6 +110,16 @@ void AddIdentifyCommand(CLI::App& app) {
                   "Worker threads (0: one per core); results do not depend on it")
       ->capture_default_str()
       ->check(CLI::Range(0, 1024));
+  cmd->add_option(
+         "--controllers", args->controllers,
+         "More controllers to run out of sample on the fitted exp1-exp3, beside PID, RCSMC "
+         "and ABFTSMC (a plugin's law, ctpd), comma-separated; each is re-tuned there "
+         "like PID and RCSMC if it has a tuning box, unless --params gives its file")
+      ->delimiter(',');
+  AddParamsOption(*cmd, args->params,
+                  "used by NAME out of sample (PID, RCSMC, ABFTSMC or one of --controllers) "
+                  "instead of re-tuning it or its defaults; the fit itself always runs ABFTSMC "
+                  "with Table 3's gains");
   cmd->add_flag("--fit-only", args->fit_only,
                 "Fit and profile only: no re-tuning, no out-of-sample cells");
   cmd->add_flag(
@@ -121,11 +135,43 @@ void AddIdentifyCommand(CLI::App& app) {
     if (args->write_scenarios && args->fit_only) {
       throw InputError("--write-scenarios", "", "needs the re-tuned gains: not with --fit-only");
     }
+    const std::map<std::string, std::filesystem::path> params = ParamsByController(args->params);
+    if (args->write_scenarios && (!params.empty() || !args->controllers.empty())) {
+      throw InputError("--write-scenarios", "",
+                       "writes the common procedure's gains of the built-in laws into the "
+                       "committed scenarios: not with " +
+                           std::string(params.empty() ? "--controllers" : "--params"));
+    }
+    if (args->fit_only && (!params.empty() || !args->controllers.empty())) {
+      throw InputError(params.empty() ? "--controllers" : "--params", "",
+                       "applies to the out-of-sample part, which --fit-only leaves out");
+    }
+    std::vector<std::string> out_of_sample(kPaperControllers.begin(), kPaperControllers.end());
+    for (const std::string& name : args->controllers) {
+      ClosedLoopEntryOrThrow(name, "--controllers");
+      if (std::find(out_of_sample.begin(), out_of_sample.end(), name) != out_of_sample.end()) {
+        throw InputError("command line", "--controllers",
+                         "'" + name + "' is " +
+                             (std::find(kPaperControllers.begin(), kPaperControllers.end(), name) !=
+                                      kPaperControllers.end()
+                                  ? "one of the paper's controllers, which run out of sample "
+                                    "anyway"
+                                  : "given twice") +
+                             "; expected each other controller once");
+      }
+      out_of_sample.push_back(name);
+    }
+    CheckParamsInRun(params, out_of_sample, "the controllers identify runs out of sample",
+                     "add it with --controllers");
     // Every input is read and checked before the first simulation.
     const std::array<std::filesystem::path, 3> files = {args->scenarios / "exp1.json",
                                                         args->scenarios / "exp2.json",
                                                         args->scenarios / "exp3.json"};
     for (const auto& f : files) PrepareScenario(f);
+    // Every parameter file builds its law (an unknown parameter or a value out of range is
+    // refused now, not after the fit).
+    const PreparedScenario exp1 = PrepareScenario(files[0]);
+    for (const auto& [name, file] : params) MakeRunPlan(exp1, {.law = name, .params_file = file});
     const PaperTables paper = ReadPaperTables(args->paper);
     const FitNumbers target = PaperTarget(args->paper);
     FitBounds bounds;
@@ -134,6 +180,7 @@ void AddIdentifyCommand(CLI::App& app) {
     OutputSet outputs;
     outputs.AddInput(args->paper);
     if (args->bounds) outputs.AddInput(*args->bounds);
+    for (const auto& [name, file] : params) outputs.AddInput(file);
     if (!args->write_scenarios) {
       for (const auto& f : files) outputs.AddInput(f);
     }
@@ -188,6 +235,8 @@ void AddIdentifyCommand(CLI::App& app) {
       p.tune_seed = args->tune_seed;
       p.jobs = args->fit.jobs;
       p.progress = say;
+      p.others = args->controllers;
+      p.params = params;
       prediction = PredictRealArm(files, fit.best, paper, p);
     }
     IdentifyProcedure procedure;

@@ -17,6 +17,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <optional>
 #include <sstream>
@@ -24,6 +25,7 @@
 #include <vector>
 
 #include "bench/cli/commands.h"
+#include "bench/cli/params_option.h"
 #include "bench/io/files.h"
 #include "bench/io/format.h"
 #include "bench/io/input_error.h"
@@ -61,7 +63,7 @@ struct RenderOptions {
   std::string camera;  // "azimuth,elevation,distance[,x,y,z]"
   std::optional<fs::path> video;
   std::vector<double> sequence;
-  std::optional<fs::path> params;
+  std::vector<std::string> params;  // FILE (one controller) or NAME=FILE, repeatable
   std::optional<fs::path> voltages;
   std::optional<fs::path> trace;
 };
@@ -119,10 +121,13 @@ void Render(const RenderOptions& options) {
                      "expected one controller for frames (several only with --sequence), got " +
                          std::to_string(options.controllers.size()));
   }
-  if (options.controllers.size() > 1 && (options.params || options.trace)) {
-    throw InputError("", options.params ? "--params" : "--trace",
-                     "expected a single --controller to go with it");
+  if (options.controllers.size() > 1 && options.trace) {
+    throw InputError("", "--trace", "expected a single --controller to go with it");
   }
+  const std::map<std::string, fs::path> params =
+      ParamsByController(options.params, options.controllers);
+  CheckParamsInRun(params, options.controllers, "the --controller list",
+                   "add it there (--controller a,b --params b=FILE)");
   if (sequence_mode && options.video) {
     throw InputError("", "--video", "expected frames mode (no --sequence)");
   }
@@ -168,8 +173,11 @@ void Render(const RenderOptions& options) {
   }
   std::vector<RunPlan> built;
   for (const std::string& name : options.controllers) {
+    const auto file = params.find(name);
     built.push_back(MakeRunPlan(
-        prepared, {.law = name, .params_file = options.params, .voltages_file = options.voltages}));
+        prepared, {.law = name,
+                   .params_file = file == params.end() ? std::nullopt : std::optional(file->second),
+                   .voltages_file = options.voltages}));
   }
   std::optional<fs::path> ffmpeg;
   if (options.video) {
@@ -192,10 +200,11 @@ void Render(const RenderOptions& options) {
   // output, a FIFO or a device is written into, not replaced; refused here, before anything
   // runs. The video is encoded into a staging folder beside it and put in place with the trace.
   OutputSet outputs;
-  for (const auto& input : {std::optional(options.scenario), std::optional(scenario.model),
-                            options.params, options.voltages}) {
+  for (const auto& input :
+       {std::optional(options.scenario), std::optional(scenario.model), options.voltages}) {
     if (input) outputs.AddInput(*input);
   }
+  for (const auto& [name, file] : params) outputs.AddInput(file);
   std::optional<size_t> trace_out;
   if (options.trace) trace_out = outputs.AddFile(*options.trace, "--trace");
   const bool video_wanted = options.video && ffmpeg;
@@ -336,8 +345,8 @@ void AddRenderCommand(CLI::App& app) {
                    "Times t1,t2,... (s): draw the arm at those instants in one image instead "
                    "of frames")
       ->delimiter(',');
-  render->add_option("--params", options->params,
-                     "JSON file of parameter overrides for the controller: {\"name\": value, ...}");
+  AddParamsOption(*render, options->params,
+                  "for its run (with a single --controller, --params FILE will do)");
   render->add_option("--voltages", options->voltages,
                      "CSV t,u1,u2,u3 (s, V) for --controller replay; held between rows");
   render->add_option("--trace", options->trace,

@@ -7,6 +7,7 @@
 
 #include "bench/catalog/control_laws.h"
 #include "bench/cli/commands.h"
+#include "bench/cli/params_option.h"
 #include "bench/io/data_files.h"
 #include "bench/io/format.h"
 #include "bench/io/input_error.h"
@@ -30,6 +31,7 @@ struct SensitivityArgs {
   std::vector<std::string> controllers;
   std::vector<std::string> effects;
   std::vector<std::string> levels;  // KEY=LOW:HIGH
+  std::vector<std::string> params;  // NAME=FILE
   std::vector<fs::path> paper_scenarios;
   std::vector<fs::path> precision_scenarios;
 };
@@ -62,6 +64,7 @@ StudyOptions MakeOptions(const SensitivityArgs& args) {
       }
     }
   }
+  options.params = ParamsByController(args.params);
   if (args.effects.empty()) {
     for (const EffectEntry& e : Effects()) options.effects.push_back(PriorLevels(e.effect));
   } else {
@@ -136,6 +139,7 @@ void WriteSensitivity(const SensitivityArgs& args) {
     }
     outputs.AddInput(s.path);
   }
+  for (const auto& [name, file] : options.params) outputs.AddInput(file);
   outputs.AddFolder(args.out, "--out");
   const size_t json_file = outputs.AddFile(args.out / "sensitivity.json", "--out");
   const size_t markdown_file = outputs.AddFile(args.out / "sensitivity.md", "--out");
@@ -174,6 +178,9 @@ void AddSensitivityCommand(CLI::App& app) {
   cmd->add_option("--level", args->levels,
                   "KEY=LOW:HIGH: study effect KEY at these two levels instead of its prior "
                   "range; repeatable");
+  AddParamsOption(*cmd, args->params,
+                  "applied in every scenario on every plant (default: each controller's own: its "
+                  "defaults, then the scenario's gains)");
   cmd->add_option("--paper-scenarios", args->paper_scenarios,
                   "Scenarios judged on rmse_10s and settling (default, with no scenario given: "
                   "scenarios/exp1-3)");

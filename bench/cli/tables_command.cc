@@ -7,6 +7,7 @@
 
 #include "bench/catalog/control_laws.h"
 #include "bench/cli/commands.h"
+#include "bench/cli/params_option.h"
 #include "bench/io/data_files.h"
 #include "bench/io/format.h"
 #include "bench/io/input_error.h"
@@ -38,26 +39,6 @@ struct TablesArgs {
   std::optional<std::string> set_profile;  // its profile for the --scenarios section
   std::optional<fs::path> model;           // instead of every scenario's own
 };
-
-// --params NAME=FILE, repeatable: one parameter file per controller, each controller once.
-std::map<std::string, fs::path> ParamsByController(const std::vector<std::string>& given) {
-  std::map<std::string, fs::path> params;
-  for (const std::string& item : given) {
-    const size_t eq = item.find('=');
-    if (eq == std::string::npos || eq == 0 || eq + 1 == item.size()) {
-      throw InputError("command line", "--params",
-                       "expected NAME=FILE (a controller and its parameter file, as run --params "
-                       "reads), got '" +
-                           item + "'");
-    }
-    const std::string name = item.substr(0, eq);
-    if (!params.emplace(name, item.substr(eq + 1)).second) {
-      throw InputError("command line", "--params",
-                       "'" + name + "' is given twice; expected one parameter file per controller");
-    }
-  }
-  return params;
-}
 
 // --params-set DIR: each section runs every controller with the file DIR holds for the section's
 // profile (ideal sections the ideal profile's, real-arm and precision sections the real-arm
@@ -245,10 +226,7 @@ void AddTablesCommand(CLI::App& app) {
   tables->add_option("--traces", args->traces, "Also write every run's trace CSV into this folder");
   tables->add_option("--model", args->model,
                      "MJCF to simulate in every scenario instead of its \"model\"");
-  tables->add_option(
-      "--params", args->params,
-      "NAME=FILE: parameter overrides for controller NAME (a JSON file as run --params "
-      "reads, e.g. tune --out's), applied in every scenario; repeatable, one per controller");
+  AddParamsOption(*tables, args->params, "applied in every scenario");
   tables->add_option(
       "--params-set", args->params_set,
       "DIR: the --out folder of eodbench protocol; each section runs every controller with the "

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "bench/catalog/control_laws.h"
 #include "bench/identify/baselines.h"
 #include "bench/identify/settling_readings.h"
 #include "bench/io/format.h"
@@ -140,6 +141,54 @@ void CellsTable(std::ostringstream& md, const std::vector<CellComparison>& cells
        << (c.in_sample ? "fitted" : "out of sample") << " |\n";
   }
   md << "\n";
+}
+
+// The name of a law in the reports' prose: the catalog's label for a law of the paper, else its
+// CLI name (as tables.md names it).
+std::string LawName(const std::string& law) {
+  const LawEntry* entry = FindInCatalog(law);
+  return entry != nullptr && entry->paper != PaperRole::kNone ? entry->Label() : law;
+}
+
+// "A", "A and B", "A, B and C".
+std::string InWords(const std::vector<std::string>& names) {
+  std::string words;
+  for (size_t i = 0; i < names.size(); ++i) {
+    words += (i == 0 ? "" : i + 1 == names.size() ? " and " : ", ") + names[i];
+  }
+  return words;
+}
+
+// Which parameters every law ran out of sample with: re-tuned, its defaults, or a --params file.
+std::string OutOfSampleParams(const IdentifyProcedure& procedure, const Prediction& p) {
+  std::vector<std::string> retuned, defaults, files;
+  for (const std::string& law : p.retuned) retuned.push_back(LawName(law));
+  for (size_t c = 0; c < p.laws.size(); ++c) {
+    if (p.params[c].file) {
+      files.push_back(LawName(p.laws[c]) + " `" + p.params[c].file->generic_string() + "`");
+    } else if (p.params[c].set == "defaults") {
+      defaults.push_back(LawName(p.laws[c]));
+    }
+  }
+  std::string text;
+  if (!retuned.empty()) {
+    text += InWords(retuned) + (retuned.size() == 1 ? " was" : " were") +
+            " re-tuned on the fitted exp1 by the common procedure (`eodbench tune`: the same "
+            "boxes, " +
+            std::to_string(procedure.tune_budget) + " simulations, seed " +
+            std::to_string(procedure.tune_seed) + ")";
+  }
+  if (defaults.size() == 1 && defaults[0] == "ABFTSMC") {
+    text += (text.empty() ? "" : "; ") + std::string("ABFTSMC keeps Table 3's gains");
+  } else if (!defaults.empty()) {
+    text += (text.empty() ? "" : "; ") + InWords(defaults) +
+            (defaults.size() == 1 ? " keeps its" : " keep their") + " catalog defaults";
+  }
+  if (!files.empty()) {
+    text += (text.empty() ? "" : "; ") + InWords(files) + (files.size() == 1 ? " runs" : " run") +
+            " with a parameter file instead (`--params`)";
+  }
+  return text + ".";
 }
 
 void ClaimsTable(std::ostringstream& md, const std::vector<ClaimVerdict>& claims) {
@@ -413,9 +462,13 @@ nlohmann::json IdentificationJson(const IdentifyProcedure& procedure, const FitR
                       {"scenario", "the fitted exp1"}}},
                     {"gains", prediction->tuned},
                     {"objective", prediction->tuned_objective}};
-    j["out_of_sample"] = {{"cells", cells},
+    nlohmann::json others = nlohmann::json::array();
+    for (const CellComparison& c : prediction->others) others.push_back(CellJson(c));
+    j["out_of_sample"] = {{"params", ParamsSourcesJson(prediction->laws, prediction->params)},
+                          {"cells", cells},
                           {"summary", SummaryJson(SummarizeTables(prediction->cells, paper))},
-                          {"claims", ClaimsJson(prediction->claims)}};
+                          {"claims", ClaimsJson(prediction->claims)},
+                          {"others", others}};
     nlohmann::json baselines = nlohmann::json::object();
     for (const auto& [law, b] : prediction->paper_like) {
       nlohmann::json e = EvaluationJson(FitPoint{}, b.at_best);
@@ -599,11 +652,9 @@ std::string RealArmMarkdown(const IdentifyProcedure& procedure, const FitResult&
     md << "The out-of-sample prediction was not run (--fit-only).\n";
     return md.str();
   }
-  md << "## Out of sample\n\nPID, RCSMC and ctpd were re-tuned on the fitted exp1 by the "
-        "common procedure "
-        "(`eodbench tune`: the same boxes, "
-     << procedure.tune_budget << " simulations, seed " << procedure.tune_seed
-     << "); ABFTSMC keeps Table 3's gains.\n\n| controller | gains | J of the tuning "
+  md << "## Out of sample\n\n"
+     << OutOfSampleParams(procedure, *prediction)
+     << "\n\n| controller | gains | J of the tuning "
         "|\n|---|---|---|\n";
   for (const auto& [name, gains] : prediction->tuned) {
     md << "| " << name << " | `" << gains.dump() << "` | "
@@ -618,6 +669,14 @@ std::string RealArmMarkdown(const IdentifyProcedure& procedure, const FitResult&
     if (p == nullptr) continue;
     md << "### " << e << " (Tables " << p->table_settling << "-" << p->table_errors << ")\n\n";
     CellsTable(md, prediction->cells, e);
+  }
+  if (!prediction->others.empty()) {
+    md << "### Beside the paper's controllers\n\nRun on the fitted exp1-exp3 as well "
+          "(`--controllers`); the paper has no row for them.\n\n";
+    for (const char* e : {"exp1", "exp2", "exp3"}) {
+      md << "#### " << e << "\n\n";
+      CellsTable(md, prediction->others, e);
+    }
   }
   md << "## The paper's claims on this profile\n\n"
      << Holding(prediction->claims) << " of " << prediction->claims.size() << " hold.\n\n";

@@ -35,12 +35,13 @@ struct Case {
   std::string file;
   std::filesystem::path folder;
   std::string controller;
+  std::optional<std::filesystem::path> params_file{};  // identify --params
 };
 
 RunScore Score(const Case& c) {
   const Scenario scenario = ParseScenario(c.document, c.file, c.folder);
   const PreparedScenario prepared = PrepareScenario(scenario);
-  const RunPlan built = MakeRunPlan(prepared, {.law = c.controller});
+  const RunPlan built = MakeRunPlan(prepared, {.law = c.controller, .params_file = c.params_file});
   std::vector<JointMetrics> metrics;
   RunScore score;
   RunResult result;
@@ -56,15 +57,21 @@ RunScore Score(const Case& c) {
 }
 
 // `fitted`: the controllers whose exp1 settling and RMSE cells were fitted on (in sample).
+// `controllers`: kPaperControllers, or laws the paper has no row for (no paper value, never in
+// sample).
 std::vector<CellComparison> Compare(const ScoreTable& ours, const PaperTables& paper,
                                     const std::vector<std::string>& experiments,
-                                    const std::vector<std::string>& fitted = {"abftsmc"}) {
+                                    const std::vector<std::string>& fitted = {"abftsmc"},
+                                    const std::vector<std::string>& controllers = {
+                                        kPaperControllers.begin(), kPaperControllers.end()}) {
   std::vector<CellComparison> cells;
   for (const std::string& experiment : experiments) {
     const PaperExperiment* p = paper.Find(experiment);
     if (p == nullptr) continue;
-    for (const char* controller : kPaperControllers) {
+    for (const std::string& controller : controllers) {
       const RunScore& run = ours.at(experiment).at(controller);
+      const bool in_paper = std::find(kPaperControllers.begin(), kPaperControllers.end(),
+                                      controller) != kPaperControllers.end();
       for (const PaperColumn& column : kPaperColumns) {
         for (int j = 0; j < kJoints; ++j) {
           CellComparison c;
@@ -72,11 +79,10 @@ std::vector<CellComparison> Compare(const ScoreTable& ours, const PaperTables& p
           c.controller = controller;
           c.metric = column.metric;
           c.joint = j + 1;
-          c.paper = (p->*column.table).at(controller)[j];
+          if (in_paper) c.paper = (p->*column.table).at(controller)[j];
           if (run.ok) c.ours = MetricValue(column.metric, run.joints[j]);
-          c.in_sample =
-              experiment == "exp1" && column.metric != Metric::kIaePaper &&
-              std::find(fitted.begin(), fitted.end(), std::string(controller)) != fitted.end();
+          c.in_sample = experiment == "exp1" && column.metric != Metric::kIaePaper &&
+                        std::find(fitted.begin(), fitted.end(), controller) != fitted.end();
           if (c.ours && c.paper && *c.ours > 0.0 && *c.paper > 0.0) {
             c.log_ratio = std::log(*c.ours / *c.paper);
           }
@@ -174,30 +180,61 @@ Prediction PredictRealArm(const std::array<std::filesystem::path, 3>& scenarios,
   std::array<nlohmann::json, 3> documents;
   for (size_t i = 0; i < scenarios.size(); ++i) documents[i] = ReadJsonFile(scenarios[i]);
 
-  // 1. Re-tune PID, RCSMC and CTPD on the fitted exp1 from a clean slate (no overrides), one job
-  // each.
+  // The laws that run out of sample, and the laws re-tuned: PID, RCSMC, CTPD and every other law
+  // with a tuning box, but none given a --params file.
+  for (const char* law : kPaperControllers) r.laws.push_back(law);
+  r.laws.insert(r.laws.end(), options.others.begin(), options.others.end());
+  std::vector<std::string> retuned;
+  for (const char* law : kRetuned) {
+    if (!options.params.contains(law)) retuned.push_back(law);
+  }
+  for (const std::string& law : options.others) {
+    const LawEntry& entry = CatalogEntryOrThrow(law, "--controllers");
+    if (std::find(retuned.begin(), retuned.end(), law) == retuned.end() && !entry.tuning.empty() &&
+        !options.params.contains(law)) {
+      retuned.push_back(law);
+    }
+  }
+  auto params_file = [&](const std::string& law) -> std::optional<std::filesystem::path> {
+    const auto it = options.params.find(law);
+    if (it == options.params.end()) return std::nullopt;
+    return it->second;
+  };
+
+  r.retuned = retuned;
+
+  // 1. Re-tune them on the fitted exp1 from a clean slate (no overrides), one job each.
   {
     const Scenario exp1 = ParseScenario(FittedScenario(documents[0], fit, {}),
                                         scenarios[0].string(), scenarios[0].parent_path());
     const PreparedScenario prepared = PrepareScenario(exp1);
-    std::array<TuningResult, kRetuned.size()> results;
+    std::vector<TuningResult> results(retuned.size());
     TuningOptions tuning;
     tuning.budget = options.tune_budget;
     tuning.seed = options.tune_seed;
-    Say(options, "identify: re-tuning pid, rcsmc and ctpd on the fitted exp1 (" +
-                     std::to_string(tuning.budget) + " simulations each)");
-    RunJobs(kRetuned.size(), JobThreads(options.jobs, kRetuned.size()), [&](size_t i) {
-      results[i] = Tune(prepared, MakeRunPlan(prepared, {.law = kRetuned[i]}), tuning);
-    });
-    for (size_t i = 0; i < kRetuned.size(); ++i) {
-      const LawEntry& entry = CatalogEntryOrThrow(kRetuned[i], "--controller");
+    if (!retuned.empty()) {
+      Say(options, "identify: re-tuning " + InWords(retuned) + " on the fitted exp1 (" +
+                       std::to_string(tuning.budget) + " simulations each)");
+      RunJobs(retuned.size(), JobThreads(options.jobs, retuned.size()), [&](size_t i) {
+        results[i] = Tune(prepared, MakeRunPlan(prepared, {.law = retuned[i]}), tuning);
+      });
+    }
+    for (size_t i = 0; i < retuned.size(); ++i) {
+      const LawEntry& entry = CatalogEntryOrThrow(retuned[i], "--controller");
       nlohmann::json gains = nlohmann::json::object();
       for (const TunedParameter& t : entry.tuning) {
         gains[t.name] = FindParameter(results[i].parameters, t.name)->value[0];
       }
-      r.tuned[kRetuned[i]] = gains;
-      r.tuned_objective[kRetuned[i]] = results[i].best_objective;
+      r.tuned[retuned[i]] = gains;
+      r.tuned_objective[retuned[i]] = results[i].best_objective;
       r.evaluations += results[i].evaluations + 3;  // defaults, start, final score
+    }
+    for (const std::string& law : r.laws) {
+      if (const auto file = params_file(law)) {
+        r.params.push_back({"--params", *file});
+      } else {
+        r.params.push_back({r.tuned.contains(law) ? "retuned" : "defaults", std::nullopt});
+      }
     }
 
     // 1b. The paper-like gains, on the same exp1, one law after the other.
@@ -233,9 +270,14 @@ Prediction PredictRealArm(const std::array<std::filesystem::path, 3>& scenarios,
           FittedScenario(documents[i], fit, variant == Variant::kPaperLike ? paper_like : r.tuned);
       if (variant == Variant::kPaperSteps) d = WithPaperSizeSteps(d);
       const std::string experiment = d.value("paper", d.value("name", ""));
-      for (const char* controller : kPaperControllers) {
+      for (const std::string& controller : r.laws) {
+        const bool other = std::find(options.others.begin(), options.others.end(), controller) !=
+                           options.others.end();
+        if (other && variant != Variant::kFitted) continue;
         if (variant == Variant::kPaperLike && !paper_like.contains(controller)) continue;
-        cases.push_back({d, scenarios[i].string(), scenarios[i].parent_path(), controller});
+        // The paper-like pass runs its fitted gains, whatever --params says.
+        cases.push_back({d, scenarios[i].string(), scenarios[i].parent_path(), controller,
+                         variant == Variant::kPaperLike ? std::nullopt : params_file(controller)});
         keys.emplace_back(experiment, variant);
       }
     }
@@ -252,6 +294,8 @@ Prediction PredictRealArm(const std::array<std::filesystem::path, 3>& scenarios,
   ScoreTable& table_steps = tables[Variant::kPaperSteps];
   table_steps["exp1"] = table.at("exp1");  // the claims on exp1 are judged as they are
   r.cells = Compare(table, paper, {"exp1", "exp2", "exp3"});
+  if (!options.others.empty())
+    r.others = Compare(table, paper, {"exp1", "exp2", "exp3"}, {}, options.others);
   r.paper_steps = Compare(table_steps, paper, {"exp2", "exp3"});
   r.claims = EvaluateClaims(PaperClaims(), table);
   r.claims_paper_steps = EvaluateClaims(PaperClaims(), table_steps);

@@ -2,9 +2,11 @@
 #define EODBENCH_BENCH_IDENTIFY_PREDICTION_H_
 
 // What the identified real-arm profile predicts out of sample (bench/identify/README.md):
-// PID, RCSMC and CTPD re-tuned on the fitted exp1 by the common procedure (bench/tuning/tuner.h,
-// the same box, budget and seed as `eodbench tune`), then every controller on the fitted
-// exp1-exp3, each cell of Tables 4-9 beside the paper's, and the paper's claims judged there.
+// PID, RCSMC and CTPD (and every other law asked for that has a tuning box) re-tuned on the
+// fitted exp1 by the common procedure (bench/tuning/tuner.h, the same box, budget and seed as
+// `eodbench tune`), unless a --params file gives a law's parameters, then every controller on
+// the fitted exp1-exp3, each cell of Tables 4-9 beside the paper's, and the paper's claims
+// judged there.
 // Then a second pass with the paper-like gains (baselines.h): PID and RCSMC fitted on the
 // fitted exp1 to the paper's own rows for them, every controller on exp1-exp3 again with those,
 // and the claims judged once more.
@@ -24,6 +26,7 @@
 #include "bench/identify/identify.h"
 #include "bench/report/claims.h"
 #include "bench/report/paper.h"
+#include "bench/report/tables.h"
 
 namespace eodbench {
 
@@ -56,13 +59,31 @@ struct PredictionOptions {
   int baseline_polished = BaselineOptions{}.polished;
   int baseline_budget = BaselineOptions{}.budget;
   std::uint64_t baseline_seed = 1;
+  // Laws run out of sample beside the paper's three (identify --controllers: a plugin's law,
+  // ctpd), on the fitted exp1-exp3 only: they have no row of the paper to be compared with. Each
+  // a closed-loop law of the catalog, none of kPaperControllers, each once.
+  std::vector<std::string> others{};
+  // identify --params NAME=FILE: NAME (one of kPaperControllers or `others`) runs out of sample
+  // with its defaults and then FILE, instead of being re-tuned (PID, RCSMC, an other law with a
+  // tuning box) or keeping its defaults (ABFTSMC). The paper-like pass fits its own gains.
+  std::map<std::string, std::filesystem::path> params{};
   int jobs = 0;
   std::function<void(const std::string&)> progress;
 };
 
 struct Prediction {
-  // "pid", "rcsmc", "ctpd" -> tuned gains (--params form)
+  // "pid", "rcsmc", "ctpd" (and every other law with a tuning box) -> tuned gains (--params
+  // form); a law given --params is not re-tuned
   std::map<std::string, nlohmann::json> tuned;
+  std::vector<std::string> retuned;  // the keys of `tuned`, in the order they were tuned
+  // The laws run out of sample (kPaperControllers, then PredictionOptions::others) and where
+  // each took its parameters from: set "retuned" (tuned above), "defaults" (the catalog's: ABFTSMC
+  // and a law without a tuning box) or "--params" with its file.
+  std::vector<std::string> laws;
+  std::vector<ParamsSource> params;
+  // PredictionOptions::others on the fitted exp1-exp3: the cells of Tables 4-9 for them, without
+  // the paper's values (it has none) and never in sample.
+  std::vector<CellComparison> others;
   std::map<std::string, double> tuned_objective;
   std::vector<CellComparison> cells;             // every cell of Tables 4-9
   std::vector<CellComparison> paper_steps;       // exp2/exp3 with kPaperSizeSteps

@@ -57,6 +57,18 @@ std::vector<TablesSection> DefaultSections(const std::filesystem::path& scenario
   };
 }
 
+nlohmann::json ParamsSourcesJson(std::span<const std::string> controllers,
+                                 std::span<const ParamsSource> sources) {
+  nlohmann::json params = nlohmann::json::object();
+  for (size_t c = 0; c < controllers.size(); ++c) {
+    // Sources made by hand may be left empty: the scenario's own gains.
+    const ParamsSource source = c < sources.size() ? sources[c] : ParamsSource{};
+    nlohmann::json& entry = params[controllers[c]] = {{"set", source.set}};
+    if (source.file) entry["file"] = source.file->generic_string();
+  }
+  return params;
+}
+
 ParamsSource SectionParams(const TablesOptions& options, const TablesSection& section,
                            const std::string& controller) {
   if (const auto given = options.params.find(controller); given != options.params.end())
@@ -98,14 +110,8 @@ Tables BuildTables(const TablesOptions& options, const PaperTables& paper,
   }
   if (scenarios.empty())
     throw InputError("command line", "--scenarios", "expected at least one scenario");
-  for (const auto& [name, file] : options.params) {
-    if (std::find(options.controllers.begin(), options.controllers.end(), name) ==
-        options.controllers.end()) {
-      throw InputError(
-          "command line", "--params " + name + "=" + file.string(),
-          "'" + name + "' is not one of the tables' controllers; expected one of --controllers");
-    }
-  }
+  CheckParamsInRun(options.params, options.controllers, "the tables' controllers",
+                   "expected one of --controllers, or add it there");
   // The requests of each scenario: its section's parameter sources.
   std::vector<std::vector<ControllerRequest>> requests;
   std::vector<std::vector<ParamsSource>> sources;  // per section, per controller
@@ -272,17 +278,10 @@ json TablesJson(const Tables& tables) {
     for (size_t s : section.scenarios) names.push_back(tables.scenarios[s]);
     for (const ClaimVerdict& v : section.claims) claims.push_back(ClaimVerdictJson(v));
     for (const ClaimVerdict& v : section.claims_on_paper) on_paper.push_back(ClaimVerdictJson(v));
-    json params = json::object();
-    for (size_t c = 0; c < tables.controllers.size(); ++c) {
-      // A section built by hand may leave params empty: the scenario's own gains.
-      const ParamsSource source = c < section.params.size() ? section.params[c] : ParamsSource{};
-      json& entry = params[tables.controllers[c]] = {{"set", source.set}};
-      if (source.file) entry["file"] = source.file->generic_string();
-    }
     sections.push_back({{"title", section.title},
                         {"kind", SectionKindName(section.kind)},
                         {"scenarios", names},
-                        {"params", params},
+                        {"params", ParamsSourcesJson(tables.controllers, section.params)},
                         {"claims", claims},
                         {"claims_on_paper_numbers", on_paper}});
   }

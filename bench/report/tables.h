@@ -5,6 +5,7 @@
 #include <map>
 #include <nlohmann/json_fwd.hpp>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -36,6 +37,12 @@ struct ParamsSource {
   std::string set = "scenario";
   std::optional<std::filesystem::path> file;  // applied after the scenario's gains
 };
+
+// {"<controller>": {"set", "file" (absent without one)}}: where each of `controllers` took its
+// parameters from (sources[c]; a missing one is the scenario's own), as tables.json's
+// sections[].params, sensitivity.json's and identification.json's "params" record it.
+nlohmann::json ParamsSourcesJson(std::span<const std::string> controllers,
+                                 std::span<const ParamsSource> sources);
 
 struct TablesSection {
   std::string title;

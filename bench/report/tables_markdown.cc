@@ -208,32 +208,6 @@ std::string BuildLine(const Tables& tables) {
          (plugins.empty() ? "" : "; plugins: " + plugins) + ".";
 }
 
-// One line saying where each controller of a section took its parameters from: a protocol
-// set's file, a --params file, or the scenario's own gains.
-void ParamsLine(std::ostringstream& md, const Tables& tables, const SectionResult& section) {
-  // A section built by hand may leave params empty: the scenario's own gains.
-  auto source = [&](size_t c) {
-    return c < section.params.size() ? section.params[c] : ParamsSource{};
-  };
-  bool all_scenario = true;
-  for (size_t c = 0; c < tables.controllers.size(); ++c) all_scenario &= !source(c).file;
-  md << "Parameters: ";
-  if (all_scenario) {
-    md << "every controller's own (its defaults, then the scenario's `controllers` gains).\n\n";
-    return;
-  }
-  for (size_t c = 0; c < tables.controllers.size(); ++c) {
-    const ParamsSource p = source(c);
-    md << (c ? "; " : "") << Label(tables.controllers[c]) << " ";
-    if (p.file) {
-      md << "`" << p.set << "` (`" << p.file->generic_string() << "`)";
-    } else {
-      md << "the scenario's own";
-    }
-  }
-  md << ".\n\n";
-}
-
 }  // namespace
 
 std::string TablesMarkdown(const Tables& tables) {
@@ -251,7 +225,7 @@ std::string TablesMarkdown(const Tables& tables) {
   bool noted = false;
   for (const SectionResult& section : tables.sections) {
     md << "## " << section.title << "\n\n";
-    ParamsLine(md, tables, section);
+    md << ParamsLineText(tables.controllers, section.params);
     for (size_t s : section.scenarios) {
       md << "### " << tables.scenarios[s] << "\n\n";
       if (!tables.descriptions[s].empty()) md << tables.descriptions[s] << "\n\n";
@@ -274,6 +248,29 @@ std::string TablesMarkdown(const Tables& tables) {
     ClaimsTable(md, section);
   }
   return md.str();
+}
+
+std::string ParamsLineText(std::span<const std::string> controllers,
+                           std::span<const ParamsSource> sources) {
+  // Sources made by hand may be left empty: the scenario's own gains.
+  auto source = [&](size_t c) { return c < sources.size() ? sources[c] : ParamsSource{}; };
+  bool all_scenario = true;
+  for (size_t c = 0; c < controllers.size(); ++c) all_scenario &= !source(c).file;
+  if (all_scenario) {
+    return "Parameters: every controller's own (its defaults, then the scenario's `controllers` "
+           "gains).\n\n";
+  }
+  std::string line = "Parameters: ";
+  for (size_t c = 0; c < controllers.size(); ++c) {
+    const ParamsSource p = source(c);
+    line += (c ? "; " : "") + Label(controllers[c]) + " ";
+    if (p.file) {
+      line += "`" + p.set + "` (`" + p.file->generic_string() + "`)";
+    } else {
+      line += "the scenario's own";
+    }
+  }
+  return line + ".\n\n";
 }
 
 }  // namespace eodbench

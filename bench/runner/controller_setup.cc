@@ -1,5 +1,6 @@
 #include "bench/runner/controller_setup.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "bench/io/input_error.h"
@@ -56,18 +57,19 @@ void ApplyOverrides(ParameterList& parameters, const nlohmann::json& overrides,
 
 const LawEntry& CatalogEntryOrThrow(const std::string& name, const std::string& flag) {
   if (const LawEntry* entry = FindInCatalog(name)) return *entry;
-  throw InputError(flag, "",
-                   "unknown controller '" + name + "'; expected one of " + CatalogNames());
+  throw InputError(flag, "", UnknownControllerText(name));
 }
 
 const LawEntry& ClosedLoopEntryOrThrow(const std::string& name, const std::string& flag) {
   const LawEntry* entry = FindInCatalog(name);
   if (entry != nullptr && !entry->needs_schedule) return *entry;
-  throw InputError(
-      flag, "",
-      (entry == nullptr ? "unknown controller '" + name + "'"
-                        : "'" + name + "' plays a voltage schedule, not a closed-loop law") +
-          "; expected one of " + JoinNames(ClosedLoopLawNames()));
+  throw InputError(flag, "",
+                   entry == nullptr
+                       ? UnknownControllerText(name, ClosedLoopLawNames())
+                       : "'" + name +
+                             "' plays a voltage schedule, not a closed-loop law; expected "
+                             "one of " +
+                             JoinNames(ClosedLoopLawNames()));
 }
 
 ParameterList ResolveParameters(const LawEntry& entry, const Scenario& scenario,
@@ -93,9 +95,26 @@ void CheckScenarioOverrides(const Scenario& scenario) {
     const LawEntry* entry = FindInCatalog(key);
     if (entry != nullptr && !entry->needs_schedule) continue;
     throw InputError(scenario.file, "controllers." + key,
-                     "unknown controller '" + key + "'; expected one of " +
-                         JoinNames(ClosedLoopLawNames()) +
-                         (entry != nullptr ? " (" + key + " has no parameters)" : ""));
+                     entry == nullptr ? UnknownControllerText(key, ClosedLoopLawNames())
+                                      : "unknown controller '" + key + "'; expected one of " +
+                                            JoinNames(ClosedLoopLawNames()) + " (" + key +
+                                            " has no parameters)");
+  }
+}
+
+void CheckParamsInRun(const std::map<std::string, std::filesystem::path>& params,
+                      std::span<const std::string> controllers, const std::string& run,
+                      const std::string& how_to_add) {
+  for (const auto& [name, file] : params) {
+    const std::string field = "--params " + name + "=" + file.string();
+    if (FindInCatalog(name) == nullptr) {
+      throw InputError("command line", field, UnknownControllerText(name));
+    }
+    if (std::find(controllers.begin(), controllers.end(), name) == controllers.end()) {
+      throw InputError("command line", field,
+                       "'" + name + "' is not one of " + run + " (" + JoinNames(controllers) +
+                           "); " + how_to_add);
+    }
   }
 }
 

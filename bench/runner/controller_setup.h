@@ -2,8 +2,10 @@
 #define EODBENCH_BENCH_RUNNER_CONTROLLER_SETUP_H_
 
 #include <filesystem>
+#include <map>
 #include <nlohmann/json_fwd.hpp>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -39,6 +41,15 @@ const LawEntry& CatalogEntryOrThrow(const std::string& name, const std::string& 
 // schedule): InputError naming `flag` and listing the closed-loop laws, with the reason for a
 // schedule law.
 const LawEntry& ClosedLoopEntryOrThrow(const std::string& name, const std::string& flag);
+
+// The parameter files of a verb's --params NAME=FILE (bench/cli/params_option.h), checked
+// against `controllers`, the laws the verb runs, before anything runs: a NAME that is no law is
+// UnknownControllerText's error, one the verb does not run is "'NAME' is not one of <run>
+// (<controllers>); <how_to_add>", both naming "--params NAME=FILE". The files' own contents
+// (an unknown parameter, a value out of range) are MakeRunPlan's to check.
+void CheckParamsInRun(const std::map<std::string, std::filesystem::path>& params,
+                      std::span<const std::string> controllers, const std::string& run,
+                      const std::string& how_to_add);
 
 }  // namespace eodbench
 

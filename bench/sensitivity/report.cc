@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "bench/io/format.h"
+#include "bench/report/tables_markdown.h"
 
 namespace eodbench {
 namespace {
@@ -300,6 +301,7 @@ nlohmann::json StudyJson(const Study& study) {
         {{"name", study.scenarios[s]}, {"kind", SectionKindName(study.kinds[s])}});
   }
   j["controllers"] = study.controllers;
+  j["params"] = ParamsSourcesJson(study.controllers, study.params);
   j["effects"] = nlohmann::json::array();
   for (const EffectLevels& e : study.effects) {
     const EffectEntry& effect = EffectInfo(e.effect);
@@ -377,6 +379,7 @@ std::string StudyMarkdown(const Study& study) {
       "controller is ranked ahead of another only when it is more than " +
       FormatFixed(100.0 * kRankTolerance, 0) +
       " % better; spread = worst / best of the controllers.\n\n";
+  md += ParamsLineText(study.controllers, study.params);
   md += "## What it says\n\n";
   for (const Finding& f : StudyFindings(study)) md += "- " + FindingText(study, f) + "\n";
   md += "\n## Summary per effect\n\n";

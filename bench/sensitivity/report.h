@@ -99,7 +99,8 @@ std::vector<Finding> StudyFindings(const Study& study);
 std::string FindingText(const Study& study, const Finding& finding);
 
 // reports/sensitivity.json: {"generated_by", "design", "scenarios": [{"name", "kind"}],
-// "controllers", "effects": [{"key", "pointer", "unit", "off", "low", "high", "meaning"}],
+// "controllers", "params": {"<c>": {"set": "scenario" or "--params", "file" (with --params)}},
+// "effects": [{"key", "pointer", "unit", "off", "low", "high", "meaning"}],
 // "plants": [{"effect", "end", "value"}] (the baseline first, effect null),
 // "results": [per plant {"scenarios": {"<name>": {"controllers": {"<c>": {"ok", "headline":
 // {"<metric>": v}, "joints": [{"<metric>": v} x 3]}}, "rankings": {"<metric>": {"order",

@@ -10,6 +10,7 @@
 #include "bench/io/input_error.h"
 #include "bench/io/json_reader.h"
 #include "bench/runner/batch.h"
+#include "bench/runner/controller_setup.h"
 
 namespace eodbench {
 namespace {
@@ -90,6 +91,15 @@ Study RunStudy(const StudyOptions& options) {
   const auto start = Clock::now();
   Study study;
   study.controllers = options.controllers;
+  CheckParamsInRun(options.params, options.controllers, "the study's controllers",
+                   "add it with --controllers");
+  std::vector<ControllerRequest> requests;
+  for (const std::string& name : options.controllers) {
+    const auto file = options.params.find(name);
+    study.params.push_back(file == options.params.end() ? ParamsSource{}
+                                                        : ParamsSource{"--params", file->second});
+    requests.push_back({.law = name, .params_file = study.params.back().file});
+  }
   study.effects = options.effects;
   study.plants.push_back({});
   for (size_t e = 0; e < options.effects.size(); ++e) {
@@ -126,11 +136,9 @@ Study RunStudy(const StudyOptions& options) {
                               : WithEffect(base, options.effects[plant.effect].effect, plant.value);
       prepared[p * n_scenarios + s] = PrepareScenario(std::move(scenario), &models);
     }
-    for (const std::string& name : options.controllers) MakeRunPlan(prepared[s], {.law = name});
+    for (const ControllerRequest& request : requests) MakeRunPlan(prepared[s], request);
   }
 
-  std::vector<ControllerRequest> requests;
-  for (const std::string& name : options.controllers) requests.push_back({.law = name});
   const size_t count = prepared.size() * requests.size();
   study.runs.assign(count, {});
   std::vector<std::string> failure(count);

@@ -3,6 +3,7 @@
 
 #include <filesystem>
 #include <limits>
+#include <map>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -37,6 +38,9 @@ struct StudyOptions {
   std::vector<std::string> controllers;  // catalog names, in report order
   std::vector<EffectLevels> effects;     // in report order
   int jobs = 1;                          // worker threads; results do not depend on it
+  // A --params file per controller (as `eodbench run --params` reads), applied in every scenario
+  // on every plant after the scenario's own gains; each name one of `controllers`.
+  std::map<std::string, std::filesystem::path> params{};
 };
 
 // The headline metrics are metrics of the table (bench/metrics/metric_table.h), each the mean
@@ -77,6 +81,7 @@ struct Study {
   std::vector<std::string> scenarios;  // names, in report order
   std::vector<SectionKind> kinds;      // per scenario
   std::vector<std::string> controllers;
+  std::vector<ParamsSource> params;  // per controller: "scenario", or "--params" and its file
   std::vector<EffectLevels> effects;
   std::vector<StudyPlant> plants;     // plants[0] is the baseline, then low, high per effect
   std::vector<RunScore> runs;         // runs[(p * scenarios + s) * controllers + c]
@@ -111,9 +116,10 @@ struct Flip {
 };
 std::vector<Flip> Flips(const Ranking& baseline, const Ranking& effect);
 
-// Reads, strips and varies every scenario, checks every controller on every plant, then runs
-// them all on options.jobs threads. InputError for a bad scenario, controller or level before
-// anything runs; a run that diverges is recorded (RunScore::ok false) and listed in failures.
+// Reads, strips and varies every scenario, checks every controller (with its --params file) on
+// every plant, then runs them all on options.jobs threads. InputError for a bad scenario,
+// controller, parameter file or level before anything runs; a run that diverges is recorded
+// (RunScore::ok false) and listed in failures.
 Study RunStudy(const StudyOptions& options);
 
 }  // namespace eodbench
