@@ -106,6 +106,7 @@ add_executable(eodbench
   cli/main.cc
   cli/list_laws.cc
   cli/params_option.cc
+  cli/tuning_progress.cc
   cli/run_command.cc
   cli/metrics_command.cc
   cli/tables_command.cc

@@ -5,6 +5,7 @@
 
 #include "bench/catalog/control_laws.h"
 #include "bench/cli/commands.h"
+#include "bench/cli/tuning_progress.h"
 #include "bench/io/data_files.h"
 #include "bench/io/format.h"
 #include "bench/io/input_error.h"
@@ -24,6 +25,7 @@ struct ProtocolArgs {
   std::vector<std::string> custom;       // --profile NAME=SCENARIO
   ProtocolOptions options;
   fs::path out;
+  bool quiet = false;
 };
 
 // The built-in profiles with each --profile NAME=SCENARIO in place of the built-in of its name
@@ -103,6 +105,11 @@ void RunProtocolCommand(ProtocolArgs& args) {
         paper.push_back(outputs.AddFile(args.out / ProtocolPaperParamsPath(p.name, law), "--out"));
     }
   }
+  if (!args.quiet) {
+    options.progress = [](const std::string& profile, const std::string& controller) {
+      return TuningProgressLines("protocol: " + profile + " " + controller);
+    };
+  }
   const ProtocolResult result =
       Translate<MujocoError>({"command line", "--profiles",
                               "MuJoCo stopped the simulation of one of the profiles' models: "},
@@ -153,6 +160,9 @@ void AddProtocolCommand(CLI::App& app) {
       ->add_option("--out", args->out,
                    "Output folder: protocol.json and <profile>/<controller>.json")
       ->required();
+  protocol->add_flag("--quiet", args->quiet,
+                     "No progress lines on stderr (per profile and controller: evaluation k of N "
+                     "and the best J so far, about one a second)");
   protocol->callback([args] { RunProtocolCommand(*args); });
 }
 

@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "bench/cli/commands.h"
+#include "bench/cli/tuning_progress.h"
 #include "bench/io/data_files.h"
 #include "bench/io/format.h"
 #include "bench/io/input_error.h"
@@ -91,6 +92,7 @@ void AddTuneCommand(CLI::App& app) {
     std::optional<std::filesystem::path> model;
     std::vector<std::string> bounds;
     std::vector<std::string> starts;
+    bool quiet = false;
   };
   auto args = std::make_shared<Args>();
   CLI::App* tune = app.add_subcommand(
@@ -116,6 +118,9 @@ void AddTuneCommand(CLI::App& app) {
                    "NAME=LOWER:UPPER: that parameter's box (after --box); repeatable");
   tune->add_option("--start", args->starts,
                    "NAME=VALUE: where the search of that parameter starts; repeatable");
+  tune->add_flag("--quiet", args->quiet,
+                 "No progress lines on stderr (evaluation k of N and the best J so far, about one "
+                 "a second); the warnings are printed still");
   tune->callback([args, scenario_option] {
     // The default is eodbench's own exp1, wherever eodbench runs from (data_files.h).
     if (scenario_option->count() == 0) args->scenario = HereOrDataFile(args->scenario);
@@ -142,6 +147,10 @@ void AddTuneCommand(CLI::App& app) {
     }
     std::optional<size_t> out;
     if (args->out) out = outputs.AddFile(*args->out, "--out");
+    if (!args->quiet) {
+      args->options.progress =
+          TuningProgressLines("tune: " + entry.law.name + " on " + scenario.name);
+    }
     const TuningResult r =
         Translate<MujocoError>(MujocoStopped(scenario.file, scenario.model),
                                [&] { return Tune(prepared, start, args->options); });

@@ -137,7 +137,9 @@ ProtocolResult RunProtocol(const ProtocolOptions& options) {
     const auto begin = Clock::now();
     ProtocolEntry& entry = result.entries[k];
     const PreparedScenario& scenario = prepared[k / laws];
-    entry.result = Tune(scenario, MakeRunPlan(scenario, {.law = entry.controller}), tuning);
+    TuningOptions search = tuning;
+    if (options.progress) search.progress = options.progress(entry.profile, entry.controller);
+    entry.result = Tune(scenario, MakeRunPlan(scenario, {.law = entry.controller}), search);
     entry.warnings = TuningWarnings(entry.result, entry.box);
     entry.wall_seconds = std::chrono::duration<double>(Clock::now() - begin).count();
   });

@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <nlohmann/json_fwd.hpp>
 #include <optional>
@@ -40,6 +41,11 @@ struct ProtocolOptions {
   int budget = 150;                       // simulations per (controller, profile)
   std::uint64_t seed = 1;
   int jobs = 0;  // worker threads over the (controller, profile) pairs; 0: one per core
+  // Optional: the TuningOptions::progress of each (profile, controller)'s search, made once per
+  // pair before it starts (the pairs run on `jobs` threads at once). It changes no result.
+  std::function<std::function<void(const TuningProgress&)>(const std::string& profile,
+                                                           const std::string& controller)>
+      progress;
 };
 
 // One (controller, profile) of the protocol.

@@ -1,5 +1,7 @@
 #include "bench/tuning/tuner.h"
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 
 #include "bench/io/format.h"
@@ -23,17 +25,25 @@ std::vector<std::string> TuningWarnings(const TuningResult& result, const Tuning
   std::vector<std::string> warnings;
   for (const TunedParameter& t : box) {
     const double x = FindParameter(result.parameters, t.name)->value[0];
-    // On the bound to within 1e-6 of the box's width, on its own scale.
+    // The distance to each bound as a fraction of the box's width, on the box's own scale.
     const auto scaled = [&](double v) { return t.log ? std::log(v) : v; };
     const double width = scaled(t.upper) - scaled(t.lower);
+    // (lower < upper: ValidateTuningBox)
+    const std::string box_text =
+        "its box [" + FormatSignificant(t.lower, 6) + ", " + FormatSignificant(t.upper, 6) + "]";
+    const std::string widen = ": the best value may lie outside (widen it with --bound " + t.name +
+                              "=LOWER:UPPER or --box)";
     for (const auto& [bound, which] : {std::pair{t.lower, "lower"}, std::pair{t.upper, "upper"}}) {
-      if (std::abs(scaled(x) - scaled(bound)) <= 1e-6 * width) {
+      const double fraction = std::abs(scaled(x) - scaled(bound)) / width;
+      if (fraction <= 1e-6) {
         warnings.push_back(t.name + " = " + FormatSignificant(x, 6) + " is on the " + which +
-                           " bound of its box [" + FormatSignificant(t.lower, 6) + ", " +
-                           FormatSignificant(t.upper, 6) +
-                           "]: the best value may lie outside "
-                           "(widen it with --bound " +
-                           t.name + "=LOWER:UPPER or --box)");
+                           " bound of " + box_text + widen);
+      } else if (fraction <= kNearBoundFraction) {
+        warnings.push_back(t.name + " = " + FormatSignificant(x, 6) + " is near the " + which +
+                           " bound of " + box_text + ", " + FormatSignificant(100.0 * fraction, 2) +
+                           " % of its range " + (t.log ? "(in log scale) " : "") +
+                           "from it (warned within " +
+                           FormatSignificant(100.0 * kNearBoundFraction, 3) + " %)" + widen);
       }
     }
   }
@@ -99,6 +109,21 @@ TuningResult Tune(const PreparedScenario& prepared, const RunPlan& start_plan,
   NelderMeadOptions nm;
   nm.budget = options.budget;
   nm.seed = options.seed;
+  if (options.progress) {
+    const auto began = std::chrono::steady_clock::now();
+    double best = start_objective;
+    nm.on_evaluation = [&options, began, best](int index, std::span<const double>,
+                                               double value) mutable {
+      best = std::min(best, value);
+      options.progress(
+          {.evaluation = index + 1,
+           .budget = options.budget,
+           .objective = value,
+           .best = best,
+           .seconds =
+               std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count()});
+    };
+  }
   const NelderMeadResult best = MinimizeNelderMead(
       [&](std::span<const double> x) { return score(with(x)).objective; }, start, dimensions, nm);
   result.evaluations = best.evaluations;
