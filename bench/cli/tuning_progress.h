@@ -3,7 +3,7 @@
 
 // The progress lines of a running search (tune, protocol) on stderr, never on stdout, whose JSON
 // or summary stays as it was:
-//   tune: pid on exp1: evaluation 37 of 150, best J 98.7654 (this one 112.3), 4.1 s
+//   tune: pid on exp1: evaluation 13 of 30, best J 19.9397 (this one 24.5233), 3.5 s
 // one for the first evaluation, then at most one every kProgressSeconds, and one for the last.
 
 #include <functional>
