@@ -15,9 +15,10 @@ For every experiment found in --traces (files <exp>-<controller>.csv, as written
                     ours when the tables have them                 (Figs. 9, 14, 20;
                     only with --tables)
 
-Trace columns (bench/runner/simulation.h, TraceCsv): t,qd1..3,q1..3,u1..3,dq1..3,qm1..3,
-dqm1..3,sample, then the controller's signals (ABFTSMC: alpha_hat1.., beta_hat1..,
-eta_hat1.., k_hat1..). Degrees, deg/s, volts, seconds.
+Trace columns (docs/formats.md): t,qd1..3,q1..3,u1..3,dq1..3,qm1..3,dqm1..3,sample, then the
+controller's signals, each named <law>.<signal>[<unit>] (ABFTSMC: abftsmc.alpha_hat1[1/s], ...,
+abftsmc.k_hat3[rad/s^2]) and read through signal(). Degrees, deg/s, volts, seconds; the
+signals in their own units.
 
 Tables (eodbench tables): {"experiments": {"exp1": {"pid": {"joints": [{"rmse_10s",
 "iae_paper", ...}, ...]}, "abftsmc": {"parameters": {"alpha0", ..., "gain_min_factor", ...},
@@ -128,6 +129,16 @@ def read_trace(path):
     if data.shape[1] != len(header):
         raise InputError(f"{path}: expected {len(header)} cells per row, got {data.shape[1]}")
     return {name: data[:, k] for k, name in enumerate(header)}
+
+
+def signal(trace, law, name):
+    """The values of controller signal `name` (e.g. "alpha_hat1") of `law` in `trace`, from its
+    column <law>.<name>[<unit>], whatever the unit; None if the trace has no such column."""
+    prefix = f"{law}.{name}["
+    for column, values in trace.items():
+        if column.startswith(prefix) and column.endswith("]"):
+            return values
+    return None
 
 
 def find_traces(folder):
@@ -258,7 +269,8 @@ FIGURES = [
            panel_height=2.3, extra_height=0.8, legend={"loc": "upper right", "ncol": 3}),
     # On a log axis the projection bounds, 1/10 and 10 times the initial value, sit
     # symmetrically about it: a gain pinned to one shows as a flat line on the dashes.
-    Figure("gains", "ABFTSMC adaptive gains", PER_GAIN, lambda tr, j, family: tr[f"{family}{j}"],
+    Figure("gains", "ABFTSMC adaptive gains", PER_GAIN,
+           lambda tr, j, family: signal(tr, "abftsmc", f"{family}{j}"),
            "{symbol}", linewidth=1.1, log=True, panel_height=2.2, extra_height=0.8),
 ]
 JOINT_SHADES = ("#1b9e77", "#d95f02", "#7570b3")  # per joint, where lines are joints
@@ -285,7 +297,8 @@ def panels(figure, traces):
     if trace is None:
         return []
     return [(family, joint_lines(trace, family))
-            for family, _ in GAIN_FAMILIES if all(f"{family}{j}" in trace for j in JOINTS)]
+            for family, _ in GAIN_FAMILIES
+            if all(signal(trace, "abftsmc", f"{family}{j}") is not None for j in JOINTS)]
 
 
 def plot(figure, experiment, traces, bounds, out, written, formats=FORMATS):

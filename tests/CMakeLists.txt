@@ -82,7 +82,7 @@ set_target_properties(my_controller_plugin PROPERTIES OUTPUT_NAME my_controller
                       CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 set(bad_plugin_definitions "")
 foreach(fault abi missing_symbol duplicate throws empty bad_start path_name line_break_name
-              update_throws update_crashes update_exits update_hangs)
+              update_throws update_crashes update_exits update_hangs blank_unit)
   add_library(bad_plugin_${fault} MODULE plugin/bad_plugin.cc)
   target_compile_definitions(bad_plugin_${fault} PRIVATE BAD_PLUGIN_${fault})
   target_link_libraries(bad_plugin_${fault} PRIVATE controllers)

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "bench/io/format.h"
+#include "bench/metrics/metrics_json.h"
 #include "bench/runner/provenance.h"
 #include "bench/version.h"
 
@@ -218,6 +219,11 @@ json SummaryJson(const Campaign& campaign, const CampaignSummary& summary) {
                             {"bootstrap_resamples", bootstrap.resamples},
                             {"confidence", 0.95},
                             {"family", "every pair x metric of the scenario"}};
+  // The unit of every metric key in the file: the cells' `<key>_q1..3` and tool keys; the score
+  // and the paired metrics are among the joint keys.
+  std::vector<Metric> keys(RunRowMetrics().begin(), RunRowMetrics().end());
+  keys.insert(keys.end(), RunRowToolMetrics().begin(), RunRowToolMetrics().end());
+  out["metrics"] = MetricUnitsJson(keys);
   out["provenance"] = ProvenanceJson(campaign.inputs);
   return out;
 }

@@ -224,7 +224,7 @@ RunRow RunCampaignRow(const Campaign& campaign, long long run, std::string* trac
   } catch (const LawFailure& e) {  // the law threw in Reset, or overran the deadline
     return ContainedRow(std::move(row), e.kind(), e.what());
   }
-  if (trace_csv != nullptr) *trace_csv = TraceCsv(result.trace);
+  if (trace_csv != nullptr) *trace_csv = TraceCsv(result.trace, c.law);
   if (result.status != RunStatus::kOk) {
     row.status = RowStatus::kDiverged;
     row.failed = true;

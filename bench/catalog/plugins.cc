@@ -54,7 +54,7 @@ class PluginController final : public Controller {
   Vec3 Update(const Measurement& measurement, const Reference& reference) noexcept override {
     return inner_->Update(measurement, reference);
   }
-  std::span<const std::string> SignalNames() const override { return inner_->SignalNames(); }
+  std::span<const SignalInfo> Signals() const override { return inner_->Signals(); }
   void ReadSignals(std::span<double> out) const noexcept override { inner_->ReadSignals(out); }
 
  private:

@@ -240,7 +240,7 @@ void Render(const RenderOptions& options) {
                 << RunStatusName(result.status) << " at t = " << result.failure_time << " s ("
                 << result.failure_reason << "); drawing up to there\n";
     }
-    if (trace_out) outputs.Put(*trace_out, TraceCsv(result.trace));
+    if (trace_out) outputs.Put(*trace_out, TraceCsv(result.trace, controller.name));
     if (!sequence_mode) {
       const auto start = std::chrono::steady_clock::now();
       std::optional<VideoStream> video;

@@ -52,7 +52,7 @@ void Run(const RunOptions& options) {
   const RunResult result = Translate<MujocoError>(
       MujocoStopped(scenario.file, scenario.model),
       [&] { return SimulateAndScore(prepared, *built.controller, &metrics); });
-  if (trace) outputs.Put(*trace, TraceCsv(result.trace));
+  if (trace) outputs.Put(*trace, TraceCsv(result.trace, built.name));
   if (report) {
     std::vector<FileDigest> inputs = ScenarioDigests(options.scenario, scenario.model);
     if (options.params) inputs.push_back(InputDigest("params", *options.params));

@@ -53,9 +53,10 @@ enum class MetricScope { kJoint, kTool };
 
 struct MetricInfo {
   Metric metric = Metric::kRmse;
-  std::string_view key;   // in JSON, runs.csv, thresholds, claims' evidence: "rmse_10s"
-  std::string_view name;  // in Markdown tables: "RMSE₁₀"
-  std::string_view unit;  // "deg", "s", ...
+  std::string_view key;          // in JSON, runs.csv, thresholds, claims' evidence: "rmse_10s"
+  std::string_view name;         // in Markdown tables: "RMSE₁₀"
+  std::string_view unit;         // "deg", "s", ...
+  std::string_view description;  // one line, for the files' "metrics" maps (docs/formats.md)
   MetricScope scope = MetricScope::kJoint;
   // kJoint: the value of one joint; none as the enumerator's comment says.
   std::optional<double> (*value)(const JointMetrics& joint) = nullptr;

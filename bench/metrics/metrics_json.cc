@@ -78,6 +78,16 @@ void to_json(nlohmann::json& j, const ToolMetrics& m) {
   j = std::move(out);
 }
 
+nlohmann::json MetricUnitsJson(std::span<const Metric> metrics) {
+  nlohmann::json out = nlohmann::json::object();
+  for (const Metric metric : metrics) {
+    const MetricInfo& info = MetricInfoOf(metric);
+    out[std::string(info.key)] = {{"unit", std::string(info.unit)},
+                                  {"description", std::string(info.description)}};
+  }
+  return out;
+}
+
 void to_json(nlohmann::json& j, const TraceMetrics& m) {
   j = nlohmann::json{
       {"rows", m.rows},

@@ -22,7 +22,9 @@
 //             "tool": tool}
 
 #include <nlohmann/json_fwd.hpp>
+#include <span>
 
+#include "bench/metrics/metric_table.h"
 #include "bench/metrics/metrics.h"
 #include "bench/metrics/tool_metrics.h"
 #include "bench/metrics/trace_metrics.h"
@@ -35,6 +37,12 @@ void to_json(nlohmann::json& j, const DisturbanceMetrics& m);
 void to_json(nlohmann::json& j, const JointMetrics& m);
 void to_json(nlohmann::json& j, const ToolMetrics& m);
 void to_json(nlohmann::json& j, const TraceMetrics& m);
+
+// {"<key>": {"unit", "description"}} of each of `metrics`, from the metric table: the top-level
+// "metrics" of tables.json and summary.json, which names the unit of every metric key in the
+// file (a campaign's `<key>_q1..3` columns have the unit of `<key>`). The unit is the table's
+// text, e.g. "deg", "deg·s", "V²·s", "%", "1" (UTF-8).
+nlohmann::json MetricUnitsJson(std::span<const Metric> metrics);
 
 }  // namespace eodbench
 

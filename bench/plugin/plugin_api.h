@@ -29,10 +29,12 @@
 
 #include "bench/catalog/law_entry.h"
 
-// Bumped whenever ControlLaw, ControllerContext, LawEntry, TuningBox, PluginRegistry or
-// EodbenchPlugin change. 2: LawEntry (label, colour, role, needs_schedule) replaced PluginLaw,
-// and ControllerContext has a schedule.
-#define EODBENCH_PLUGIN_ABI_VERSION 2
+// Bumped whenever Controller, ControlLaw, ControllerContext, LawEntry, TuningBox, PluginRegistry
+// or EodbenchPlugin change. 2: LawEntry (label, colour, role, needs_schedule) replaced PluginLaw,
+// and ControllerContext has a schedule. 3: Controller::Signals() (name, unit, description of
+// each signal; controllers/common/signals.h) replaced SignalNames(), so the vtable changed
+// while no size did; a law's signal units are checked when it is built.
+#define EODBENCH_PLUGIN_ABI_VERSION 3
 
 namespace eodbench {
 

@@ -32,6 +32,21 @@ json RunJson(const TableRun& run) {
   return e;
 }
 
+// The metrics whose keys tables.json holds: each joint's and the tool's, and the pulses' when a
+// run had any (a joint's "disturbances").
+std::vector<Metric> MetricsInTables(const Tables& tables) {
+  bool pulses = false;
+  for (const TableRun& run : tables.runs) {
+    for (const JointMetrics& joint : run.joints) pulses = pulses || !joint.disturbances.empty();
+  }
+  std::vector<Metric> metrics;
+  for (const MetricInfo& info : Metrics()) {
+    if (info.joint_key || info.scope == MetricScope::kTool || pulses)
+      metrics.push_back(info.metric);
+  }
+  return metrics;
+}
+
 }  // namespace
 
 std::string_view SectionKindName(SectionKind kind) {
@@ -135,7 +150,7 @@ Tables BuildTables(const TablesOptions& options, const PaperTables& paper,
         const std::string& scenario = scenarios[run.scenario].scenario.name;
         if (options.traces) {
           WriteFileAtomically(*options.traces / (scenario + "-" + run.plan.name + ".csv"),
-                              TraceCsv(run.result.trace));
+                              TraceCsv(run.result.trace, run.plan.name));
         }
         TableRun& out = tables.runs[k];
         out.scenario = scenario;
@@ -311,6 +326,7 @@ json TablesJson(const Tables& tables) {
   out["paper_window_note"] = {{"sum_log2_rmse_whole_run", tables.paper_window_note.whole_run},
                               {"sum_log2_rmse_first_10s", tables.paper_window_note.first_10s},
                               {"rows", rows}};
+  out["metrics"] = MetricUnitsJson(MetricsInTables(tables));
   out["provenance"] = ProvenanceJson(tables.inputs);
   return out;
 }

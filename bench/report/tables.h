@@ -173,8 +173,10 @@ PaperWindowNote MakePaperWindowNote(const Tables& tables);
 // bench/metrics/metrics.h, segments and pulses included), "parameters"} or {"status":
 // "diverged", "failure": {"time", "reason"}, "joints": null}}}, "sections": [{"title", "kind",
 // "scenarios", "params": {"<controller>": {"set", "file" (absent for "scenario")}}, "claims",
-// "claims_on_paper_numbers"}], "paper", "paper_iae_note", "paper_window_note", "provenance"
-// (bench/runner/provenance.h)}. Reproducible bit for bit by the same build: "provenance" names
+// "claims_on_paper_numbers"}], "paper", "paper_iae_note", "paper_window_note", "metrics" (the
+// unit and meaning of every metric key in the file, MetricUnitsJson), "provenance"
+// (bench/runner/provenance.h)}. docs/formats.md and docs/schemas/tables.schema.json describe
+// every key. Reproducible bit for bit by the same build: "provenance" names
 // the build (its git describe).
 nlohmann::json TablesJson(const Tables& tables);
 

@@ -3,11 +3,22 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "bench/catalog/plugins.h"
 #include "bench/io/input_error.h"
 #include "bench/runner/controller_setup.h"
 
 namespace eodbench {
 namespace {
+
+// Where a law came from, for a message about it: its plugin's library, or the catalog.
+std::string LawSource(const std::string& law) {
+  for (const LoadedPlugin& plugin : LoadedPlugins()) {
+    for (const std::string& name : plugin.laws) {
+      if (name == law) return plugin.library.string();
+    }
+  }
+  return "the built-in catalog";
+}
 
 // The names of the laws built from a schedule, joined by " or ".
 std::string ScheduleLawNames() {
@@ -74,8 +85,14 @@ RunPlan MakeRunPlan(const Scenario& scenario, const ControllerContext& base_cont
   plan.controller = Translate<std::invalid_argument>(
       {source, entry.needs_schedule ? "voltages" : "controllers." + name, ""},
       [&] { return entry.law.make(plan.parameters, context); });
-  plan.memory =
-      EstimateRunMemory(scenario, plan.controller->SignalNames().size(), request.csv_trace);
+  // Each signal heads a trace column `<law>.<name>[<unit>]` (TraceCsv): a plugin's table is
+  // checked here, where every command builds its controllers.
+  if (const std::string problem = SignalTableProblem(plan.controller->Signals());
+      !problem.empty()) {
+    throw InputError(LawSource(name), "law '" + name + "'",
+                     problem + " (`eodbench conform` checks a law's signals)");
+  }
+  plan.memory = EstimateRunMemory(scenario, plan.controller->Signals().size(), request.csv_trace);
   CheckMemoryBudget(scenario, plan.memory, request.runs_at_once, request.budget_flag);
   return plan;
 }

@@ -47,7 +47,9 @@ struct RunPlan {
 //     and no parameters;
 //  3. the controller, from the law's factory (its std::invalid_argument becomes an InputError
 //     naming the file its last parameters came from and "controllers.<law>");
-//  4. the memory budget: `runs_at_once` runs of this one's size must fit
+//  4. its signals (SignalTableProblem: names, units, descriptions), which head the trace's
+//     columns: a plugin's law with a blank or malformed unit is refused naming its library;
+//  5. the memory budget: `runs_at_once` runs of this one's size must fit
 //     (CheckMemoryBudget).
 // Every error is an InputError; nothing else is caught.
 RunPlan MakeRunPlan(const PreparedScenario& prepared, const ControllerRequest& request);

@@ -53,9 +53,12 @@ RunResult Simulate(const Scenario& scenario, const mjModel& model, Controller& c
   const int per_sample = scenario.StepsPerSample();
   const double dt = scenario.timestep;
   const size_t rows = static_cast<size_t>(steps) + 1;
-  const std::span<const std::string> names = controller.SignalNames();
-  trace.signal_names.assign(names.begin(), names.end());
-  const size_t n_signals = names.size();
+  const std::span<const SignalInfo> signal_table = controller.Signals();
+  for (const SignalInfo& s : signal_table) {
+    trace.signal_names.push_back(s.name);
+    trace.signal_units.push_back(s.unit);
+  }
+  const size_t n_signals = signal_table.size();
   const bool full = detail == TraceDetail::kFull;
   trace.t.reserve(rows);
   trace.qd.reserve(rows);
@@ -181,16 +184,29 @@ bool Trace::HasEveryColumn() const {
   const size_t n = rows();
   return qd.size() == n && q.size() == n && qdot.size() == n && u.size() == n &&
          q_measured.size() == n && qdot_measured.size() == n && sample.size() == n &&
-         signals.size() == n * signal_names.size();
+         signals.size() == n * signal_names.size() && signal_units.size() == signal_names.size();
 }
 
-std::string TraceCsv(const Trace& trace) {
+std::string TraceSignalColumn(std::string_view law, std::string_view name, std::string_view unit) {
+  std::string column(law);
+  column += '.';
+  column += name;
+  column += '[';
+  column += unit;
+  column += ']';
+  return column;
+}
+
+std::string TraceCsv(const Trace& trace, std::string_view law) {
   EODBENCH_DEMAND(trace.HasEveryColumn(),
                   "TraceCsv needs a TraceDetail::kFull trace; this one has " +
                       std::to_string(trace.rows()) + " rows but " + std::to_string(trace.u.size()) +
                       " voltages and " + std::to_string(trace.signals.size()) + " signal values");
   std::string out = "t,qd1,qd2,qd3,q1,q2,q3,u1,u2,u3,dq1,dq2,dq3,qm1,qm2,qm3,dqm1,dqm2,dqm3,sample";
-  for (const std::string& name : trace.signal_names) out += "," + name;
+  for (size_t s = 0; s < trace.signal_names.size(); ++s) {
+    out += ',';
+    out += TraceSignalColumn(law, trace.signal_names[s], trace.signal_units[s]);
+  }
   out += "\n";
   out.reserve(trace.rows() * (20 + trace.signal_names.size()) * 12);
   const size_t n_signals = trace.signal_names.size();

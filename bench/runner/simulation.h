@@ -14,15 +14,16 @@ namespace eodbench {
 // Everything a run records, one row per physics step from t = 0 to t = duration inclusive.
 // SI units here (rad, rad/s, V); the CSV writer converts angles to degrees.
 struct Trace {
-  std::vector<double> t;              // s
-  std::vector<Vec3> qd;               // reference, rad
-  std::vector<Vec3> q;                // true joint angles, rad
-  std::vector<Vec3> qdot;             // true joint rates, rad/s
-  std::vector<Vec3> u;                // voltage applied over [t, t + dt), V (clamped)
-  std::vector<Vec3> q_measured;       // the controller's last reading, rad
-  std::vector<Vec3> qdot_measured;    // the controller's last rate estimate, rad/s
-  std::vector<unsigned char> sample;  // 1 where a control sample was taken at this row
-  std::vector<std::string> signal_names;
+  std::vector<double> t;                  // s
+  std::vector<Vec3> qd;                   // reference, rad
+  std::vector<Vec3> q;                    // true joint angles, rad
+  std::vector<Vec3> qdot;                 // true joint rates, rad/s
+  std::vector<Vec3> u;                    // voltage applied over [t, t + dt), V (clamped)
+  std::vector<Vec3> q_measured;           // the controller's last reading, rad
+  std::vector<Vec3> qdot_measured;        // the controller's last rate estimate, rad/s
+  std::vector<unsigned char> sample;      // 1 where a control sample was taken at this row
+  std::vector<std::string> signal_names;  // the controller's Signals(), in its order
+  std::vector<std::string> signal_units;  // the unit of each, e.g. "rad/s" (SI, as the law has it)
   std::vector<double> signals;  // row-major, rows x signal_names.size(), after the last update
 
   size_t rows() const { return t.size(); }
@@ -74,10 +75,16 @@ RunResult Simulate(const Scenario& scenario, const mjModel& model, Controller& c
                    TraceDetail detail = TraceDetail::kFull);
 
 // The trace as CSV: t,qd1,qd2,qd3,q1,q2,q3,u1,u2,u3,dq1,dq2,dq3,qm1,qm2,qm3,dqm1,dqm2,dqm3,
-// sample, then the controller's signals. Degrees and deg/s for angles and rates, volts.
-// Numbers are written in shortest round-trip form, so equal runs give equal bytes. `trace` is a
-// TraceDetail::kFull one (HasEveryColumn); anything else is a bug, and aborts (EODBENCH_DEMAND).
-std::string TraceCsv(const Trace& trace);
+// sample, then one column per signal of the controller of law `law`, named
+// TraceSignalColumn(law, name, unit), e.g. `abftsmc.s1[rad/s]`, with its value in the law's own
+// (SI) unit. Degrees and deg/s for angles and rates, volts; docs/formats.md describes every
+// column. Numbers are written in shortest round-trip form, so equal runs give equal bytes.
+// `trace` is a TraceDetail::kFull one (HasEveryColumn); anything else is a bug, and aborts
+// (EODBENCH_DEMAND).
+std::string TraceCsv(const Trace& trace, std::string_view law);
+
+// The trace column of signal `name` of law `law`: "<law>.<name>[<unit>]".
+std::string TraceSignalColumn(std::string_view law, std::string_view name, std::string_view unit);
 
 }  // namespace eodbench
 

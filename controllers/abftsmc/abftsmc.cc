@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <stdexcept>
+#include <vector>
 
 #include "controllers/common/guards.h"
 
@@ -123,12 +124,18 @@ Vec3 AbftsmcController::Update(const Measurement& measurement,
   return SafeVolts(w, loop_.voltage_limit);
 }
 
-std::span<const std::string> AbftsmcController::SignalNames() const {
-  static const std::array<std::string, 21> kNames = {
-      "error1",     "error2",     "error3",    "s1",        "s2",        "s3",       "alpha_hat1",
-      "alpha_hat2", "alpha_hat3", "beta_hat1", "beta_hat2", "beta_hat3", "eta_hat1", "eta_hat2",
-      "eta_hat3",   "k_hat1",     "k_hat2",    "k_hat3",    "theta1",    "theta2",   "theta3"};
-  return kNames;
+std::span<const SignalInfo> AbftsmcController::Signals() const {
+  // In the order of ReadSignals' groups.
+  static const std::vector<SignalInfo> kSignals = PerJointSignals({
+      {"error", "rad", "tracking error e1 = qd - q, (14)"},
+      {"s", "rad/s", "sliding surface s of (20)"},
+      {"alpha_hat", "1/s", "adaptive surface gain alpha-hat, (32)"},
+      {"beta_hat", "rad^(1-delta)/s", "adaptive terminal surface gain beta-hat, (32)"},
+      {"eta_hat", "1/s", "adaptive proportional reaching gain eta-hat, (32)"},
+      {"k_hat", "rad/s^2", "adaptive reaching gain K-hat, (32)"},
+      {"theta", "1", "Theta = sign(dq/du), +-1: the sign of the joint's response to voltage"},
+  });
+  return kSignals;
 }
 
 void AbftsmcController::ReadSignals(std::span<double> out) const noexcept {

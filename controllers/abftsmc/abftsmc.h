@@ -67,8 +67,8 @@ namespace eodbench {
 // Reset: gains = initial values, Theta = +1, previous q and u_applied from the measurement.
 // A non-finite input returns 0 V and leaves the state untouched.
 //
-// Signals: error1..3 [rad], s1..3 [rad/s], alpha_hat1..3, beta_hat1..3, eta_hat1..3,
-// k_hat1..3, theta1..3.
+// Signals (the table of Signals()): error1..3 [rad], s1..3 [rad/s], alpha_hat1..3 [1/s],
+// beta_hat1..3 [rad^(1-delta)/s], eta_hat1..3 [1/s], k_hat1..3 [rad/s^2], theta1..3 [1].
 //
 // The defaults: Table 3 as published, and the interpretation parameters. The paper gives no
 // learning rate; 20.73 is the frozen output of `eodbench tune --budget 150 --seed 1` on exp1
@@ -113,7 +113,7 @@ class AbftsmcController final : public Controller {
 
   void Reset(const Measurement& measurement, const Reference& reference) override;
   Vec3 Update(const Measurement& measurement, const Reference& reference) noexcept override;
-  std::span<const std::string> SignalNames() const override;
+  std::span<const SignalInfo> Signals() const override;
   void ReadSignals(std::span<double> out) const noexcept override;
 
   const AbftsmcParameters& parameters() const { return parameters_; }

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "controllers/common/nominal_model.h"
+#include "controllers/common/signals.h"
 #include "controllers/common/types.h"
 
 namespace eodbench {
@@ -41,10 +42,11 @@ class Controller {
   // throw. `measurement.u_applied` is the (clamped) voltage applied since the last sample.
   virtual Vec3 Update(const Measurement& measurement, const Reference& reference) noexcept = 0;
 
-  // names of the internal signals worth plotting, e.g. "s1", "alpha_hat2"; fixed for life.
-  virtual std::span<const std::string> SignalNames() const = 0;
+  // the internal signals worth plotting, each with its unit and meaning, e.g. s1 in rad/s
+  // (signals.h); fixed for life: the same table, at the same address, on every call.
+  virtual std::span<const SignalInfo> Signals() const = 0;
 
-  // values of those signals after the last Update(), same order; out.size() == names.size().
+  // values of those signals after the last Update(), same order; out.size() == Signals().size().
   virtual void ReadSignals(std::span<double> out) const noexcept = 0;
 };
 

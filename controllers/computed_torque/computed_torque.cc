@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <stdexcept>
+#include <vector>
 
 #include "controllers/common/guards.h"
 
@@ -44,10 +45,11 @@ Vec3 ComputedTorqueController::Update(const Measurement& measurement,
   return SafeVolts(w, loop_.voltage_limit);
 }
 
-std::span<const std::string> ComputedTorqueController::SignalNames() const {
-  static const std::array<std::string, 6> kNames = {"error1",      "error2",      "error3",
-                                                    "rate_error1", "rate_error2", "rate_error3"};
-  return kNames;
+std::span<const SignalInfo> ComputedTorqueController::Signals() const {
+  static const std::vector<SignalInfo> kSignals =
+      PerJointSignals({{"error", "rad", "tracking error e = qd - q"},
+                       {"rate_error", "rad/s", "rate error e' = qd' - q'"}});
+  return kSignals;
 }
 
 void ComputedTorqueController::ReadSignals(std::span<double> out) const noexcept {

@@ -47,7 +47,7 @@ class ComputedTorqueController final : public Controller {
 
   void Reset(const Measurement& measurement, const Reference& reference) override;
   Vec3 Update(const Measurement& measurement, const Reference& reference) noexcept override;
-  std::span<const std::string> SignalNames() const override;
+  std::span<const SignalInfo> Signals() const override;
   void ReadSignals(std::span<double> out) const noexcept override;
 
  private:

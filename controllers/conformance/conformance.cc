@@ -158,7 +158,7 @@ std::string Clamping(const ControlLaw& law, const ControllerContext& context) {
   const std::vector<Sample> samples = RandomSamples(7, 500, context.control_period);
   auto controller = Make(law, context);
   controller->Reset(samples[0].measurement, samples[0].reference);
-  std::vector<double> signals(controller->SignalNames().size());
+  std::vector<double> signals(controller->Signals().size());
   const Vec3 limit = Limits(context);
   for (const Sample& s : samples) {
     const Vec3 u = controller->Update(s.measurement, s.reference);
@@ -223,7 +223,7 @@ std::string NonFinite(const ControlLaw& law, const ControllerContext& context) {
       !why.empty()) {
     return "after a NaN input: " + why;
   }
-  std::vector<double> signals(controller->SignalNames().size());
+  std::vector<double> signals(controller->Signals().size());
   controller->ReadSignals(signals);
   for (double x : signals) {
     if (!std::isfinite(x)) return "a NaN input poisoned a signal";
@@ -237,7 +237,7 @@ std::string Determinism(const ControlLaw& law, const ControllerContext& context)
   auto b = Make(law, context);
   a->Reset(samples[0].measurement, samples[0].reference);
   b->Reset(samples[0].measurement, samples[0].reference);
-  std::vector<double> sa(a->SignalNames().size()), sb(b->SignalNames().size());
+  std::vector<double> sa(a->Signals().size()), sb(b->Signals().size());
   for (const Sample& s : samples) {
     const Vec3 ua = a->Update(s.measurement, s.reference);
     const Vec3 ub = b->Update(s.measurement, s.reference);
@@ -281,7 +281,7 @@ std::string Allocation(const ControlLaw& law, const ControllerContext& context) 
   const std::vector<Sample> samples = RandomSamples(9, 200, context.control_period);
   auto controller = Make(law, context);
   controller->Reset(samples[0].measurement, samples[0].reference);
-  std::vector<double> signals(controller->SignalNames().size());
+  std::vector<double> signals(controller->Signals().size());
   controller->ReadSignals(signals);  // a first call may build a static name table
   Vec3 sum = Vec3::Zero();
   const long long before = HeapAllocations();
@@ -298,27 +298,21 @@ std::string Allocation(const ControlLaw& law, const ControllerContext& context) 
 
 std::string Signals(const ControlLaw& law, const ControllerContext& context) {
   auto controller = Make(law, context);
-  const auto names = controller->SignalNames();
-  std::set<std::string> unique;
-  const std::regex pattern("[a-z][a-z0-9_]*[1-3]");
-  for (const std::string& n : names) {
-    if (!std::regex_match(n, pattern))
-      return "signal name '" + n + "' is not snake_case ending in 1..3";
-    if (!unique.insert(n).second) return "signal " + n + " appears twice";
-  }
-  const std::vector<double> sentinel(names.size() + 1, -12345.0);
+  const std::span<const SignalInfo> signals = controller->Signals();
+  if (const std::string problem = SignalTableProblem(signals); !problem.empty()) return problem;
+  const std::vector<double> sentinel(signals.size() + 1, -12345.0);
   std::vector<double> out = sentinel;
   const std::vector<Sample> samples = RandomSamples(1, 5, context.control_period);
   controller->Reset(samples[0].measurement, samples[0].reference);
   for (const Sample& s : samples) controller->Update(s.measurement, s.reference);
-  controller->ReadSignals(std::span<double>(out.data(), names.size()));
-  for (size_t k = 0; k < names.size(); ++k) {
-    if (out[k] == -12345.0) return "signal " + names[k] + " was not written";
+  controller->ReadSignals(std::span<double>(out.data(), signals.size()));
+  for (size_t k = 0; k < signals.size(); ++k) {
+    if (out[k] == -12345.0) return "signal " + signals[k].name + " was not written";
   }
   if (out.back() != -12345.0) return "ReadSignals() wrote past the end";
-  if (controller->SignalNames().size() != names.size() ||
-      controller->SignalNames().data() != names.data()) {
-    return "SignalNames() changed after running";
+  if (controller->Signals().size() != signals.size() ||
+      controller->Signals().data() != signals.data()) {
+    return "Signals() changed after running";
   }
   return "";
 }

@@ -34,8 +34,10 @@ namespace eodbench {
 //   determinism  two instances fed the same inputs give bit-identical outputs and signals
 //   reset        Reset() forgets everything: a used instance behaves as a fresh one
 //   allocation   Update() and ReadSignals() make no heap allocation
-//   signals      signal names are unique snake_case ending in the joint number 1..3, fixed
-//                for life, and ReadSignals() writes exactly that many values
+//   signals      signal names are unique snake_case ending in the joint number 1..3; each
+//                signal has a well-formed unit ("1" if dimensionless; SignalUnitProblem,
+//                controllers/common/signals.h) and a description; the table is fixed for
+//                life, and ReadSignals() writes exactly that many values
 
 struct ConformanceResult {
   std::string check;  // one of ConformanceChecks()

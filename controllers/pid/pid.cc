@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <stdexcept>
+#include <vector>
 
 #include "controllers/common/guards.h"
 #include "controllers/common/number_text.h"
@@ -65,12 +66,15 @@ Vec3 PidController::Update(const Measurement& measurement, const Reference& refe
   return SafeVolts(x.u_unclamped, loop_.voltage_limit);
 }
 
-std::span<const std::string> PidController::SignalNames() const {
-  static const std::array<std::string, 12> kNames = {
-      "error1",         "error2",        "error3",         "pid_integral1",
-      "pid_integral2",  "pid_integral3", "rate_filtered1", "rate_filtered2",
-      "rate_filtered3", "u_unclamped1",  "u_unclamped2",   "u_unclamped3"};
-  return kNames;
+std::span<const SignalInfo> PidController::Signals() const {
+  // In the order of ReadSignals' groups.
+  static const std::vector<SignalInfo> kSignals = PerJointSignals({
+      {"error", "rad", "tracking error e = qd - q"},
+      {"pid_integral", "V", "integral term I, with the back-calculation anti-windup"},
+      {"rate_filtered", "rad/s", "low-passed measured rate v"},
+      {"u_unclamped", "V", "command w before the clamp to the voltage limit"},
+  });
+  return kSignals;
 }
 
 void PidController::ReadSignals(std::span<double> out) const noexcept {

@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <stdexcept>
+#include <vector>
 
 #include "controllers/common/guards.h"
 
@@ -91,23 +92,16 @@ Vec3 RcsmcController::Update(const Measurement& measurement, const Reference& re
   return SafeVolts(w, loop_.voltage_limit);
 }
 
-std::span<const std::string> RcsmcController::SignalNames() const {
-  static const std::array<std::string, 15> kNames = {"error1",
-                                                     "error2",
-                                                     "error3",
-                                                     "s1",
-                                                     "s2",
-                                                     "s3",
-                                                     "eso_position1",
-                                                     "eso_position2",
-                                                     "eso_position3",
-                                                     "eso_rate1",
-                                                     "eso_rate2",
-                                                     "eso_rate3",
-                                                     "eso_disturbance1",
-                                                     "eso_disturbance2",
-                                                     "eso_disturbance3"};
-  return kNames;
+std::span<const SignalInfo> RcsmcController::Signals() const {
+  // In the order of ReadSignals' groups.
+  static const std::vector<SignalInfo> kSignals = PerJointSignals({
+      {"error", "rad", "tracking error e = qd - q"},
+      {"s", "rad/s", "sliding surface s = e' + c e"},
+      {"eso_position", "rad", "observer state z1, the estimate of q"},
+      {"eso_rate", "rad/s", "observer state z2, the estimate of q'"},
+      {"eso_disturbance", "rad/s^2", "observer state z3, the estimate of the lumped disturbance f"},
+  });
+  return kSignals;
 }
 
 void RcsmcController::ReadSignals(std::span<double> out) const noexcept {

@@ -18,7 +18,7 @@ class ReplayController final : public Controller {
 
   void Reset(const Measurement& measurement, const Reference& reference) override;
   Vec3 Update(const Measurement& measurement, const Reference& reference) noexcept override;
-  std::span<const std::string> SignalNames() const override { return {}; }
+  std::span<const SignalInfo> Signals() const override { return {}; }
   void ReadSignals(std::span<double>) const noexcept override {}
 
  private:

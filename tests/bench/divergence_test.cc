@@ -40,7 +40,7 @@ TEST(Divergence, NonFiniteCommandStopsTheRunWithTimeAndReason) {
   EXPECT_EQ(text.find("NaN"), std::string::npos);
   EXPECT_EQ(text.find(":nan"), std::string::npos);  // "provenance" holds the letters too
   EXPECT_EQ(text.find(":inf"), std::string::npos);
-  const std::string csv = TraceCsv(result.trace);
+  const std::string csv = TraceCsv(result.trace, "failing");
   EXPECT_EQ(csv.find("nan"), std::string::npos);
   EXPECT_EQ(csv.find("inf"), std::string::npos);
 }
@@ -52,7 +52,7 @@ TEST(Divergence, NonFiniteInternalSignalIsReportedEvenWithFiniteVolts) {
   EXPECT_EQ(result.status, RunStatus::kDiverged);
   EXPECT_DOUBLE_EQ(result.failure_time, 2.0);
   EXPECT_NE(result.failure_reason.find("probe"), std::string::npos);
-  EXPECT_EQ(TraceCsv(result.trace).find("inf"), std::string::npos);
+  EXPECT_EQ(TraceCsv(result.trace, "failing").find("inf"), std::string::npos);
 }
 
 TEST(Divergence, TablesShowADivergedRun) {

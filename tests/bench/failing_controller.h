@@ -20,7 +20,7 @@ class FailingController final : public Controller {
     signal_ = m.t >= fail_at_ ? std::numeric_limits<double>::infinity() : m.t;
     return m.t >= fail_at_ ? Vec3(1.0, bad_, 1.0) : Vec3(1.0, 1.0, 1.0);
   }
-  std::span<const std::string> SignalNames() const override { return names_; }
+  std::span<const SignalInfo> Signals() const override { return signals_; }
   void ReadSignals(std::span<double> out) const noexcept override {
     out[0] = 0.0;
     out[1] = signal_;
@@ -29,7 +29,8 @@ class FailingController final : public Controller {
  private:
   double fail_at_, bad_;
   double signal_ = 0.0;
-  std::vector<std::string> names_ = {"zero", "probe"};
+  std::vector<SignalInfo> signals_ = {{"zero", "1", "always 0"},
+                                      {"probe", "s", "t, then infinite from fail_at on"}};
 };
 
 }  // namespace eodbench::testing

@@ -34,6 +34,7 @@ TEST(MetricTable, EveryKeyIsUniqueAndLooksUpItsOwnRow) {
     EXPECT_TRUE(keys.insert(info.key).second) << info.key;
     EXPECT_TRUE(names.insert(info.name).second) << info.name;
     EXPECT_FALSE(info.unit.empty()) << info.key;
+    EXPECT_FALSE(info.description.empty()) << info.key;
     EXPECT_EQ(&MetricInfoOf(info.metric), &info) << info.key;
     EXPECT_EQ(MetricKey(info.metric), info.key);
     EXPECT_EQ(FindMetric(info.key), info.metric) << info.key;

@@ -154,8 +154,8 @@ TEST(TraceDetailDeathTest, TraceCsvOfAMetricsOnlyTraceAborts) {
   ASSERT_GT(lean.trace.rows(), 1u);
   EXPECT_TRUE(full.trace.HasEveryColumn());
   EXPECT_FALSE(lean.trace.HasEveryColumn());
-  EXPECT_FALSE(TraceCsv(full.trace).empty());
-  EXPECT_DEATH(TraceCsv(lean.trace),
+  EXPECT_FALSE(TraceCsv(full.trace, "failing").empty());
+  EXPECT_DEATH(TraceCsv(lean.trace, "failing"),
                "internal error \\(a bug\\): bench/runner/simulation.cc:[0-9]+: "
                "'trace.HasEveryColumn\\(\\)' failed: TraceCsv needs a TraceDetail::kFull trace; "
                "this one has 11 rows but 0 voltages");

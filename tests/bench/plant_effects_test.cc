@@ -286,7 +286,8 @@ TEST(NoRegression, EveryEffectAtItsOffValueGivesTheIdealPlantBitForBit) {
   for (const char* controller : {"pid", "rcsmc"}) {
     const ExperimentRun a = RunExperiment(plain, controller);
     const ExperimentRun b = RunExperiment(off, controller);
-    EXPECT_EQ(TraceCsv(a.result.trace), TraceCsv(b.result.trace)) << controller;
+    EXPECT_EQ(TraceCsv(a.result.trace, controller), TraceCsv(b.result.trace, controller))
+        << controller;
     EXPECT_EQ(nlohmann::json(a.metrics).dump(), nlohmann::json(b.metrics).dump()) << controller;
   }
 }

@@ -49,7 +49,7 @@ TEST_P(ClosedLoop, SameScenarioTwiceGivesTheSameTraceBitForBit) {
   const PreparedScenario prepared = PrepareScenario(testing::ScenarioPath("exp3"));
   const ExperimentRun a = RunExperiment(prepared, GetParam());
   const ExperimentRun b = RunExperiment(prepared, GetParam());
-  EXPECT_EQ(TraceCsv(a.result.trace), TraceCsv(b.result.trace));
+  EXPECT_EQ(TraceCsv(a.result.trace, GetParam()), TraceCsv(b.result.trace, GetParam()));
   EXPECT_EQ(a.report["metrics"].dump(), b.report["metrics"].dump());
 }
 

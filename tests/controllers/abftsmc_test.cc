@@ -76,7 +76,7 @@ struct Expected {
 };
 
 void ExpectSample(const AbftsmcController& c, const Vec3& u, const Expected (&joint)[3]) {
-  std::vector<double> sig(c.SignalNames().size());
+  std::vector<double> sig(c.Signals().size());
   c.ReadSignals(sig);
   for (int i = 0; i < kJoints; ++i) {
     const Expected& x = joint[i];

@@ -64,6 +64,9 @@ class Misbehaving final : public Controller {
     kOverVoltage,
     kStateful,
     kBadSignal,
+    kBlankUnit,
+    kMalformedUnit,
+    kNoDescription,
     kNoModelCheck,
     kThrows,
     kSlow
@@ -96,10 +99,24 @@ class Misbehaving final : public Controller {
     }
     return (r.q - m.q).cwiseMax(-12.0).cwiseMin(12.0);
   }
-  std::span<const std::string> SignalNames() const override {
-    static const std::string good[] = {"error1"}, bad[] = {"Error"};
-    return fault_ == Fault::kBadSignal ? std::span<const std::string>(bad)
-                                       : std::span<const std::string>(good);
+  std::span<const SignalInfo> Signals() const override {
+    static const SignalInfo good[] = {{"error1", "rad", "tracking error"}};
+    static const SignalInfo bad_name[] = {{"Error", "rad", "tracking error"}};
+    static const SignalInfo blank_unit[] = {{"error1", "", "tracking error"}};
+    static const SignalInfo malformed_unit[] = {{"error1", "rad, deg", "tracking error"}};
+    static const SignalInfo no_description[] = {{"error1", "rad", ""}};
+    switch (fault_) {
+      case Fault::kBadSignal:
+        return bad_name;
+      case Fault::kBlankUnit:
+        return blank_unit;
+      case Fault::kMalformedUnit:
+        return malformed_unit;
+      case Fault::kNoDescription:
+        return no_description;
+      default:
+        return good;
+    }
   }
   void ReadSignals(std::span<double> out) const noexcept override { out[0] = 0.0; }
 
@@ -146,9 +163,23 @@ TEST(ConformanceChecks, CatchEachFaultTheyLookFor) {
   EXPECT_FALSE(Passed(MisbehavingLaw(F::kOverVoltage), "closed-loop"));
   EXPECT_FALSE(Passed(MisbehavingLaw(F::kStateful), "reset"));
   EXPECT_FALSE(Passed(MisbehavingLaw(F::kNaN), "non-finite"));
+  EXPECT_TRUE(Passed(MisbehavingLaw(F::kNone), "signals"));
   EXPECT_FALSE(Passed(MisbehavingLaw(F::kBadSignal), "signals"));
   EXPECT_TRUE(Passed(MisbehavingLaw(F::kNone), "context"));
   EXPECT_FALSE(Passed(MisbehavingLaw(F::kNoModelCheck), "context"));
+}
+
+// A plugin cannot leave a signal's unit blank or write one that would break the trace's header
+// `<law>.<name>[<unit>]`; the check names the signal and says what is expected.
+TEST(ConformanceChecks, SignalsNeedAWellFormedUnitAndADescription) {
+  using F = Misbehaving::Fault;
+  EXPECT_EQ(Result(MisbehavingLaw(F::kBlankUnit), "signals").detail,
+            "signal error1: its unit is empty; give one, e.g. \"rad/s\", or \"1\" if it has none");
+  EXPECT_EQ(Result(MisbehavingLaw(F::kMalformedUnit), "signals").detail,
+            "signal error1: its unit \"rad, deg\" has a character other than A-Z a-z 0-9 / ^ ( ) "
+            "* . -");
+  EXPECT_EQ(Result(MisbehavingLaw(F::kNoDescription), "signals").detail,
+            "signal error1 has no description");
 }
 
 // A throw from the noexcept Update ends the process that runs it (std::terminate): the check runs

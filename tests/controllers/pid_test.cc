@@ -67,7 +67,7 @@ TEST(PidTest, TwoSamplesMatchTheLawWorkedOutByHand) {
   EXPECT_NEAR(u1[1], std::clamp(w2, -12.0, 12.0), kTol);
   EXPECT_NEAR(u1[2], std::clamp(w3, -12.0, 12.0), kTol);
 
-  std::vector<double> s(pid.SignalNames().size());
+  std::vector<double> s(pid.Signals().size());
   pid.ReadSignals(s);
   EXPECT_NEAR(s[0], e1, kTol);
   EXPECT_NEAR(s[3], i1, kTol);

@@ -77,7 +77,7 @@ TEST(RcsmcTest, OneSampleMatchesTheLawWorkedOutByHand) {
 
   const double c[3] = {8, 12, 15}, k1[3] = {5, 6, 7}, k2[3] = {1.5, 2.5, 3.5};
   const double rho[3] = {0.3, 0.5, 0.7}, wo[3] = {20, 35, 50};
-  std::vector<double> signals(rcsmc.SignalNames().size());
+  std::vector<double> signals(rcsmc.Signals().size());
   rcsmc.ReadSignals(signals);
   for (int i = 0; i < kJoints; ++i) {
     // Reset state.

@@ -6,6 +6,7 @@
 #include <memory>
 #include <stdexcept>
 #include <thread>
+#include <vector>
 
 #include "bench/plugin/plugin_api.h"
 #include "controllers/pid/pid.h"
@@ -36,7 +37,7 @@ class MisbehavingPid final : public eodbench::Controller {
     if (m.t >= kMisbehaveAt) Misbehave();
     return pid_->Update(m, r);
   }
-  std::span<const std::string> SignalNames() const override { return pid_->SignalNames(); }
+  std::span<const eodbench::SignalInfo> Signals() const override { return pid_->Signals(); }
   void ReadSignals(std::span<double> out) const noexcept override { pid_->ReadSignals(out); }
 
  private:
@@ -51,6 +52,34 @@ class MisbehavingPid final : public eodbench::Controller {
     while (true) std::this_thread::sleep_for(std::chrono::hours(1));
 #endif
   }
+  std::unique_ptr<eodbench::Controller> pid_;
+};
+
+// PID whose signal table leaves a unit blank, as a plugin's law might: refused by every verb
+// that builds it, and by conform's signals check.
+class BlankUnitPid final : public eodbench::Controller {
+ public:
+  explicit BlankUnitPid(std::unique_ptr<eodbench::Controller> pid) : pid_(std::move(pid)) {}
+  void Reset(const eodbench::Measurement& m, const eodbench::Reference& r) override {
+    pid_->Reset(m, r);
+  }
+  eodbench::Vec3 Update(const eodbench::Measurement& m,
+                        const eodbench::Reference& r) noexcept override {
+    return pid_->Update(m, r);
+  }
+  std::span<const eodbench::SignalInfo> Signals() const override {
+    // The PID's own table, with the first unit left blank.
+    static const std::vector<eodbench::SignalInfo> kSignals = [this] {
+      const std::span<const eodbench::SignalInfo> pid = pid_->Signals();
+      std::vector<eodbench::SignalInfo> signals(pid.begin(), pid.end());
+      signals.front().unit = "";
+      return signals;
+    }();
+    return kSignals;
+  }
+  void ReadSignals(std::span<double> out) const noexcept override { pid_->ReadSignals(out); }
+
+ private:
   std::unique_ptr<eodbench::Controller> pid_;
 };
 
@@ -88,6 +117,14 @@ class MisbehavingPid final : public eodbench::Controller {
   eodbench::ControlLaw law = eodbench::MakeControlLaw<eodbench::PidController>("renamed pid");
   law.name = "pid_copy";
   registry.Add({law, {{"kp", 10.0, 3000.0, true, 0.0}}});
+#elif defined(BAD_PLUGIN_blank_unit)
+  eodbench::ControlLaw law = eodbench::MakeControlLaw<eodbench::PidController>("pid, a unit blank");
+  law.name = "blank_unit";
+  auto make = law.make;
+  law.make = [make](const eodbench::ParameterList& list, const eodbench::ControllerContext& c) {
+    return std::unique_ptr<eodbench::Controller>(std::make_unique<BlankUnitPid>(make(list, c)));
+  };
+  registry.Add({law, {}});
 #elif defined(BAD_PLUGIN_update_throws)
   registry.Add({Misbehaving("bad_throw"), {}});
 #elif defined(BAD_PLUGIN_update_crashes)

@@ -125,6 +125,27 @@ TEST_F(PluginCli, ConformPassesAndThePluginPathVariableLoadsItToo) {
   EXPECT_NE(r.output.find("exp2-smc: ok"), std::string::npos) << r.output;
 }
 
+// A law whose signal table leaves a unit blank would head its trace column `blank_unit.error1[]`:
+// a verb that builds it refuses it (exit 2, one line naming the library, the law and the signal,
+// nothing written), and conform's signals check fails on it.
+TEST_F(PluginCli, ALawWithABlankSignalUnitIsRefused) {
+  const std::string library = BAD_PLUGIN_blank_unit;
+  testing::Outcome r =
+      Eodbench("--plugin " + library + " run --scenario " + testing::RepoScenario("exp2") +
+               " --controller blank_unit --out " + (dir_ / "out").string());
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find(library + ": law 'blank_unit': signal error1: its unit is empty"),
+            std::string::npos)
+      << r.output;
+  EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
+  EXPECT_FALSE(fs::exists(dir_ / "out"));
+  r = Eodbench("--plugin " + library + " conform --controller blank_unit");
+  EXPECT_EQ(r.code, 1) << r.output;
+  EXPECT_NE(r.output.find("| blank_unit | signals | FAIL | signal error1: its unit is empty"),
+            std::string::npos)
+      << r.output;
+}
+
 // One library named through EODBENCH_PLUGIN_PATH and --plugin (here with two spellings of
 // its path) is loaded once, not refused as a second law of the same name.
 TEST_F(PluginCli, ThePluginNamedTwiceIsLoadedOnce) {

@@ -66,9 +66,14 @@ const ShortTraces& Traces() {
     const ModelPtr model = LoadModel(scenario.model);
     Trace trace = testing::RunReplay(scenario, *model).trace;
     ShortTraces csv;
-    csv.pid = TraceCsv(trace);
-    for (const char* family : {"alpha_hat", "beta_hat", "eta_hat", "k_hat"}) {
-      for (int j = 1; j <= 3; ++j) trace.signal_names.push_back(family + std::to_string(j));
+    csv.pid = TraceCsv(trace, "pid");
+    for (const auto& [family, unit] :
+         {std::pair{"alpha_hat", "1/s"}, std::pair{"beta_hat", "rad^(1-delta)/s"},
+          std::pair{"eta_hat", "1/s"}, std::pair{"k_hat", "rad/s^2"}}) {
+      for (int j = 1; j <= 3; ++j) {
+        trace.signal_names.push_back(family + std::to_string(j));
+        trace.signal_units.push_back(unit);
+      }
     }
     trace.signals.assign(trace.rows() * trace.signal_names.size(), 0.0);
     for (size_t row = 0; row < trace.rows(); ++row) {
@@ -76,7 +81,7 @@ const ShortTraces& Traces() {
         trace.signals[row * trace.signal_names.size() + k] = 1.0 + k + trace.t[row];
       }
     }
-    csv.abftsmc = TraceCsv(trace);
+    csv.abftsmc = TraceCsv(trace, "abftsmc");
     return csv;
   }();
   return traces;

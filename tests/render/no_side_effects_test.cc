@@ -17,7 +17,7 @@ namespace {
 TEST(NoSideEffects, TraceAndMetricsAreIdenticalWithAndWithoutRendering) {
   const Scenario scenario = testing::ShortScenario(1.0, 10.0);
   const ModelPtr model = LoadModel(scenario.model);
-  const std::string before = TraceCsv(testing::RunReplay(scenario, *model).trace);
+  const std::string before = TraceCsv(testing::RunReplay(scenario, *model).trace, "replay");
 
   {
     const RunResult run = testing::RunReplay(scenario, *model);
@@ -27,11 +27,11 @@ TEST(NoSideEffects, TraceAndMetricsAreIdenticalWithAndWithoutRendering) {
     const std::vector<double> times = {0.0, 0.5, 1.0};
     RunSequence(renderer, run.trace, {"short", "replay"}, times);
     // Render while a second run is simulated: the model is shared read-only.
-    const std::string during = TraceCsv(testing::RunReplay(scenario, *model).trace);
+    const std::string during = TraceCsv(testing::RunReplay(scenario, *model).trace, "replay");
     EXPECT_EQ(during, before);
     std::filesystem::remove_all(dir);
   }
-  const std::string after = TraceCsv(testing::RunReplay(scenario, *model).trace);
+  const std::string after = TraceCsv(testing::RunReplay(scenario, *model).trace, "replay");
   EXPECT_EQ(after, before);
 
   const TraceMetrics m_before = ComputeTraceMetrics(CsvTable::Parse(before, "before"), "before");

@@ -1,7 +1,7 @@
 #include "sliding_mode.h"
 
 #include <algorithm>
-#include <array>
+#include <vector>
 
 namespace my_controller {
 
@@ -42,9 +42,10 @@ Vec3 SlidingModeController::Update(const Measurement& m, const Reference& r) noe
   return eodbench::SafeVolts(u, loop_.voltage_limit);
 }
 
-std::span<const std::string> SlidingModeController::SignalNames() const {
-  static const std::array<std::string, 3> kNames = {"s1", "s2", "s3"};
-  return kNames;
+std::span<const eodbench::SignalInfo> SlidingModeController::Signals() const {
+  static const std::vector<eodbench::SignalInfo> kSignals =
+      eodbench::PerJointSignals({{"s", "rad/s", "sliding variable s = e' + lambda e"}});
+  return kSignals;
 }
 
 void SlidingModeController::ReadSignals(std::span<double> out) const noexcept {

@@ -40,7 +40,7 @@ class SlidingModeController final : public eodbench::Controller {
 
   void Reset(const Measurement& measurement, const Reference& reference) override;
   Vec3 Update(const Measurement& measurement, const Reference& reference) noexcept override;
-  std::span<const std::string> SignalNames() const override;
+  std::span<const eodbench::SignalInfo> Signals() const override;
   void ReadSignals(std::span<double> out) const noexcept override;
 
  private:
