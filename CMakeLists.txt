@@ -89,6 +89,9 @@ install(FILES bench/catalog/law_entry.h bench/catalog/tuning_box.h
 install(DIRECTORY models scenarios campaigns DESTINATION ${EODBENCH_DATA_SUBDIR}
         PATTERN "README.md" EXCLUDE)
 install(FILES reports/paper.json reports/thresholds.json DESTINATION ${EODBENCH_DATA_SUBDIR}/reports)
+# The output formats (docs/formats.md) and their JSON Schemas, for validating results elsewhere.
+install(FILES docs/formats.md DESTINATION ${EODBENCH_DATA_SUBDIR}/docs)
+install(DIRECTORY docs/schemas DESTINATION ${EODBENCH_DATA_SUBDIR}/docs)
 install(PROGRAMS scripts/campaign_figures.py scripts/figures.py scripts/settling_readings.py
         DESTINATION ${EODBENCH_DATA_SUBDIR}/scripts)
 install(FILES scripts/eodbench_laws.py DESTINATION ${EODBENCH_DATA_SUBDIR}/scripts)

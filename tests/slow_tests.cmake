@@ -33,6 +33,8 @@ set(eodbench_slow_tests
   ProvenanceCli.AFolderIsRefusedWhenAnythingItsRunsReadHasChanged
   ProvenanceCli.CompareRefusesToPairRunsOfDifferentScenariosUnderOneName
   HostileInput.AMillionRowReferenceTableIsReadInLinearTime
+  OutputSchemas.ACampaignFolderAndItsComparisonValidate
+  OutputSchemas.AShortIdentificationValidates
   "EveryFault/ContainedLaw.RunExitsTwoWithOneLineNamingTheLaw/Hangs  # GetParam() = Hangs"
   "EveryFault/ContainedLaw.SweepRecordsItsRowsCompletesAndAResumeKeepsThem/Throws  # GetParam() = Throws"
   "EveryFault/ContainedLaw.SweepRecordsItsRowsCompletesAndAResumeKeepsThem/Crashes  # GetParam() = Crashes"
