@@ -31,10 +31,10 @@ For every experiment found in --traces (files <exp>-<controller>.csv, as written
 
 Every legend sits in a row of its own above the panels, clear of the data.
 
-Trace columns (the base columns of bench/runner/simulation.h's TraceCsv): t,qd1..3,q1..3,u1..3,
-dq1..3,qm1..3,dqm1..3,sample, in degrees, deg/s, volts and seconds, then the controller's
-signals (ABFTSMC: alpha_hat1.., beta_hat1.., eta_hat1.., k_hat1..), which are read through
-signal() alone.
+Trace columns (docs/formats.md): t,qd1..3,q1..3,u1..3,dq1..3,qm1..3,dqm1..3,sample, then the
+controller's signals, each named <law>.<signal>[<unit>] (ABFTSMC: abftsmc.alpha_hat1[1/s], ...,
+abftsmc.k_hat3[rad/s^2]) and read through signal(). Degrees, deg/s, volts, seconds; the
+signals in their own units.
 
 Tables (eodbench tables): {"experiments": {"exp1": {"pid": {"joints": [{"rmse_10s",
 "iae_paper", "steady_rmse", "limit_cycle", "disturbances": [{"start", "end",
@@ -151,10 +151,13 @@ def read_trace(path):
 
 
 def signal(trace, law, name):
-    """The column of controller `law`'s signal `name` (e.g. "alpha_hat1") in `trace`, or None
-    if the trace has none. The one place that knows how a controller's signal columns are
-    named in a trace's header: every figure reads a signal through it."""
-    return trace.get(name)
+    """The values of controller signal `name` (e.g. "alpha_hat1") of `law` in `trace`, from its
+    column <law>.<name>[<unit>], whatever the unit; None if the trace has no such column."""
+    prefix = f"{law}.{name}["
+    for column, values in trace.items():
+        if column.startswith(prefix) and column.endswith("]"):
+            return values
+    return None
 
 
 def find_traces(folder):
