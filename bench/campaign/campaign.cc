@@ -190,8 +190,7 @@ std::vector<CampaignController> ReadControllers(const nlohmann::json& value, con
       r.Finish();
     }
     if (FindInCatalog(c.law) == nullptr) {
-      throw InputError(file, field,
-                       "unknown controller '" + c.law + "'; expected one of " + CatalogNames());
+      throw InputError(file, field, UnknownControllerText(c.law));
     }
     if (params_file) {
       const std::string where = field + ".params_file";
