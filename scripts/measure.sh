@@ -11,6 +11,7 @@
 # Each figure is the best of 3 repetitions, to keep other load on the machine out of it.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+source scripts/python.sh   # EODBENCH_PYTHON, the one Python (README.md, "Python")
 B=./build/bench/eodbench
 [ -x "$B" ] || bash scripts/setup.sh
 tmp=$(mktemp -d)
@@ -39,7 +40,7 @@ eb=$(best "$B" run --scenario "$tmp/long.json" --controller replay --voltages "$
 echo "run --controller replay, $steps steps: eodbench ${eb} s, mujoco-testspeed ${mj} s, ratio $(ratio "$eb" "$mj") (goal <= 1.1)"
 
 "$B" tables --out "$tmp/t" --jobs 1 >/dev/null
-table_steps=$(python3 -c "import json,sys; print(int(json.load(open(sys.argv[1]))['physics_steps']))" "$tmp/t/timing.json")
+table_steps=$("$EODBENCH_PYTHON" -c "import json,sys; print(int(json.load(open(sys.argv[1]))['physics_steps']))" "$tmp/t/timing.json")
 mj=$(best mujoco-testspeed models/eod3.xml "$table_steps" 1)
 t1=$(best "$B" tables --out "$tmp/t" --jobs 1)
 t2=$(best "$B" tables --out "$tmp/t" --jobs 2)
@@ -71,7 +72,7 @@ echo "sweep --jobs 2: ${s2} s, speed-up over --jobs 1: $(ratio "$s1" "$s2") on $
 # waited-for child). What a run holds does not depend on N; what could grow with N is the
 # rows, the journal and the summary.
 maxrss() {  # KiB
-  /usr/bin/python3 -c 'import resource, subprocess, sys
+  "$EODBENCH_PYTHON" -c 'import resource, subprocess, sys
 subprocess.run(sys.argv[1:], check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
 print(resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss)' "$@"
 }
@@ -82,6 +83,6 @@ for n in 100 2000; do
  "vary": {"/payload_mass": {"uniform": [0, 15]}}}
 JSON
   rm -rf "$tmp/mem"
-  kib=$(EODBENCH_PYTHON=/nonexistent maxrss "$B" sweep --campaign "$tmp/memory-$n.json" --out "$tmp/mem" --jobs 2)
+  kib=$(maxrss env EODBENCH_PYTHON=/nonexistent "$B" sweep --campaign "$tmp/memory-$n.json" --out "$tmp/mem" --jobs 2)
   echo "sweep peak memory, N = $n: $((kib / 1024)) MiB (max RSS)"
 done

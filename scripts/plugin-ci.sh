@@ -10,6 +10,7 @@
 # Exits non-zero on the first failure, saying which step. Removes its temporary folder.
 set -euo pipefail
 source_dir="$(cd "$(dirname "$0")/.." && pwd)"
+source "$source_dir/scripts/python.sh"   # EODBENCH_PYTHON, the one Python (README.md, "Python")
 build_dir="$(cd "${1:-$source_dir/build}" && pwd)"
 scratch="$(mktemp -d)"
 trap 'rm -rf "$scratch"' EXIT
@@ -55,7 +56,7 @@ grep -q "| smc | allocation | pass |" "$scratch/conform.txt" || fail "conform di
 step "tables with smc beside pid"
 # A copy of exp1 without "model" and outside any scenarios/ folder: the arm comes from the
 # installed data folder.
-python3 -c "import json,sys; d=json.load(open(sys.argv[1])); d.pop('model'); json.dump(d, open(sys.argv[2],'w'))" \
+"$EODBENCH_PYTHON" -c "import json,sys; d=json.load(open(sys.argv[1])); d.pop('model'); json.dump(d, open(sys.argv[2],'w'))" \
   "$data/scenarios/exp1.json" "$work/exp1.json"
 e tables --controllers pid smc --scenarios "$work/exp1.json" --out "$work/results" >"$scratch/tables.txt" ||
   { cat "$scratch/tables.txt" >&2; fail "eodbench tables"; }

@@ -192,15 +192,16 @@ set_tests_properties(scripts.identification_figures PROPERTIES LABELS slow TIMEO
 
 # The layers of bench/ (tests/bench/layers_test.py): each file includes its own layer or lower
 # ones only, and only bench/io/subprocess.cc starts processes.
-find_package(Python3 REQUIRED COMPONENTS Interpreter)
+# Every Python test runs the one Python (scripts/python.sh: EODBENCH_PYTHON, else /usr/bin/python3).
+set(eodbench_python bash ${PROJECT_SOURCE_DIR}/scripts/python.sh)
 add_test(NAME bench.layers
-         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/bench/layers_test.py
+         COMMAND ${eodbench_python} ${CMAKE_CURRENT_SOURCE_DIR}/bench/layers_test.py
                  ${PROJECT_SOURCE_DIR})
 
 # The paired statistics of `eodbench compare` and the campaign summary against scipy and numpy
 # (tests/bench/campaign/paired_scipy_test.py), on a fixed runs.csv. Debian's python3-scipy.
 add_test(NAME bench.campaign.paired_scipy
-         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/bench/campaign/paired_scipy_test.py
+         COMMAND ${eodbench_python} ${CMAKE_CURRENT_SOURCE_DIR}/bench/campaign/paired_scipy_test.py
                  $<TARGET_FILE:eodbench>
                  ${CMAKE_CURRENT_SOURCE_DIR}/bench/campaign/data/paired_runs.csv)
 

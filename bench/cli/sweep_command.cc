@@ -44,11 +44,14 @@ bool DrawFigures(const fs::path& out, const Campaign& campaign) {
     throw OutputError(figures, "", "cannot create a staging folder: " + Errno() + complete);
   const std::string staging_name = staging.string();
   RegisteredTemporary guard(staging_name.c_str(), RegisteredTemporary::Kind::kFolder);
-  // Debian's python3 has python3-matplotlib; EODBENCH_PYTHON names another.
+  // The one Python (scripts/python.sh, README.md "Python"): EODBENCH_PYTHON when set and not
+  // empty, else Debian's /usr/bin/python3 (which has python3-matplotlib), else python3 on PATH.
   const char* env = std::getenv("EODBENCH_PYTHON");
   std::error_code ec;
   const std::string python =
-      env != nullptr ? env : (fs::exists("/usr/bin/python3", ec) ? "/usr/bin/python3" : "python3");
+      env != nullptr && *env != '\0'
+          ? env
+          : (fs::exists("/usr/bin/python3", ec) ? "/usr/bin/python3" : "python3");
   const ProcessResult result =
       RunProcess({python, script->string(), "--runs", (out / "runs.csv").string(), "--out",
                   staging_name, "--title", fs::path(campaign.file).filename().string(), "--score",
@@ -57,8 +60,9 @@ bool DrawFigures(const fs::path& out, const Campaign& campaign) {
     fs::remove_all(staging, ec);
     if (!result.started || result.exit_code == 4) {
       std::fprintf(stderr,
-                   "eodbench sweep: no python3 with matplotlib (apt-get install "
-                   "python3-matplotlib): no figures\n");
+                   "eodbench sweep: %s cannot draw the figures (it needs matplotlib: apt-get "
+                   "install python3-matplotlib, or set EODBENCH_PYTHON): no figures\n",
+                   python.c_str());
       return false;
     }
     throw OutputError(figures, "", "the figure script failed (" + result.failure + ")" + complete);

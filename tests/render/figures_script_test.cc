@@ -22,14 +22,20 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// The one Python (scripts/python.sh: EODBENCH_PYTHON, else /usr/bin/python3), as a command.
+std::string Python() {
+  return "bash " + std::string(build_paths::SourceDir()) + "/scripts/python.sh";
+}
+
 // Found, not imported (that would cost a third of a second in every test): a matplotlib that
 // is there but cannot be imported fails the tests, with the script's message.
 bool HaveMatplotlib() {
   static const bool have =
-      std::system(
-          "/usr/bin/python3 -c 'import importlib.util as u, sys; "
-          "sys.exit(not (u.find_spec(\"matplotlib\") and u.find_spec(\"numpy\")))' "
-          ">/dev/null 2>&1") == 0;
+      std::system((Python() +
+                   " -c 'import importlib.util as u, sys; "
+                   "sys.exit(not (u.find_spec(\"matplotlib\") and u.find_spec(\"numpy\")))' "
+                   ">/dev/null 2>&1")
+                      .c_str()) == 0;
   return have;
 }
 
@@ -86,7 +92,7 @@ class FiguresScript : public ::testing::Test {
  protected:
   void SetUp() override {
     if (!HaveMatplotlib()) {
-      GTEST_SKIP() << "/usr/bin/python3 has no matplotlib: apt-get install -y "
+      GTEST_SKIP() << "the one Python (scripts/python.sh) has no matplotlib: apt-get install -y "
                       "--no-install-recommends python3-matplotlib";
     }
     dir_ = testing::FreshFolder("figures");
@@ -110,8 +116,8 @@ class FiguresScript : public ::testing::Test {
 
   testing::Outcome Figures(const std::string& arguments) {
     // The laws' labels and colours come from this build's eodbench (scripts/eodbench_laws.py).
-    const std::string command = "EODBENCH=" + std::string(build_paths::EodbenchBinary()) +
-                                " /usr/bin/python3 " + std::string(build_paths::SourceDir()) +
+    const std::string command = "EODBENCH=" + std::string(build_paths::EodbenchBinary()) + " " +
+                                Python() + " " + std::string(build_paths::SourceDir()) +
                                 "/scripts/figures.py --traces " + (dir_ / "traces").string() +
                                 " --out " + (dir_ / "out").string() + " " + arguments + " 2>&1";
     FILE* pipe = popen(command.c_str(), "r");
@@ -215,8 +221,8 @@ TEST_F(FiguresScript, EveryControllerGetsItsOwnColour) {
       "assert figures.colour('pid') == '#d62728' and figures.colour('law00') == '#ff7f0e'\n"
       "print('distinct')\n";
   const testing::Outcome r =
-      testing::Shell("EODBENCH=" + std::string(build_paths::EodbenchBinary()) +
-                     " /usr/bin/python3 -c \"" + check + "\" 2>&1");
+      testing::Shell("EODBENCH=" + std::string(build_paths::EodbenchBinary()) + " " + Python() +
+                     " -c \"" + check + "\" 2>&1");
   EXPECT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("distinct"), std::string::npos) << r.output;
 }

@@ -2,13 +2,14 @@
 # scripts/identification_figures.py: draws the committed identification's profiles, the same
 # bytes twice; a malformed identification.json is exit 2 naming the field, nothing written.
 set -euo pipefail
+source scripts/python.sh   # EODBENCH_PYTHON, the one Python (README.md, "Python")
 script=scripts/identification_figures.py
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
 fail() { echo "FAIL: $*" >&2; exit 1; }
 
-/usr/bin/python3 "$script" --identification reports/identification.json --out "$dir/a" >/dev/null
-/usr/bin/python3 "$script" --identification reports/identification.json --out "$dir/b" >/dev/null
+"$EODBENCH_PYTHON" "$script" --identification reports/identification.json --out "$dir/a" >/dev/null
+"$EODBENCH_PYTHON" "$script" --identification reports/identification.json --out "$dir/b" >/dev/null
 for f in identification-profiles.png identification-profiles.svg; do
   [ -s "$dir/a/$f" ] || fail "$f not written"
   cmp -s "$dir/a/$f" "$dir/b/$f" || fail "$f differs between two runs"
@@ -16,7 +17,7 @@ done
 
 echo '{"fit": {"values": {"drag_nm": 10}}, "profiles": [{"key": "drag_nm", "values": [1, 2], "objective": [3]}]}' > "$dir/bad.json"
 set +e
-message=$(/usr/bin/python3 "$script" --identification "$dir/bad.json" --out "$dir/c" 2>&1)
+message=$("$EODBENCH_PYTHON" "$script" --identification "$dir/bad.json" --out "$dir/c" 2>&1)
 status=$?
 set -e
 [ "$status" -eq 2 ] || fail "malformed input: exit $status, expected 2"
