@@ -92,6 +92,7 @@ install(FILES reports/paper.json reports/thresholds.json DESTINATION ${EODBENCH_
 install(PROGRAMS scripts/campaign_figures.py scripts/figures.py scripts/settling_readings.py
         DESTINATION ${EODBENCH_DATA_SUBDIR}/scripts)
 install(FILES scripts/eodbench_laws.py DESTINATION ${EODBENCH_DATA_SUBDIR}/scripts)
+include(cmake/PythonPackage.cmake)  # python/eodbench, the reader
 install(EXPORT eodbenchTargets NAMESPACE eodbench::
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/eodbench)
 include(CMakePackageConfigHelpers)

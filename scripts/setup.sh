@@ -5,7 +5,8 @@
 #   scripts/setup.sh [--tests] [--benchmarks] [--build-dir DIR] [--no-cache] [-- CMAKE_ARG...]
 #
 # By default it builds what the main job runs and what `cmake --install` installs: the
-# eodbench binary and the libraries plugins link (controllers, conformance). --tests also
+# eodbench binary and the libraries plugins link (controllers, conformance); the Python reader
+# (python/eodbench) needs no build, only Debian's python3-pandas, which it installs. --tests also
 # builds every test binary and the test plugins (scripts/test.sh passes it); --benchmarks
 # configures the Google Benchmark targets (tests/benchmarks/) and builds everything. --build-dir (default build, or
 # EODBENCH_BUILD_DIR) chooses the folder; arguments after -- (or EODBENCH_CMAKE_ARGS) go to
@@ -47,11 +48,12 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libosmesa6-dev liblodepng-dev libdeflate-dev libvalijson-dev zlib1g-dev libssl-dev
   librandom123-dev libtinyxml2-dev
-  python3-matplotlib
+  python3-matplotlib python3-pandas
 )
 if [ "$cache" -eq 1 ]; then packages+=(ccache); fi
-# The tests check the paired statistics against scipy's (tests/bench/campaign/paired_scipy_test.py).
-if [ "$tests" -eq 1 ] || [ "$benchmarks" -eq 1 ]; then packages+=(python3-scipy); fi
+# The tests check the paired statistics against scipy's (tests/bench/campaign/paired_scipy_test.py)
+# and the Python reader (python/eodbench, on python3-pandas) under pytest (tests/python/).
+if [ "$tests" -eq 1 ] || [ "$benchmarks" -eq 1 ]; then packages+=(python3-scipy python3-pytest); fi
 logs="$build_dir/setup-logs"
 bash scripts/ensure-packages.sh --name setup --log "$logs/apt.log" "${packages[@]}"
 
