@@ -205,6 +205,25 @@ add_test(NAME bench.campaign.paired_scipy
                  $<TARGET_FILE:eodbench>
                  ${CMAKE_CURRENT_SOURCE_DIR}/bench/campaign/data/paired_runs.csv)
 
+# The Python reader (python/eodbench) under pytest (tests/python/README.md), in three parts: on
+# the committed reports; on the real outputs of a small run made with this build's eodbench and
+# the plugin whose law throws, and the one Python; and where `cmake --install` puts it. Each
+# takes 2-15 s (pandas' import alone is half a second): all slow.
+set(python_reader_environment
+    "EODBENCH=$<TARGET_FILE:eodbench>" "EODBENCH_TEST_PLUGIN=$<TARGET_FILE:bad_plugin_update_throws>"
+    "EODBENCH_BUILD_DIR=${PROJECT_BINARY_DIR}" "PYTHONPATH=${PROJECT_SOURCE_DIR}/python"
+    "PYTHONDONTWRITEBYTECODE=1")
+foreach(part committed outputs install)
+  add_test(NAME python.reader.${part}
+           COMMAND ${eodbench_python} -m pytest -q -p no:cacheprovider -m ${part}
+                   ${CMAKE_CURRENT_SOURCE_DIR}/python
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(python.reader.${part} PROPERTIES
+                       ENVIRONMENT "${python_reader_environment}" TIMEOUT 300)
+endforeach()
+set_tests_properties(python.reader.committed python.reader.outputs python.reader.install
+                     PROPERTIES LABELS slow)
+
 # The tests labelled slow (tests/slow_tests.cmake, read by ctest after the discovered tests):
 # `ctest -LE slow` is the quick loop. The list must name only tests that exist.
 set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_SOURCE_DIR}/slow_tests.cmake)
