@@ -66,12 +66,12 @@ def short_copy(source, destination, duration, keep_pulses_before=None):
 
 
 @pytest.fixture(scope="session")
-def eodbench():
+def eodbench_binary():
     return environment("EODBENCH")
 
 
 @pytest.fixture(scope="session")
-def outputs(tmp_path_factory, eodbench):
+def outputs(tmp_path_factory, eodbench_binary):
     """tables (2 s of exp1, the paper's; 5 s of the precision suite's knocks, one pulse) with
     --traces, and a sweep of 3 samples x pid, abftsmc, a labelled pid and the test plugin's law
     that throws (crashed rows), with a drawn number, a drawn per-joint value and a drawn string,
@@ -80,6 +80,7 @@ def outputs(tmp_path_factory, eodbench):
     exp1 = short_copy("scenarios/exp1.json", root / "exp1.json", 2)
     knocks = short_copy("scenarios/precision/knocks.json", root / "knocks.json", 5,
                         keep_pulses_before=4)
+    eodbench = eodbench_binary
     run([eodbench, "tables", "--scenarios", exp1, knocks, "--out", root / "tables", "--traces",
          root / "tables" / "traces", "--jobs", "2"])
     campaign = root / "campaign.json"

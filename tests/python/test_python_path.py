@@ -66,22 +66,22 @@ def have_matplotlib():
     return subprocess.run([DEFAULT, "-c", "import matplotlib"], capture_output=True).returncode == 0
 
 
-def test_sweep_draws_its_figures_with_eodbench_python(eodbench, tmp_path):
+def test_sweep_draws_its_figures_with_eodbench_python(eodbench_binary, tmp_path):
     if not have_matplotlib():
         pytest.skip(f"{DEFAULT} has no matplotlib (apt-get install python3-matplotlib)")
     script, log = wrapper(tmp_path)
-    result = sweep(eodbench, tmp_path, "a", str(script))
+    result = sweep(eodbench_binary, tmp_path, "a", str(script))
     assert result.returncode == 0, result.stderr
     assert "campaign_figures.py" in log.read_text(encoding="utf-8")
     assert list((tmp_path / "a" / "figures").glob("*.png"))
     # Empty is unset: the default Python draws them.
-    result = sweep(eodbench, tmp_path, "b", "")
+    result = sweep(eodbench_binary, tmp_path, "b", "")
     assert result.returncode == 0 and list((tmp_path / "b" / "figures").glob("*.png")), (
         result.stderr)
 
 
-def test_a_python_that_cannot_run_is_named(eodbench, tmp_path):
-    result = sweep(eodbench, tmp_path, "c", "/nonexistent/python3")
+def test_a_python_that_cannot_run_is_named(eodbench_binary, tmp_path):
+    result = sweep(eodbench_binary, tmp_path, "c", "/nonexistent/python3")
     assert result.returncode == 0, result.stderr
     assert "/nonexistent/python3 cannot draw the figures" in result.stderr
     assert "no figures" in result.stderr and (tmp_path / "c" / "runs.csv").is_file()

@@ -62,11 +62,13 @@ def test_the_units_are_attached_and_right(outputs):
             # Angles in deg: the run starts at the scenario's initial pose, given in degrees.
             assert units[f"q{j}"] == "deg"
             assert frame[f"q{j}"].iloc[0] == pytest.approx(scenario["initial_pose"][j - 1])
-            # Rates in deg/s: the derivative of the angle in deg over the time in s.
+            # Rates in deg/s: integrated over the time in s, they give the angle's change in deg
+            # (to 0.02 deg, over moves of 10-15 deg in exp1; a rate in rad/s would miss by 98 %).
             assert units[f"dq{j}"] == "deg/s"
-            slope = np.gradient(frame[f"q{j}"].to_numpy(), frame["t"].to_numpy())
-            scale = np.abs(frame[f"dq{j}"]).max()
-            assert np.abs(slope - frame[f"dq{j}"]).max() < 0.05 * scale + 1e-6, (path, j)
+            q, rate, t = (frame[c].to_numpy() for c in (f"q{j}", f"dq{j}", "t"))
+            moved = np.concatenate([[0.0], np.cumsum((rate[1:] + rate[:-1]) / 2 * np.diff(t))])
+            assert np.abs(moved - (q - q[0])).max() < 0.01 * np.abs(q - q[0]).max() + 0.02, (
+                path.name, j)
             # Volts, within the ±12 V clamp; the reading within a fraction of a degree.
             assert units[f"u{j}"] == "V" and np.abs(frame[f"u{j}"]).max() <= 12.0
             assert units[f"qm{j}"] == "deg"
@@ -88,3 +90,23 @@ def test_the_base_columns_are_the_ones_the_writer_writes():
     source = (SOURCE / "bench" / "runner" / "simulation.cc").read_text(encoding="utf-8")
     assert '"' + ",".join(BASE) + '"' in source
     assert [name for name, _, _ in eodbench.units.TRACE_COLUMNS] == BASE
+
+
+@pytest.mark.committed
+def test_the_base_units_are_the_formats_pages():
+    # docs/formats.md, "Trace CSV": one table row per group of columns, "| `q1`, `q2` | deg |".
+    text = (SOURCE / "docs" / "formats.md").read_text(encoding="utf-8")
+    section = text[text.index("## Trace CSV"):]
+    section = section[:section.index("\n## ", 1)]
+    documented = {}
+    for line in section.splitlines():
+        cells = [c.strip() for c in line.strip().strip("|").split("|")]
+        if len(cells) < 3 or not cells[0].startswith("`") or cells[0].startswith("`<law>"):
+            continue
+        for name in cells[0].split(","):
+            documented[name.strip().strip("`")] = cells[1]
+    ours = {name: unit for name, unit, _ in eodbench.units.TRACE_COLUMNS}
+    assert set(documented) == set(ours) == set(BASE)
+    for name in BASE:
+        # The page writes the flag's unit as "0 or 1"; the reader as "1", dimensionless.
+        assert ours[name] == ("1" if documented[name] == "0 or 1" else documented[name]), name
