@@ -106,6 +106,8 @@ def test_every_script_and_test_goes_through_the_rule():
             continue
         for number, line in enumerate(path.read_text(encoding="utf-8").splitlines(), start=1):
             code = line.split("//")[0] if path.suffix in (".cc", ".h") else line.split("#")[0]
+            # Setting EODBENCH_PYTHON is choosing by the rule, not around it.
+            code = re.sub(r"EODBENCH_PYTHON=\S+", "", code)
             if PYTHON_COMMAND.search(code):
                 offenders.append(f"{relative}:{number}: {line.strip()}")
     assert offenders == [], "\n".join(offenders)
