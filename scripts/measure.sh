@@ -11,7 +11,7 @@
 # Each figure is the best of 3 repetitions, to keep other load on the machine out of it.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-source scripts/python.sh   # EODBENCH_PYTHON, the one Python (README.md, "Python")
+source scripts/python.sh   # EODBENCH_PYTHON, the one Python (README.md, "One Python")
 B=./build/bench/eodbench
 [ -x "$B" ] || bash scripts/setup.sh
 tmp=$(mktemp -d)

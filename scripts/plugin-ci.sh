@@ -10,7 +10,7 @@
 # Exits non-zero on the first failure, saying which step. Removes its temporary folder.
 set -euo pipefail
 source_dir="$(cd "$(dirname "$0")/.." && pwd)"
-source "$source_dir/scripts/python.sh"   # EODBENCH_PYTHON, the one Python (README.md, "Python")
+source "$source_dir/scripts/python.sh"   # EODBENCH_PYTHON, the one Python (README.md, "One Python")
 build_dir="$(cd "${1:-$source_dir/build}" && pwd)"
 scratch="$(mktemp -d)"
 trap 'rm -rf "$scratch"' EXIT

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The one Python of eodbench (README.md, "Python"): $EODBENCH_PYTHON when it is set and not
+# The one Python of eodbench (README.md, "One Python"): $EODBENCH_PYTHON when it is set and not
 # empty, else /usr/bin/python3 when it exists (Debian's, which has the packages scripts/setup.sh
 # installs: python3-pandas, python3-matplotlib, ...), else python3 on PATH. The eodbench verbs
 # that start Python (sweep and merge, for the figures) and the tests follow the same rule.

@@ -8,7 +8,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
-source scripts/python.sh   # EODBENCH_PYTHON, the one Python (README.md, "Python")
+source scripts/python.sh   # EODBENCH_PYTHON, the one Python (README.md, "One Python")
 B=./build/bench/eodbench
 traces=build/traces   # about 100 MB of CSV: kept out of the repository
 # The real-arm profile against the paper: fit, profiles, out-of-sample cells and claims into

@@ -44,7 +44,7 @@ bool DrawFigures(const fs::path& out, const Campaign& campaign) {
     throw OutputError(figures, "", "cannot create a staging folder: " + Errno() + complete);
   const std::string staging_name = staging.string();
   RegisteredTemporary guard(staging_name.c_str(), RegisteredTemporary::Kind::kFolder);
-  // The one Python (scripts/python.sh, README.md "Python"): EODBENCH_PYTHON when set and not
+  // The one Python (scripts/python.sh, README.md "One Python"): EODBENCH_PYTHON when set and not
   // empty, else Debian's /usr/bin/python3 (which has python3-matplotlib), else python3 on PATH.
   const char* env = std::getenv("EODBENCH_PYTHON");
   std::error_code ec;

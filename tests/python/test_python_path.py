@@ -1,4 +1,4 @@
-"""One Python (README.md, "Python"): EODBENCH_PYTHON, else /usr/bin/python3, else python3, for
+"""One Python (README.md, "One Python"): EODBENCH_PYTHON, else /usr/bin/python3, else python3, for
 scripts/python.sh, for the eodbench verbs that start Python, and for every script and test."""
 
 import json

@@ -2,7 +2,7 @@
 # scripts/identification_figures.py: draws the committed identification's profiles, the same
 # bytes twice; a malformed identification.json is exit 2 naming the field, nothing written.
 set -euo pipefail
-source scripts/python.sh   # EODBENCH_PYTHON, the one Python (README.md, "Python")
+source scripts/python.sh   # EODBENCH_PYTHON, the one Python (README.md, "One Python")
 script=scripts/identification_figures.py
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
