@@ -8,24 +8,25 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
+source scripts/python.sh   # EODBENCH_PYTHON, the one Python (README.md, "One Python")
 B=./build/bench/eodbench
 traces=build/traces   # about 100 MB of CSV: kept out of the repository
 # The real-arm profile against the paper: fit, profiles, out-of-sample cells and claims into
 # reports/identification.json and reports/real-arm.md (a few minutes). It reads the scenarios and
 # never rewrites them: `identify --write-scenarios` did that once, and the fitted values are committed.
 $B identify --out reports
-/usr/bin/python3 scripts/identification_figures.py --identification reports/identification.json \
+"$EODBENCH_PYTHON" scripts/identification_figures.py --identification reports/identification.json \
   --out reports/figures
 $B tables --out reports --traces "$traces"
 # The paper's figures for its three experiments, on the ideal plant and on the real-arm profile,
 # and beside them the steady state and the errors zoomed past the slews (scripts/figures.py).
-/usr/bin/python3 scripts/figures.py --traces "$traces" --tables reports/tables.json --out reports/figures \
+"$EODBENCH_PYTHON" scripts/figures.py --traces "$traces" --tables reports/tables.json --out reports/figures \
   --experiments exp1,exp2,exp3,real-arm-exp1,real-arm-exp2,real-arm-exp3
 # The precision suite: each scenario's steady state and zoomed errors, and the suite's bars.
-/usr/bin/python3 scripts/figures.py --traces "$traces" --tables reports/tables.json --out reports/figures \
+"$EODBENCH_PYTHON" scripts/figures.py --traces "$traces" --tables reports/tables.json --out reports/figures \
   --experiments precision-small-steps,precision-slow-tracking,precision-knocks,precision-grab \
   --figures errors-zoom,steady,precision-suite
-/usr/bin/python3 scripts/settling_readings.py --traces "$traces" --paper reports/paper.json \
+"$EODBENCH_PYTHON" scripts/settling_readings.py --traces "$traces" --paper reports/paper.json \
   --out reports/settling-readings.md
 # Fig. 19, where the arms differ: during exp3's third step (to (85, 115, 110) deg at t = 10 s) every
 # controller slews at the motors' full speed, alike, so the picture is of the instant after the
