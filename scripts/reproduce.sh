@@ -33,7 +33,7 @@ $B tables --out reports --traces "$traces"
 # slew where their joint angles differ most (scripts/sequence_instant.py), the camera close on
 # the payload at that step's target (the tool at (0.024, 0.270, 0.407) m by models/eod3.xml's
 # links), looking across the arm's plane; the caption gives the tool's distance from its reference.
-instant=$(/usr/bin/python3 scripts/sequence_instant.py --traces "$traces" --experiment exp3 \
+instant=$("$EODBENCH_PYTHON" scripts/sequence_instant.py --traces "$traces" --experiment exp3 \
   --controllers abftsmc,rcsmc,pid --window 10,15)
 $B render --scenario scenarios/exp3.json --controller abftsmc,rcsmc,pid --sequence "$instant" \
   --camera 175,-5,0.25,0.024,0.27,0.407 --out reports/figures
