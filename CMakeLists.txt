@@ -101,6 +101,7 @@ install(PROGRAMS scripts/slurm/submit.sh scripts/slurm/sweep.sbatch scripts/slur
 file(RELATIVE_PATH EODBENCH_SLURM_FROM_BIN /${CMAKE_INSTALL_BINDIR} /${EODBENCH_DATA_SUBDIR}/slurm)
 configure_file(scripts/slurm/eodbench-slurm.in ${CMAKE_CURRENT_BINARY_DIR}/eodbench-slurm @ONLY)
 install(PROGRAMS ${CMAKE_CURRENT_BINARY_DIR}/eodbench-slurm DESTINATION ${CMAKE_INSTALL_BINDIR})
+include(cmake/PythonPackage.cmake)  # python/eodbench, the reader
 install(EXPORT eodbenchTargets NAMESPACE eodbench::
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/eodbench)
 include(CMakePackageConfigHelpers)

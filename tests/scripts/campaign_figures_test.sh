@@ -4,13 +4,14 @@
 # every pair on the default metrics without a summary.json, the same bytes twice, and a
 # malformed summary.json is exit 2 naming it, nothing written.
 set -euo pipefail
+source scripts/python.sh   # EODBENCH_PYTHON, the one Python (README.md, "One Python")
 script=scripts/campaign_figures.py
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
 fail() { echo "FAIL: $*" >&2; exit 1; }
 
 # Controllers a and c finish all 12 samples; b finishes 3 (the others diverged).
-/usr/bin/python3 - "$dir/runs.csv" <<'EOF'
+"$EODBENCH_PYTHON" - "$dir/runs.csv" <<'EOF'
 import csv, sys
 metrics = ["rmse", "iae", "settling_time", "steady_rmse", "limit_cycle"]
 header = ["run", "sample", "scenario", "controller", "status", "failed"] + [
@@ -36,8 +37,8 @@ cat > "$dir/summary.json" <<'EOF'
    "ci_low": -6.1, "ci_high": -5.9}]}]}
 EOF
 
-/usr/bin/python3 "$script" --runs "$dir/runs.csv" --out "$dir/a" --formats png,svg
-/usr/bin/python3 "$script" --runs "$dir/runs.csv" --out "$dir/b" --formats png
+"$EODBENCH_PYTHON" "$script" --runs "$dir/runs.csv" --out "$dir/a" --formats png,svg
+"$EODBENCH_PYTHON" "$script" --runs "$dir/runs.csv" --out "$dir/b" --formats png
 for f in s-boxes.png s-ecdf.png; do
   [ -s "$dir/a/$f" ] || fail "$f not written"
   cmp -s "$dir/a/$f" "$dir/b/$f" || fail "$f differs between two runs"
@@ -55,7 +56,7 @@ lacks points-paired-rmse-a-b                                # summary.json compa
 # Without a summary.json: every pair of controllers, the score and rmse, steady_rmse,
 # limit_cycle, no intervals.
 rm "$dir/summary.json"
-/usr/bin/python3 "$script" --runs "$dir/runs.csv" --out "$dir/c" --formats svg
+"$EODBENCH_PYTHON" "$script" --runs "$dir/runs.csv" --out "$dir/c" --formats svg
 svg=$(cat "$dir/c/s-boxes.svg")
 for pair in a-b a-c b-c; do
   for metric in iae rmse steady_rmse limit_cycle; do has "points-paired-$metric-$pair"; done
@@ -64,7 +65,7 @@ lacks ci-iae-a-b
 
 echo '{"pairs": [' > "$dir/bad.json"
 set +e
-message=$(/usr/bin/python3 "$script" --runs "$dir/runs.csv" --out "$dir/d" --summary "$dir/bad.json" 2>&1)
+message=$("$EODBENCH_PYTHON" "$script" --runs "$dir/runs.csv" --out "$dir/d" --summary "$dir/bad.json" 2>&1)
 status=$?
 set -e
 [ "$status" -eq 2 ] || fail "malformed summary: exit $status, expected 2"

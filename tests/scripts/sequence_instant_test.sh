@@ -3,6 +3,7 @@
 # differ most among the rows where each is within 1 deg of its reference (a larger difference
 # during a shared lag does not count), inside the window; bad input is exit 2 naming it.
 set -euo pipefail
+source scripts/python.sh   # EODBENCH_PYTHON, the one Python (README.md, "One Python")
 script=scripts/sequence_instant.py
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
@@ -10,7 +11,7 @@ fail() { echo "FAIL: $*" >&2; exit 1; }
 
 # a sits on its reference; b lags 3 deg (both far off) up to t = 0.5 with a 2 deg difference
 # from a there, then differs from a by a bump of 0.8 deg on q2 peaking at t = 1.2 s.
-/usr/bin/python3 - "$dir" <<'EOF'
+"$EODBENCH_PYTHON" - "$dir" <<'EOF'
 import math, sys
 folder = sys.argv[1]
 header = "t,qd1,qd2,qd3,q1,q2,q3,u1,u2,u3\n"
@@ -29,14 +30,14 @@ for name in ("a", "b"):
                 q[1] -= 0.8 * math.exp(-((t - 1.2) / 0.1) ** 2)
             f.write(",".join(f"{v:g}" for v in [t] + qd + q + [0, 0, 0]) + "\n")
 EOF
-run() { /usr/bin/python3 "$script" --traces "$dir" --experiment x --controllers a,b "$@"; }
+run() { "$EODBENCH_PYTHON" "$script" --traces "$dir" --experiment x --controllers a,b "$@"; }
 [ "$(run --window 0,2)" = "1.200" ] || fail "expected 1.200, got $(run --window 0,2)"
 [ "$(run --window 0,1)" = "0.990" ] || fail "window 0,1: expected 0.990, got $(run --window 0,1)"
 
 expect_refusal() {  # expect_refusal TEXT ARGS...: exit 2 with TEXT in the message
   local text=$1; shift
   set +e
-  message=$(/usr/bin/python3 "$script" --traces "$dir" --experiment x "$@" 2>&1)
+  message=$("$EODBENCH_PYTHON" "$script" --traces "$dir" --experiment x "$@" 2>&1)
   status=$?
   set -e
   [ "$status" -eq 2 ] || fail "$*: exit $status, expected 2"
