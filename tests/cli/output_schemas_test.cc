@@ -290,13 +290,14 @@ TEST_F(OutputSchemas, AShortIdentificationValidates) {
   ExpectValid(dir_ / "out" / "identification.json", "identification.schema.json");
 }
 
-// The committed reports the lead regenerates (reports/README.md); tables.json is checked fresh
-// above.
+// The committed reports (scripts/reproduce.sh regenerates them; CI checks they are what the code
+// writes): every one of them is valid too.
 TEST(OutputSchemasReports, TheCommittedReportsValidate) {
   const fs::path reports = testing::SourceDir() / "reports";
   ExpectValid(reports / "identification.json", "identification.schema.json");
   ExpectValid(reports / "sensitivity.json", "sensitivity.schema.json");
   ExpectValid(reports / "thresholds.json", "thresholds.schema.json");
+  ExpectValid(reports / "tables.json", "tables.schema.json");
 }
 
 // The schemas can fail: a required key missing, a wrong type, an unknown key where the key set is
