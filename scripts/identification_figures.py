@@ -133,4 +133,9 @@ def main(argv):
 
 
 if __name__ == "__main__":
+    # Matplotlib's layout depends, in its last bits, on the order of a set of strings, which
+    # Python's per-process hash seed changes: an SVG's clip rectangles (and so their ids) then
+    # differ from run to run. One fixed seed gives the same bytes every time.
+    if os.environ.get("PYTHONHASHSEED") != "0":
+        os.execve(sys.executable, [sys.executable, *sys.argv], {**os.environ, "PYTHONHASHSEED": "0"})
     sys.exit(main(sys.argv[1:]))
